@@ -1,0 +1,1 @@
+//! cogiro_controller FMU (placeholder).

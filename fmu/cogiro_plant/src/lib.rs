@@ -1,0 +1,1 @@
+//! cogiro_plant FMU (placeholder).
