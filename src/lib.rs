@@ -5,3 +5,7 @@
 //! `nalgebra` types, testable with `cargo test`. See `docs/model.md` for every
 //! convention and every deviation from the printed paper.
 #![forbid(unsafe_code)]
+
+pub mod preset;
+pub mod tension;
+pub mod trajectory;

@@ -1,0 +1,259 @@
+//! The CoGiRo preset: every number of the paper's Tables 1-6 in one home.
+//!
+//! Nothing else in the project writes these values down again: the FMUs take
+//! their start values from here and the generated modelDescription.xml files
+//! carry them to the outside world.
+
+use nalgebra::{SVector, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
+
+/// Number of cables (and winches) of CoGiRo.
+pub const CABLES: usize = 8;
+/// Degrees of freedom of the platform.
+pub const DOF: usize = 6;
+/// Number of platform inertial parameters, eq. (13).
+pub const PLATFORM_PARAMETERS: usize = 10;
+/// Number of dynamic parameters chi = [chi_p; I_a; F_v; F_c] (10 + 3 * 8).
+pub const PARAMETERS: usize = PLATFORM_PARAMETERS + 3 * CABLES;
+
+/// Vector of the 8 cable (or winch) quantities.
+pub type CableVector = SVector<f64, CABLES>;
+/// Vector of the 34 dynamic parameters chi.
+pub type ParameterVector = SVector<f64, PARAMETERS>;
+
+/// Cable attach points (Table 1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Geometry {
+    /// Exit points A_i of the cables on the base, in the base frame R_b [m].
+    pub base_points: [Vector3<f64>; CABLES],
+    /// Attach points B_i on the platform, in the platform frame R_p [m].
+    pub platform_points: [Vector3<f64>; CABLES],
+}
+
+/// Platform inertial parameters in the order of eq. (13):
+/// chi_p = [XX XY XZ YY YZ ZZ MX MY MZ M].
+///
+/// The inertia tensor is taken about the origin of R_p and expressed in R_p
+/// [kg m^2]; MS = M S is the first moment [kg m]; M is the mass [kg].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InertialParameters(pub SVector<f64, PLATFORM_PARAMETERS>);
+
+impl InertialParameters {
+    /// Builds chi_p from the columns in the order Table 2 prints them
+    /// (XX YY ZZ XY XZ YZ MX MY MZ M), which differs from eq. (13).
+    #[allow(clippy::too_many_arguments)]
+    pub fn from_table2(
+        xx: f64,
+        yy: f64,
+        zz: f64,
+        xy: f64,
+        xz: f64,
+        yz: f64,
+        mx: f64,
+        my: f64,
+        mz: f64,
+        m: f64,
+    ) -> Self {
+        Self(SVector::from([xx, xy, xz, yy, yz, zz, mx, my, mz, m]))
+    }
+
+    /// Inertia tensor I_p about the platform origin, in R_p [kg m^2].
+    pub fn inertia(&self) -> nalgebra::Matrix3<f64> {
+        let c = &self.0;
+        nalgebra::Matrix3::new(c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5])
+    }
+
+    /// First moment MS = M S in R_p [kg m].
+    pub fn first_moment(&self) -> Vector3<f64> {
+        Vector3::new(self.0[6], self.0[7], self.0[8])
+    }
+
+    /// Mass M [kg].
+    pub fn mass(&self) -> f64 {
+        self.0[9]
+    }
+}
+
+/// Winch parameters, one entry per cable (Table 3).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WinchParameters {
+    /// Inertia of motor, drum and other rotating parts, I_a [kg m^2].
+    pub inertia: CableVector,
+    /// Viscous friction coefficient F_v [N m s / rad].
+    pub viscous: CableVector,
+    /// Coulomb (dry) friction torque F_c [N m].
+    pub coulomb: CableVector,
+    /// Transmission ratio r = l / q from winch angle to cable length [m/rad].
+    pub ratio: CableVector,
+}
+
+/// Admissible cable tensions t_min <= t <= t_max [N].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TensionLimits {
+    /// Lower limit t_min [N].
+    pub min: f64,
+    /// Upper limit t_max [N].
+    pub max: f64,
+}
+
+/// Everything the physics of the robot needs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RobotParameters {
+    /// Cable attach points.
+    pub geometry: Geometry,
+    /// Platform without payload (Table 2, chi_PNL).
+    pub platform: InertialParameters,
+    /// Platform with its payload (Table 2, chi_PL).
+    pub platform_with_payload: InertialParameters,
+    /// The 8 winches.
+    pub winches: WinchParameters,
+    /// Tension limits.
+    pub tension_limits: TensionLimits,
+    /// Gravity acceleration vector in R_b [m/s^2] (-9.81 along z).
+    pub gravity: Vector3<f64>,
+    /// Width of the smooth Coulomb friction sign, in winch speed [rad/s]:
+    /// sign(q_dot) is replaced by tanh(q_dot / friction_speed). See docs/model.md.
+    pub friction_speed: f64,
+}
+
+/// Gains of the adaptive non-singular terminal sliding mode controller (Table 6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControllerGains {
+    /// beta > 0 of the sliding surface (36) [s^gamma / m^(gamma-1), per DOF unit].
+    pub beta: f64,
+    /// gamma in (1, 2) of the sliding surface (36).
+    pub gamma: f64,
+    /// rho in (0, 1) of the reaching law (51).
+    pub rho: f64,
+    /// K1 = diag(k1) of the reaching law [N/m or N m/rad].
+    pub k1: Vector6<f64>,
+    /// K2 = diag(k2) of the reaching law [N/m^rho or N m/rad^rho].
+    pub k2: Vector6<f64>,
+    /// Adaptation gains Lambda = diag(lambda), in the order of chi.
+    pub lambda: ParameterVector,
+}
+
+/// Trajectory specification (Tables 4 and 5).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrajectorySpec {
+    /// Poses x_0 .. x_11 [m, rad] visited in order, at rest at each one.
+    pub poses: Vec<Vector6<f64>>,
+    /// Maximum velocity per DOF, K_v [m/s, rad/s].
+    pub max_velocity: Vector6<f64>,
+    /// Maximum acceleration per DOF, K_a [m/s^2, rad/s^2].
+    pub max_acceleration: Vector6<f64>,
+}
+
+/// Table 1 (base points A_i, platform points B_i).
+pub fn cogiro_geometry() -> Geometry {
+    let a = |x, y, z| Vector3::new(x, y, z);
+    Geometry {
+        base_points: [
+            a(-7.5, -5.5, 6.0),
+            a(-7.5, -5.5, 6.0),
+            a(-7.5, 5.5, 6.0),
+            a(-7.5, 5.5, 6.0),
+            a(7.5, 5.5, 6.0),
+            a(7.5, 5.5, 6.0),
+            a(7.5, -5.5, 6.0),
+            a(7.5, -5.5, 6.0),
+        ],
+        platform_points: [
+            a(0.5, -0.5, 0.0),
+            a(-0.5, 0.5, 1.0),
+            a(-0.5, -0.5, 0.0),
+            a(0.5, 0.5, 1.0),
+            a(-0.5, 0.5, 0.0),
+            a(0.5, -0.5, 1.0),
+            a(0.5, 0.5, 0.0),
+            a(-0.5, -0.5, 1.0),
+        ],
+    }
+}
+
+/// Table 2, first row: the platform without payload (chi_PNL).
+pub fn cogiro_platform() -> InertialParameters {
+    InertialParameters::from_table2(62.0, 60.0, 22.0, -0.32, -0.02, 4.50, 0.0, -7.50, 0.0, 79.0)
+}
+
+/// Table 2, second row: the platform with its payload (chi_PL).
+pub fn cogiro_platform_with_payload() -> InertialParameters {
+    InertialParameters::from_table2(132.0, 135.0, 45.0, 0.0, -3.0, -2.0, -28.0, -7.50, 0.0, 200.0)
+}
+
+/// Table 3, the same for each of the 8 winches.
+pub fn cogiro_winches() -> WinchParameters {
+    WinchParameters {
+        inertia: CableVector::repeat(0.0311),
+        viscous: CableVector::repeat(0.0200),
+        coulomb: CableVector::repeat(3.0000),
+        ratio: CableVector::repeat(0.0225),
+    }
+}
+
+/// Default width of the smooth Coulomb sign [rad/s] (about 1.1 mm/s of cable).
+pub const DEFAULT_FRICTION_SPEED: f64 = 0.05;
+
+/// The plant's parameters: Tables 1-3, t in [0, 5000] N, g = 9.81 m/s^2 along -z.
+pub fn cogiro_robot() -> RobotParameters {
+    RobotParameters {
+        geometry: cogiro_geometry(),
+        platform: cogiro_platform(),
+        platform_with_payload: cogiro_platform_with_payload(),
+        winches: cogiro_winches(),
+        tension_limits: TensionLimits { min: 0.0, max: 5000.0 },
+        gravity: Vector3::new(0.0, 0.0, -9.81),
+        friction_speed: DEFAULT_FRICTION_SPEED,
+    }
+}
+
+/// Adaptation gain of the mass M, which Table 6 does not give.
+///
+/// Chosen equal to the first-moment gains Lambda_MS = 200: M enters the
+/// regressor through the same accelerations (gravity included) as MS does
+/// through lever arms of about 1 m, so equal gains give comparable rates.
+pub const LAMBDA_MASS: f64 = 200.0;
+
+/// Table 6 exactly as printed, plus [`LAMBDA_MASS`] for the mass.
+pub fn cogiro_paper_gains() -> ControllerGains {
+    let mut lambda = ParameterVector::zeros();
+    lambda.fixed_rows_mut::<6>(0).fill(1000.0); // Lambda_Ip
+    lambda.fixed_rows_mut::<3>(6).fill(200.0); // Lambda_MS
+    lambda[9] = LAMBDA_MASS;
+    lambda.fixed_rows_mut::<CABLES>(10).fill(0.10); // Lambda_Ia
+    lambda.fixed_rows_mut::<CABLES>(18).fill(0.01); // Lambda_Fv
+    lambda.fixed_rows_mut::<CABLES>(26).fill(0.10); // Lambda_Fc
+    ControllerGains {
+        beta: 1.0,
+        gamma: 1.5,
+        rho: 0.33,
+        k1: Vector6::new(70.0, 70.0, 105.0, 105.0, 105.0, 70.0),
+        k2: Vector6::new(25.0, 25.0, 37.5, 25.0, 25.0, 30.0),
+        lambda,
+    }
+}
+
+/// Table 4 (angles converted from degrees) and Table 5.
+pub fn cogiro_trajectory() -> TrajectorySpec {
+    let p = |x, y, z, phi_deg: f64, theta_deg: f64, psi_deg: f64| {
+        Vector6::new(x, y, z, phi_deg.to_radians(), theta_deg.to_radians(), psi_deg.to_radians())
+    };
+    TrajectorySpec {
+        poses: vec![
+            p(0.000, 0.000, 1.296, 0.0, 0.0, 0.0),
+            p(0.000, 0.000, 2.296, 0.0, 0.0, 0.0),
+            p(-3.850, 1.200, 2.296, 0.0, 0.0, -45.840),
+            p(-3.850, 1.200, 1.307, 0.0, 0.0, -45.840),
+            p(-3.000, 2.000, 1.307, 0.0, 0.0, -45.840),
+            p(-3.000, 2.000, 1.796, 0.0, 0.0, -45.840),
+            p(4.000, -1.000, 1.796, 0.0, 0.0, 11.460),
+            p(4.000, -1.000, 1.307, 0.0, 0.0, 11.460),
+            p(4.300, -2.000, 1.307, 0.0, 0.0, 11.460),
+            p(4.300, -2.000, 2.296, 0.0, 0.0, 11.460),
+            p(0.000, 0.000, 2.296, 0.0, 0.0, 0.0),
+            p(0.000, 0.000, 1.296, 0.0, 0.0, 0.0),
+        ],
+        max_velocity: Vector6::new(1.0, 1.0, 1.0, 1.5708, 1.5708, 1.5708),
+        max_acceleration: Vector6::new(0.1, 0.1, 0.1, 0.1571, 0.1571, 0.1571),
+    }
+}

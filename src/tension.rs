@@ -1,0 +1,1 @@
+//! Tension distribution (being written).
