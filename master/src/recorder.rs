@@ -1,0 +1,208 @@
+//! Recorded time series and CSV output.
+
+use std::io::{self, BufWriter, Write};
+use std::path::Path;
+
+use crate::error::{Error, Result};
+
+/// Row-major store of recorded samples; column 0 is `time`.
+#[derive(Clone, Debug, Default)]
+pub struct Recorder {
+    columns: Vec<String>,
+    data: Vec<f64>,
+}
+
+/// Summary statistics of one column.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColumnStats {
+    pub min: f64,
+    pub max: f64,
+    pub mean: f64,
+    /// Root mean square.
+    pub rms: f64,
+    /// Largest absolute value.
+    pub max_abs: f64,
+    pub first: f64,
+    pub last: f64,
+    /// Number of NaN or infinite samples (excluded from the other figures).
+    pub non_finite: usize,
+    pub count: usize,
+}
+
+impl ColumnStats {
+    /// Statistics of a series; `None` if it is empty.
+    pub fn of(values: impl IntoIterator<Item = f64>) -> Option<ColumnStats> {
+        let mut s = ColumnStats {
+            min: f64::INFINITY,
+            max: f64::NEG_INFINITY,
+            mean: 0.0,
+            rms: 0.0,
+            max_abs: 0.0,
+            first: f64::NAN,
+            last: f64::NAN,
+            non_finite: 0,
+            count: 0,
+        };
+        let (mut sum, mut sum_sq, mut n_finite) = (0.0, 0.0, 0usize);
+        for v in values {
+            if s.count == 0 {
+                s.first = v;
+            }
+            s.last = v;
+            s.count += 1;
+            if !v.is_finite() {
+                s.non_finite += 1;
+                continue;
+            }
+            n_finite += 1;
+            s.min = s.min.min(v);
+            s.max = s.max.max(v);
+            s.max_abs = s.max_abs.max(v.abs());
+            sum += v;
+            sum_sq += v * v;
+        }
+        if s.count == 0 {
+            return None;
+        }
+        if n_finite > 0 {
+            s.mean = sum / n_finite as f64;
+            s.rms = (sum_sq / n_finite as f64).sqrt();
+        } else {
+            s.min = f64::NAN;
+            s.max = f64::NAN;
+            s.mean = f64::NAN;
+            s.rms = f64::NAN;
+        }
+        Some(s)
+    }
+}
+
+impl Recorder {
+    /// A recorder with columns `time` followed by `columns`.
+    pub fn new(columns: impl IntoIterator<Item = String>) -> Recorder {
+        let mut cols = vec!["time".to_owned()];
+        cols.extend(columns);
+        Recorder {
+            columns: cols,
+            data: Vec::new(),
+        }
+    }
+
+    /// Column names, `time` first.
+    pub fn columns(&self) -> &[String] {
+        &self.columns
+    }
+
+    /// Number of recorded rows.
+    pub fn len(&self) -> usize {
+        self.data.len() / self.columns.len().max(1)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.data.is_empty()
+    }
+
+    /// Append a row (`time` first); its length must equal `columns().len()`.
+    pub fn push_row(&mut self, row: &[f64]) {
+        assert_eq!(row.len(), self.columns.len(), "row length != column count");
+        self.data.extend_from_slice(row);
+    }
+
+    /// Rows in time order, each `columns().len()` long.
+    pub fn rows(&self) -> impl ExactSizeIterator<Item = &[f64]> + '_ {
+        self.data.chunks_exact(self.columns.len().max(1))
+    }
+
+    pub fn row(&self, i: usize) -> Option<&[f64]> {
+        self.rows().nth(i)
+    }
+
+    pub fn last_row(&self) -> Option<&[f64]> {
+        let n = self.columns.len();
+        (!self.data.is_empty()).then(|| &self.data[self.data.len() - n..])
+    }
+
+    pub fn column_index(&self, name: &str) -> Option<usize> {
+        self.columns.iter().position(|c| c == name)
+    }
+
+    /// One column as a vector, e.g. `column("plant.pose[1]")`.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let j = self.column_index(name)?;
+        Some(self.rows().map(|r| r[j]).collect())
+    }
+
+    /// The time column.
+    pub fn time(&self) -> Vec<f64> {
+        self.rows().map(|r| r[0]).collect()
+    }
+
+    /// Summary statistics of a column.
+    pub fn stats(&self, name: &str) -> Option<ColumnStats> {
+        let j = self.column_index(name)?;
+        ColumnStats::of(self.rows().map(|r| r[j]))
+    }
+
+    /// Write CSV: a header line, then one line per row, full f64 precision.
+    pub fn write_csv<W: Write>(&self, w: W) -> io::Result<()> {
+        let mut w = BufWriter::new(w);
+        let mut first = true;
+        for c in &self.columns {
+            if !first {
+                w.write_all(b",")?;
+            }
+            first = false;
+            write_csv_field(&mut w, c)?;
+        }
+        w.write_all(b"\n")?;
+        let mut buf = String::new();
+        for row in self.rows() {
+            buf.clear();
+            for (i, v) in row.iter().enumerate() {
+                if i > 0 {
+                    buf.push(',');
+                }
+                push_f64(&mut buf, *v);
+            }
+            buf.push('\n');
+            w.write_all(buf.as_bytes())?;
+        }
+        w.flush()
+    }
+
+    /// Write the CSV file at `path`, creating its parent directory.
+    pub fn save_csv(&self, path: impl AsRef<Path>) -> Result<()> {
+        let path = path.as_ref();
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        }
+        let f = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
+        self.write_csv(f).map_err(|e| Error::io(path, e))
+    }
+}
+
+fn write_csv_field<W: Write>(w: &mut W, s: &str) -> io::Result<()> {
+    if s.contains([',', '"', '\n', '\r']) {
+        write!(w, "\"{}\"", s.replace('"', "\"\""))
+    } else {
+        w.write_all(s.as_bytes())
+    }
+}
+
+/// Shortest round-trip representation of `v` (Rust's `Display`/`LowerExp` for
+/// f64 both round-trip exactly); exponent form for very small or large magnitudes.
+pub fn format_f64(v: f64) -> String {
+    let mut s = String::new();
+    push_f64(&mut s, v);
+    s
+}
+
+fn push_f64(buf: &mut String, v: f64) {
+    use std::fmt::Write as _;
+    let a = v.abs();
+    if v == 0.0 || !v.is_finite() || (1e-5..1e16).contains(&a) {
+        let _ = write!(buf, "{v}");
+    } else {
+        let _ = write!(buf, "{v:e}");
+    }
+}
