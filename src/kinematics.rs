@@ -1,0 +1,155 @@
+//! Kinematics of the platform and its cables, eqs. (1)-(9).
+//!
+//! The pose is x = [x y z phi theta psi] [m, rad] with the rotation
+//! R = Rot(x, phi) Rot(y, theta) Rot(z, psi) of eq. (1). Its time derivative
+//! x_dot holds Euler-angle rates, which are not the angular velocity: the
+//! angular velocity in the base frame is omega = T(phi, theta) [phi_dot
+//! theta_dot psi_dot] (see [`euler_rate_matrix`]). The Jacobian therefore maps
+//! x_dot, not the twist, to cable speeds: L_dot = J x_dot.
+
+use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
+
+use crate::preset::{CableVector, Geometry, CABLES};
+
+/// Rotation matrix R_b^p of eq. (1)-(2) from the Euler angles [phi theta psi] [rad].
+pub fn rotation(angles: &Vector3<f64>) -> Matrix3<f64> {
+    let (sf, cf) = angles[0].sin_cos();
+    let (st, ct) = angles[1].sin_cos();
+    let (sp, cp) = angles[2].sin_cos();
+    Matrix3::new(
+        ct * cp,
+        -ct * sp,
+        st,
+        cf * sp + sf * st * cp,
+        cf * cp - sf * st * sp,
+        -sf * ct,
+        sf * sp - cf * st * cp,
+        sf * cp + cf * st * sp,
+        cf * ct,
+    )
+}
+
+/// T(phi, theta) with omega = T [phi_dot theta_dot psi_dot], omega in the base frame.
+///
+/// Columns: e_x, Rot(x, phi) e_y, Rot(x, phi) Rot(y, theta) e_z. Singular when
+/// cos(theta) = 0 (gimbal lock), far outside CoGiRo's workspace.
+pub fn euler_rate_matrix(angles: &Vector3<f64>) -> Matrix3<f64> {
+    let (sf, cf) = angles[0].sin_cos();
+    let (st, ct) = angles[1].sin_cos();
+    Matrix3::new(1.0, 0.0, st, 0.0, cf, -sf * ct, 0.0, sf, cf * ct)
+}
+
+/// T_dot(phi, theta) [phi_dot theta_dot psi_dot]: the part of the angular
+/// acceleration alpha = T phi_ddot + T_dot phi_dot that the rates alone give.
+pub fn euler_rate_bias(angles: &Vector3<f64>, rates: &Vector3<f64>) -> Vector3<f64> {
+    let (sf, cf) = angles[0].sin_cos();
+    let (st, ct) = angles[1].sin_cos();
+    let (df, dt, dp) = (rates[0], rates[1], rates[2]);
+    // d/dt of the second and third columns of T, times theta_dot and psi_dot.
+    let col2 = Vector3::new(0.0, -sf * df, cf * df);
+    let col3 = Vector3::new(
+        ct * dt,
+        -cf * ct * df + sf * st * dt,
+        -sf * ct * df - cf * st * dt,
+    );
+    col2 * dt + col3 * dp
+}
+
+/// Distance of the orientation from the Euler-angle singularity: |cos(theta)|.
+pub fn orientation_margin(pose: &Vector6<f64>) -> f64 {
+    pose[4].cos().abs()
+}
+
+/// Splits a 6-vector into its translational and rotational halves.
+pub fn split(v: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    (v.fixed_rows::<3>(0).into_owned(), v.fixed_rows::<3>(3).into_owned())
+}
+
+/// Everything the cables look like at one pose.
+#[derive(Clone, Debug)]
+pub struct CableState {
+    /// R_b^p, eq. (2).
+    pub rotation: Matrix3<f64>,
+    /// T with omega = T phi_dot.
+    pub euler_rate: Matrix3<f64>,
+    /// R b_i: platform attach points relative to the platform origin, in R_b [m].
+    pub lever_arms: [Vector3<f64>; CABLES],
+    /// Unit vectors u_i / l_i from the base exit point A_i to the platform point B_i.
+    pub unit_vectors: [Vector3<f64>; CABLES],
+    /// Cable lengths l_i, eq. (7) [m].
+    pub lengths: CableVector,
+    /// Jacobian J (8 x 6) with L_dot = J x_dot, eq. (8).
+    pub jacobian: SMatrix<f64, CABLES, 6>,
+}
+
+impl CableState {
+    /// Cable vectors, lengths and Jacobian at `pose` [m, rad].
+    pub fn new(geometry: &Geometry, pose: &Vector6<f64>) -> Self {
+        let (position, angles) = split(pose);
+        let rotation = rotation(&angles);
+        let euler_rate = euler_rate_matrix(&angles);
+        let mut lever_arms = [Vector3::zeros(); CABLES];
+        let mut unit_vectors = [Vector3::zeros(); CABLES];
+        let mut lengths = CableVector::zeros();
+        let mut jacobian = SMatrix::<f64, CABLES, 6>::zeros();
+        for i in 0..CABLES {
+            let lever = rotation * geometry.platform_points[i];
+            let cable = position + lever - geometry.base_points[i]; // eq. (6)
+            let length = cable.norm();
+            let unit = cable / length;
+            // L_dot_i = u . p_dot + (R b_i x u) . omega, omega = T phi_dot.
+            let angular = euler_rate.transpose() * lever.cross(&unit);
+            jacobian.fixed_view_mut::<1, 3>(i, 0).copy_from(&unit.transpose());
+            jacobian.fixed_view_mut::<1, 3>(i, 3).copy_from(&angular.transpose());
+            lever_arms[i] = lever;
+            unit_vectors[i] = unit;
+            lengths[i] = length;
+        }
+        Self { rotation, euler_rate, lever_arms, unit_vectors, lengths, jacobian }
+    }
+
+    /// Angular velocity omega in R_b [rad/s] from the pose rates x_dot.
+    pub fn angular_velocity(&self, velocity: &Vector6<f64>) -> Vector3<f64> {
+        self.euler_rate * velocity.fixed_rows::<3>(3)
+    }
+
+    /// Cable speeds L_dot = J x_dot [m/s].
+    pub fn cable_speeds(&self, velocity: &Vector6<f64>) -> CableVector {
+        self.jacobian * velocity
+    }
+
+    /// J_dot x_dot of eq. (9) [m/s^2]: the cable accelerations at x_ddot = 0.
+    pub fn jacobian_rate_times_velocity(
+        &self,
+        angles: &Vector3<f64>,
+        velocity: &Vector6<f64>,
+    ) -> CableVector {
+        let p_dot = velocity.fixed_rows::<3>(0).into_owned();
+        let rates = velocity.fixed_rows::<3>(3).into_owned();
+        let omega = self.euler_rate * rates;
+        let alpha_bias = euler_rate_bias(angles, &rates);
+        let mut out = CableVector::zeros();
+        for i in 0..CABLES {
+            let r = self.lever_arms[i];
+            let u = self.unit_vectors[i];
+            let point_velocity = p_dot + omega.cross(&r);
+            let along = u.dot(&point_velocity);
+            // d/dt(u) . v_B = (|v_B|^2 - (u . v_B)^2) / l, plus u . (bias acceleration of B).
+            let transverse = (point_velocity.norm_squared() - along * along) / self.lengths[i];
+            let bias_acceleration = alpha_bias.cross(&r) + omega.cross(&omega.cross(&r));
+            out[i] = transverse + u.dot(&bias_acceleration);
+        }
+        out
+    }
+
+    /// The wrench matrix W = -J^T (6 x 8): cable tensions t give the
+    /// generalised force W t on the platform.
+    pub fn wrench_matrix(&self) -> SMatrix<f64, 6, CABLES> {
+        -self.jacobian.transpose()
+    }
+}
+
+/// Winch angles q = R^-1 L [rad], eq. (4), from cable lengths and ratios.
+pub fn winch_angles(lengths: &CableVector, ratio: &CableVector) -> CableVector {
+    lengths.component_div(ratio)
+}
