@@ -6,6 +6,7 @@
 //! convention and every deviation from the printed paper.
 #![forbid(unsafe_code)]
 
+pub mod dynamics;
 pub mod kinematics;
 pub mod preset;
 pub mod tension;

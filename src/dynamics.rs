@@ -1,0 +1,368 @@
+//! Dynamics in regressor form, eqs. (12)-(26), with the winch sign convention
+//! of docs/model.md.
+//!
+//! Conventions (derived in docs/model.md, they differ from the printed paper):
+//! - Generalised forces are in Euler-rate coordinates: a base-frame wrench
+//!   [f; n] (n about the platform origin) acts as E^T [f; n], E = diag(I, T).
+//! - Cable tensions t >= 0 pull the platform towards the exit points, giving
+//!   the generalised force -J^T t.
+//! - The motor torque Gamma_i is positive when it winds cable i in. The winch
+//!   angle q = L / r grows when cable is paid out, so tension drives q up and
+//!   the motor drives it down:
+//!   I_a q_ddot = R t - Gamma - F_v q_dot - F_c sigma(q_dot), i.e.
+//!   t = R^-1 (Gamma + I_a q_ddot + F_v q_dot + F_c sigma(q_dot)).
+//! - sigma(q_dot) = tanh(q_dot / friction_speed), a smooth Coulomb sign.
+//!
+//! With these, Phi(x, x_dot, x_ddot) chi = F_ext + F_d where
+//! Phi = [Phi_p | +J^T R^-1 Phi_a] and F_ext = -J^T R^-1 Gamma, and the
+//! equivalent inertia A_eq = A + J^T R^-1 I_a R^-1 J is positive definite.
+
+use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector6};
+
+use crate::kinematics::{euler_rate_bias, split, CableState};
+use crate::preset::{
+    CableVector, InertialParameters, ParameterVector, RobotParameters, WinchParameters, CABLES,
+    PARAMETERS, PLATFORM_PARAMETERS,
+};
+
+/// The 6 x 10 platform regressor Phi_p of eq. (14).
+pub type PlatformRegressor = SMatrix<f64, 6, PLATFORM_PARAMETERS>;
+/// The 6 x 34 regressor Phi of eq. (23)-(24).
+pub type Regressor = SMatrix<f64, 6, PARAMETERS>;
+
+/// Smooth Coulomb sign tanh(q_dot / friction_speed), see docs/model.md.
+#[inline]
+pub fn smooth_sign(speed: f64, friction_speed: f64) -> f64 {
+    (speed / friction_speed).tanh()
+}
+
+/// Maps a base-frame wrench [f; n] (n about the platform origin) [N, N m]
+/// to the generalised force E^T [f; n] conjugate to x_dot.
+pub fn generalised_force(cables: &CableState, wrench: &Vector6<f64>) -> Vector6<f64> {
+    let (f, n) = split(wrench);
+    let n = cables.euler_rate.transpose() * n;
+    Vector6::new(f[0], f[1], f[2], n[0], n[1], n[2])
+}
+
+/// Rigid-body motion of the platform frame in R_b.
+#[derive(Clone, Copy, Debug)]
+struct FrameMotion {
+    omega: Vector3<f64>,
+    alpha: Vector3<f64>,
+    /// Acceleration of the origin minus gravity, p_ddot - g [m/s^2].
+    accel_minus_g: Vector3<f64>,
+}
+
+impl FrameMotion {
+    fn new(
+        cables: &CableState,
+        pose: &Vector6<f64>,
+        velocity: &Vector6<f64>,
+        acceleration: &Vector6<f64>,
+        gravity: &Vector3<f64>,
+    ) -> Self {
+        let angles = pose.fixed_rows::<3>(3).into_owned();
+        let rates = velocity.fixed_rows::<3>(3).into_owned();
+        let omega = cables.euler_rate * rates;
+        let alpha = cables.euler_rate * acceleration.fixed_rows::<3>(3)
+            + euler_rate_bias(&angles, &rates);
+        let accel_minus_g = acceleration.fixed_rows::<3>(0) - gravity;
+        Self { omega, alpha, accel_minus_g }
+    }
+}
+
+/// Phi_p(x, x_dot, x_ddot): generalised platform force = Phi_p chi_p, eq. (14).
+///
+/// Newton-Euler about the platform origin in R_b, linear in
+/// chi_p = [XX XY XZ YY YZ ZZ MX MY MZ M]:
+/// f = M (a - g) + alpha x (R MS) + omega x (omega x R MS),
+/// n = R (I_p alpha_p + omega_p x I_p omega_p) + (R MS) x (a - g).
+pub fn platform_regressor(
+    cables: &CableState,
+    pose: &Vector6<f64>,
+    velocity: &Vector6<f64>,
+    acceleration: &Vector6<f64>,
+    gravity: &Vector3<f64>,
+) -> PlatformRegressor {
+    let m = FrameMotion::new(cables, pose, velocity, acceleration, gravity);
+    let r = &cables.rotation;
+    let rt = r.transpose();
+    let omega_p = rt * m.omega;
+    let alpha_p = rt * m.alpha;
+    let omega_x = m.omega.cross_matrix();
+    // I w as a linear map of [XX XY XZ YY YZ ZZ].
+    let inertia_map = |w: &Vector3<f64>| {
+        SMatrix::<f64, 3, 6>::new(
+            w[0], w[1], w[2], 0.0, 0.0, 0.0, //
+            0.0, w[0], 0.0, w[1], w[2], 0.0, //
+            0.0, 0.0, w[0], 0.0, w[1], w[2],
+        )
+    };
+    let inertia_block =
+        r * (inertia_map(&alpha_p) + omega_p.cross_matrix() * inertia_map(&omega_p));
+    let moment_block = (m.alpha.cross_matrix() + omega_x * omega_x) * r;
+    let tt = cables.euler_rate.transpose();
+
+    let mut phi = PlatformRegressor::zeros();
+    phi.fixed_view_mut::<3, 3>(0, 6).copy_from(&moment_block);
+    phi.fixed_view_mut::<3, 1>(0, 9).copy_from(&m.accel_minus_g);
+    phi.fixed_view_mut::<3, 6>(3, 0).copy_from(&(tt * inertia_block));
+    phi.fixed_view_mut::<3, 3>(3, 6)
+        .copy_from(&(tt * (-m.accel_minus_g.cross_matrix() * r)));
+    phi
+}
+
+/// Phi_p chi_p computed directly (no regressor), for the forward dynamics.
+pub fn platform_force(
+    params: &InertialParameters,
+    cables: &CableState,
+    pose: &Vector6<f64>,
+    velocity: &Vector6<f64>,
+    acceleration: &Vector6<f64>,
+    gravity: &Vector3<f64>,
+) -> Vector6<f64> {
+    let m = FrameMotion::new(cables, pose, velocity, acceleration, gravity);
+    let r = &cables.rotation;
+    let ms = r * params.first_moment();
+    let inertia = r * params.inertia() * r.transpose();
+    let f = m.accel_minus_g * params.mass()
+        + m.alpha.cross(&ms)
+        + m.omega.cross(&m.omega.cross(&ms));
+    let n = inertia * m.alpha + m.omega.cross(&(inertia * m.omega)) + ms.cross(&m.accel_minus_g);
+    let n = cables.euler_rate.transpose() * n;
+    Vector6::new(f[0], f[1], f[2], n[0], n[1], n[2])
+}
+
+/// Platform inertia matrix A(x) of eq. (12) in Euler-rate coordinates:
+/// E^T [[M I, -[R MS]x], [[R MS]x, R I_p R^T]] E.
+pub fn platform_mass_matrix(params: &InertialParameters, cables: &CableState) -> Matrix6<f64> {
+    let r = &cables.rotation;
+    let t = &cables.euler_rate;
+    let ms_x = (r * params.first_moment()).cross_matrix();
+    let inertia = r * params.inertia() * r.transpose();
+    let mut a = Matrix6::zeros();
+    a.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * params.mass()));
+    a.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-ms_x * t));
+    a.fixed_view_mut::<3, 3>(3, 0).copy_from(&(t.transpose() * ms_x));
+    a.fixed_view_mut::<3, 3>(3, 3).copy_from(&(t.transpose() * inertia * t));
+    a
+}
+
+/// Winch speeds and accelerations from the platform motion, eqs. (8)-(9).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WinchMotion {
+    /// q_dot = R^-1 J x_dot [rad/s].
+    pub speed: CableVector,
+    /// q_ddot = R^-1 (J x_ddot + J_dot x_dot) [rad/s^2].
+    pub acceleration: CableVector,
+    /// sigma(q_dot), the smooth Coulomb sign.
+    pub friction_sign: CableVector,
+}
+
+impl WinchMotion {
+    /// Winch motion from J x_dot, J x_ddot and J_dot x_dot.
+    pub fn new(
+        winches: &WinchParameters,
+        friction_speed: f64,
+        cable_speed: &CableVector,
+        cable_acceleration: &CableVector,
+    ) -> Self {
+        let speed = cable_speed.component_div(&winches.ratio);
+        let acceleration = cable_acceleration.component_div(&winches.ratio);
+        let friction_sign = speed.map(|v| smooth_sign(v, friction_speed));
+        Self { speed, acceleration, friction_sign }
+    }
+
+    /// Phi_a chi_a = I_a q_ddot + F_v q_dot + F_c sigma(q_dot) [N m], per winch:
+    /// the torque the motor must add to R t to produce this motion, eq. (17).
+    pub fn winch_torque(&self, winches: &WinchParameters) -> CableVector {
+        winches.inertia.component_mul(&self.acceleration)
+            + winches.viscous.component_mul(&self.speed)
+            + winches.coulomb.component_mul(&self.friction_sign)
+    }
+}
+
+/// J^T R^-1 y: maps per-winch torques to a generalised force.
+fn project_torque(cables: &CableState, ratio: &CableVector, torque: &CableVector) -> Vector6<f64> {
+    cables.jacobian.transpose() * torque.component_div(ratio)
+}
+
+/// Phi(x, x_dot, x_ddot) of eq. (24), 6 x 34, with the corrected winch sign:
+/// Phi = [Phi_p | J^T R^-1 diag(q_ddot) | J^T R^-1 diag(q_dot) | J^T R^-1 diag(sigma)].
+pub fn regressor(
+    robot: &RobotParameters,
+    cables: &CableState,
+    pose: &Vector6<f64>,
+    velocity: &Vector6<f64>,
+    acceleration: &Vector6<f64>,
+) -> Regressor {
+    let angles = pose.fixed_rows::<3>(3).into_owned();
+    let jdot_xdot = cables.jacobian_rate_times_velocity(&angles, velocity);
+    let motion = WinchMotion::new(
+        &robot.winches,
+        robot.friction_speed,
+        &cables.cable_speeds(velocity),
+        &(cables.jacobian * acceleration + jdot_xdot),
+    );
+    let mut phi = Regressor::zeros();
+    phi.fixed_view_mut::<6, PLATFORM_PARAMETERS>(0, 0).copy_from(&platform_regressor(
+        cables,
+        pose,
+        velocity,
+        acceleration,
+        &robot.gravity,
+    ));
+    for i in 0..CABLES {
+        let column = cables.jacobian.row(i).transpose() / robot.winches.ratio[i];
+        let base = PLATFORM_PARAMETERS;
+        phi.set_column(base + i, &(column * motion.acceleration[i]));
+        phi.set_column(base + CABLES + i, &(column * motion.speed[i]));
+        phi.set_column(base + 2 * CABLES + i, &(column * motion.friction_sign[i]));
+    }
+    phi
+}
+
+/// Stacks chi = [chi_p; I_a; F_v; F_c] (34 parameters) from the two halves.
+pub fn parameter_vector(platform: &InertialParameters, winches: &WinchParameters) -> ParameterVector {
+    let mut chi = ParameterVector::zeros();
+    chi.fixed_rows_mut::<PLATFORM_PARAMETERS>(0).copy_from(&platform.0);
+    chi.fixed_rows_mut::<CABLES>(10).copy_from(&winches.inertia);
+    chi.fixed_rows_mut::<CABLES>(18).copy_from(&winches.viscous);
+    chi.fixed_rows_mut::<CABLES>(26).copy_from(&winches.coulomb);
+    chi
+}
+
+/// Splits chi back into platform and winch parameters (the ratios come from `ratio`).
+pub fn split_parameter_vector(
+    chi: &ParameterVector,
+    ratio: &CableVector,
+) -> (InertialParameters, WinchParameters) {
+    let platform = InertialParameters(chi.fixed_rows::<PLATFORM_PARAMETERS>(0).into_owned());
+    let winches = WinchParameters {
+        inertia: chi.fixed_rows::<CABLES>(10).into_owned(),
+        viscous: chi.fixed_rows::<CABLES>(18).into_owned(),
+        coulomb: chi.fixed_rows::<CABLES>(26).into_owned(),
+        ratio: *ratio,
+    };
+    (platform, winches)
+}
+
+/// The operational-space model of eq. (26):
+/// A_eq x_ddot + C_eq x_dot + Q_eq + F_eq = F_ext + F_d.
+#[derive(Clone, Copy, Debug)]
+pub struct OperationalSpaceModel {
+    /// A_eq = A + J^T R^-1 I_a R^-1 J [kg, kg m, kg m^2].
+    pub inertia: Matrix6<f64>,
+    /// C_eq x_dot = C x_dot + J^T R^-1 I_a R^-1 J_dot x_dot.
+    pub coriolis: Vector6<f64>,
+    /// Q_eq = Q: gravity.
+    pub gravity: Vector6<f64>,
+    /// F_eq = J^T R^-1 (F_v q_dot + F_c sigma(q_dot)).
+    pub friction: Vector6<f64>,
+}
+
+impl OperationalSpaceModel {
+    /// Builds A_eq, C_eq x_dot, Q_eq and F_eq at (x, x_dot).
+    pub fn new(
+        platform: &InertialParameters,
+        winches: &WinchParameters,
+        gravity: &Vector3<f64>,
+        friction_speed: f64,
+        cables: &CableState,
+        pose: &Vector6<f64>,
+        velocity: &Vector6<f64>,
+    ) -> Self {
+        let zero = Vector6::zeros();
+        let angles = pose.fixed_rows::<3>(3).into_owned();
+        let jdot_xdot = cables.jacobian_rate_times_velocity(&angles, velocity);
+        let motion = WinchMotion::new(
+            winches,
+            friction_speed,
+            &cables.cable_speeds(velocity),
+            &jdot_xdot,
+        );
+        let ratio = &winches.ratio;
+        // J^T R^-1 I_a R^-1 J: each cable row weighted by I_a / r^2.
+        let mut weighted = cables.jacobian;
+        for i in 0..CABLES {
+            weighted.row_mut(i).scale_mut(winches.inertia[i] / (ratio[i] * ratio[i]));
+        }
+        let scaled = cables.jacobian.transpose() * weighted;
+        let inertia = platform_mass_matrix(platform, cables) + scaled;
+        let gravity_force = platform_force(platform, cables, pose, &zero, &zero, gravity);
+        let coriolis = platform_force(platform, cables, pose, velocity, &zero, &Vector3::zeros())
+            + project_torque(cables, ratio, &winches.inertia.component_mul(&motion.acceleration));
+        let friction = project_torque(
+            cables,
+            ratio,
+            &(winches.viscous.component_mul(&motion.speed)
+                + winches.coulomb.component_mul(&motion.friction_sign)),
+        );
+        Self { inertia, coriolis, gravity: gravity_force, friction }
+    }
+
+    /// C_eq x_dot + Q_eq + F_eq: everything but the inertial term.
+    pub fn bias(&self) -> Vector6<f64> {
+        self.coriolis + self.gravity + self.friction
+    }
+}
+
+/// Result of the forward dynamics.
+#[derive(Clone, Copy, Debug)]
+pub struct ForwardDynamics {
+    /// x_ddot [m/s^2, rad/s^2].
+    pub acceleration: Vector6<f64>,
+    /// Cable tensions t [N]; negative means the rigid-cable model asks a cable to push.
+    pub tensions: CableVector,
+}
+
+/// Errors of the dynamics.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum DynamicsError {
+    /// A_eq is not positive definite (bad inertial parameters or a singular orientation).
+    #[error("the equivalent inertia matrix A_eq is not positive definite")]
+    InertiaNotPositiveDefinite,
+}
+
+/// Forward dynamics of the rigid-cable robot: platform acceleration and cable
+/// tensions for motor torques `torque` [N m] and a disturbance wrench
+/// `disturbance` = [f; n] in R_b (n about the platform origin) [N, N m].
+#[allow(clippy::too_many_arguments)]
+pub fn forward_dynamics(
+    robot: &RobotParameters,
+    platform: &InertialParameters,
+    cables: &CableState,
+    pose: &Vector6<f64>,
+    velocity: &Vector6<f64>,
+    torque: &CableVector,
+    disturbance: &Vector6<f64>,
+) -> Result<ForwardDynamics, DynamicsError> {
+    let winches = &robot.winches;
+    let model = OperationalSpaceModel::new(
+        platform,
+        winches,
+        &robot.gravity,
+        robot.friction_speed,
+        cables,
+        pose,
+        velocity,
+    );
+    let external = -project_torque(cables, &winches.ratio, torque);
+    let rhs = external + generalised_force(cables, disturbance) - model.bias();
+    let acceleration = model
+        .inertia
+        .cholesky()
+        .ok_or(DynamicsError::InertiaNotPositiveDefinite)?
+        .solve(&rhs);
+    let angles = pose.fixed_rows::<3>(3).into_owned();
+    let cable_acceleration =
+        cables.jacobian * acceleration + cables.jacobian_rate_times_velocity(&angles, velocity);
+    let motion = WinchMotion::new(
+        winches,
+        robot.friction_speed,
+        &cables.cable_speeds(velocity),
+        &cable_acceleration,
+    );
+    let tensions = (torque + motion.winch_torque(winches)).component_div(&winches.ratio);
+    Ok(ForwardDynamics { acceleration, tensions })
+}
