@@ -1,1 +1,314 @@
-fn main() {}
+//! `cosim`: command-line front end of the co-simulation master.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+use clap::{Parser, Subcommand};
+use cogiro_cosim::{
+    cogiro_connections, load_connections, parse_assignment, Error, Preset, System, VarRef,
+};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+#[derive(Parser)]
+#[command(name = "cosim", version, about = "Fixed-step FMI 2.0 co-simulation master")]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Run a co-simulation.
+    Run(Box<RunArgs>),
+    /// List the variables of an FMU.
+    Info {
+        /// The .fmu file.
+        fmu: PathBuf,
+    },
+}
+
+#[derive(clap::Args)]
+struct RunArgs {
+    /// Plant FMU, loaded as instance `plant`.
+    #[arg(long)]
+    plant: Option<PathBuf>,
+    /// Controller FMU, loaded as instance `controller`.
+    #[arg(long)]
+    controller: Option<PathBuf>,
+    /// Any FMU, as NAME=PATH (repeatable).
+    #[arg(long = "fmu", value_name = "NAME=PATH")]
+    fmus: Vec<String>,
+    /// Connection list file (default with --plant/--controller: the CoGiRo loop).
+    #[arg(long)]
+    connections: Option<PathBuf>,
+    /// Communication step size [s].
+    #[arg(long, default_value_t = 1e-3)]
+    step: f64,
+    /// Start time [s].
+    #[arg(long, default_value_t = 0.0)]
+    start: f64,
+    /// Stop time [s] (default: DefaultExperiment stopTime of the first FMU, else 1).
+    #[arg(long)]
+    stop: Option<f64>,
+    /// Write the recorded time series to this CSV file.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// Preset (start values) for the controller.
+    #[arg(long, value_name = "FILE")]
+    preset_controller: Option<PathBuf>,
+    /// Preset (start values) for the plant.
+    #[arg(long, value_name = "FILE")]
+    preset_plant: Option<PathBuf>,
+    /// Preset for any instance, as INSTANCE=FILE (repeatable).
+    #[arg(long = "preset", value_name = "INSTANCE=FILE")]
+    presets: Vec<String>,
+    /// Start value, as INSTANCE.VAR=VALUE (repeatable; applied after presets).
+    #[arg(long = "set", value_name = "INSTANCE.VAR=VALUE")]
+    sets: Vec<String>,
+    /// Record only these variables (repeatable; arrays allowed; default: all outputs).
+    #[arg(long = "record", value_name = "INSTANCE.VAR")]
+    record: Vec<String>,
+    /// Record every N-th communication point.
+    #[arg(long, default_value_t = 1)]
+    record_every: usize,
+    /// Print min/max/mean/rms of every recorded column at the end.
+    #[arg(long)]
+    summary: bool,
+    /// Instantiate the FMUs with loggingOn = false.
+    #[arg(long)]
+    no_fmu_logging: bool,
+    /// No progress bar.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// The active progress bar, so that log lines are printed around it.
+static BAR: Mutex<Option<ProgressBar>> = Mutex::new(None);
+
+struct BarAwareLogger(env_logger::Logger);
+
+impl log::Log for BarAwareLogger {
+    fn enabled(&self, m: &log::Metadata) -> bool {
+        self.0.enabled(m)
+    }
+    fn log(&self, r: &log::Record) {
+        if !self.0.matches(r) {
+            return;
+        }
+        let bar = BAR.lock().ok().and_then(|b| b.clone());
+        match bar {
+            Some(pb) if !pb.is_hidden() => pb.suspend(|| self.0.log(r)),
+            _ => self.0.log(r),
+        }
+    }
+    fn flush(&self) {
+        self.0.flush()
+    }
+}
+
+fn init_logging() {
+    // FMU messages arrive through the `log` crate (fmi-sys' logger callback),
+    // target = instance name: OK -> info, Warning -> warn, Error/Fatal -> error.
+    let logger = env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
+        .format_timestamp(None)
+        .build();
+    let max = logger.filter();
+    if log::set_boxed_logger(Box::new(BarAwareLogger(logger))).is_ok() {
+        log::set_max_level(max);
+    }
+}
+
+fn main() -> ExitCode {
+    init_logging();
+    let cli = Cli::parse();
+    let res = match cli.cmd {
+        Cmd::Run(args) => run(&args),
+        Cmd::Info { fmu } => info(&fmu),
+    };
+    match res {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            if let Ok(mut b) = BAR.lock() {
+                if let Some(pb) = b.take() {
+                    pb.abandon();
+                }
+            }
+            eprintln!("error: {e}");
+            let mut src = std::error::Error::source(&e);
+            while let Some(s) = src {
+                eprintln!("  caused by: {s}");
+                src = s.source();
+            }
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn split_pair<'a>(arg: &'a str, what: &str) -> Result<(&'a str, &'a str), Error> {
+    arg.split_once('=')
+        .map(|(a, b)| (a.trim(), b.trim()))
+        .filter(|(a, b)| !a.is_empty() && !b.is_empty())
+        .ok_or_else(|| Error::InvalidArgument(format!("expected {what}, got '{arg}'")))
+}
+
+fn info(path: &std::path::Path) -> Result<(), Error> {
+    let mut sys = System::new();
+    sys.add_fmu_with(
+        "fmu",
+        path,
+        cogiro_cosim::FmuOptions {
+            logging_on: false,
+            visible: false,
+        },
+    )?;
+    let (stop, step) = sys.default_experiment("fmu")?;
+    println!("{}", path.display());
+    if stop.is_some() || step.is_some() {
+        println!("DefaultExperiment: stopTime={stop:?} stepSize={step:?}");
+    }
+    println!("{:<28} {:<20} {:<8} {:>6}  start", "name", "causality", "type", "vr");
+    for v in sys.variables("fmu")? {
+        println!(
+            "{:<28} {:<20} {:<8} {:>6}  {}",
+            v.name,
+            v.causality.name(),
+            v.kind.map(|k| k.name()).unwrap_or("other"),
+            v.value_reference,
+            v.start.as_deref().unwrap_or("")
+        );
+    }
+    Ok(())
+}
+
+fn run(a: &RunArgs) -> Result<(), Error> {
+    let opts = cogiro_cosim::FmuOptions {
+        logging_on: !a.no_fmu_logging,
+        visible: false,
+    };
+    let mut sys = System::new();
+    let cogiro = a.plant.is_some() || a.controller.is_some();
+    if let Some(p) = &a.plant {
+        sys.add_fmu_with("plant", p, opts)?;
+    }
+    if let Some(c) = &a.controller {
+        sys.add_fmu_with("controller", c, opts)?;
+    }
+    for f in &a.fmus {
+        let (name, path) = split_pair(f, "--fmu NAME=PATH")?;
+        sys.add_fmu_with(name, path, opts)?;
+    }
+    if sys.instance_names().is_empty() {
+        return Err(Error::InvalidArgument(
+            "no FMU given: use --plant/--controller or --fmu NAME=PATH".into(),
+        ));
+    }
+
+    let conns = match &a.connections {
+        Some(f) => load_connections(f)?,
+        None if cogiro && a.plant.is_some() && a.controller.is_some() => cogiro_connections(),
+        None => Vec::new(),
+    };
+    sys.add_connections(&conns)?;
+
+    if let Some(f) = &a.preset_plant {
+        sys.apply_preset("plant", &Preset::load(f)?)?;
+    }
+    if let Some(f) = &a.preset_controller {
+        sys.apply_preset("controller", &Preset::load(f)?)?;
+    }
+    for p in &a.presets {
+        let (inst, file) = split_pair(p, "--preset INSTANCE=FILE")?;
+        sys.apply_preset(inst, &Preset::load(file)?)?;
+    }
+    for s in &a.sets {
+        let (target, value) = parse_assignment(s)?;
+        sys.set_start_text(&target.instance, &target.var, &value)?;
+    }
+    if !a.record.is_empty() {
+        let vars = a
+            .record
+            .iter()
+            .map(|r| {
+                VarRef::parse(r).ok_or_else(|| {
+                    Error::InvalidArgument(format!("--record expects INSTANCE.VAR, got '{r}'"))
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        sys.record(&vars)?;
+    }
+    sys.set_record_interval(a.record_every);
+
+    let first = sys.instance_names()[0].to_owned();
+    let stop = match a.stop {
+        Some(s) => s,
+        None => sys.default_experiment(&first)?.0.unwrap_or(1.0),
+    };
+    sys.setup_experiment(a.start, Some(stop))?;
+    for (i, lv) in sys.exchange_levels()?.iter().enumerate() {
+        let list: Vec<String> = lv.iter().map(|c| c.to_string()).collect();
+        log::debug!("exchange level {i}: {}", list.join(", "));
+    }
+
+    let show_bar = !a.quiet && std::io::stdout().is_terminal() && std::io::stderr().is_terminal();
+    let pb = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
+    pb.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] t = {msg} s ({percent}%, eta {eta})")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    if let Ok(mut b) = BAR.lock() {
+        *b = Some(pb.clone());
+    }
+    let wall = Instant::now();
+    let mut shown = false;
+    sys.run(stop, a.step, |_, p| {
+        if p.step == 0 {
+            pb.set_length(p.total_steps as u64);
+        }
+        if p.step % 64 == 0 || p.step == p.total_steps {
+            if show_bar && !shown && wall.elapsed() > Duration::from_secs(1) {
+                pb.set_draw_target(ProgressDrawTarget::stderr());
+                shown = true;
+            }
+            pb.set_position(p.step as u64);
+            pb.set_message(format!("{:.3}", p.time));
+        }
+        Ok(())
+    })?;
+    pb.finish_and_clear();
+    if let Ok(mut b) = BAR.lock() {
+        *b = None;
+    }
+    sys.terminate()?;
+    let elapsed = wall.elapsed().as_secs_f64();
+    let rec = sys.recorder();
+    let sim = sys.time() - a.start;
+    eprintln!(
+        "simulated {sim} s in {elapsed:.3} s wall ({:.1}x real time), {} rows x {} columns",
+        if elapsed > 0.0 { sim / elapsed } else { f64::INFINITY },
+        rec.len(),
+        rec.columns().len()
+    );
+    if let Some(path) = &a.csv {
+        rec.save_csv(path)?;
+        eprintln!("wrote {}", path.display());
+    }
+    if a.summary {
+        println!(
+            "{:<32} {:>14} {:>14} {:>14} {:>14} {:>14}",
+            "column", "min", "max", "mean", "rms", "last"
+        );
+        for c in &rec.columns()[1..] {
+            if let Some(s) = rec.stats(c) {
+                println!(
+                    "{:<32} {:>14.6e} {:>14.6e} {:>14.6e} {:>14.6e} {:>14.6e}",
+                    c, s.min, s.max, s.mean, s.rms, s.last
+                );
+            }
+        }
+    }
+    Ok(())
+}
