@@ -13,7 +13,11 @@ use cogiro_cosim::{
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 #[derive(Parser)]
-#[command(name = "cosim", version, about = "Fixed-step FMI 2.0 co-simulation master")]
+#[command(
+    name = "cosim",
+    version,
+    about = "Fixed-step FMI 2.0 co-simulation master"
+)]
 struct Cli {
     #[command(subcommand)]
     cmd: Cmd,
@@ -112,9 +116,10 @@ impl log::Log for BarAwareLogger {
 fn init_logging() {
     // FMU messages arrive through the `log` crate (fmi-sys' logger callback),
     // target = instance name: OK -> info, Warning -> warn, Error/Fatal -> error.
-    let logger = env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
-        .format_timestamp(None)
-        .build();
+    let logger =
+        env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("info"))
+            .format_timestamp(None)
+            .build();
     let max = logger.filter();
     if log::set_boxed_logger(Box::new(BarAwareLogger(logger))).is_ok() {
         log::set_max_level(max);
@@ -169,7 +174,10 @@ fn info(path: &std::path::Path) -> Result<(), Error> {
     if stop.is_some() || step.is_some() {
         println!("DefaultExperiment: stopTime={stop:?} stepSize={step:?}");
     }
-    println!("{:<28} {:<20} {:<8} {:>6}  start", "name", "causality", "type", "vr");
+    println!(
+        "{:<28} {:<20} {:<8} {:>6}  start",
+        "name", "causality", "type", "vr"
+    );
     for v in sys.variables("fmu")? {
         println!(
             "{:<28} {:<20} {:<8} {:>6}  {}",
@@ -255,9 +263,11 @@ fn run(a: &RunArgs) -> Result<(), Error> {
     let show_bar = !a.quiet && std::io::stdout().is_terminal() && std::io::stderr().is_terminal();
     let pb = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
     pb.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] t = {msg} s ({percent}%, eta {eta})")
-            .expect("valid template")
-            .progress_chars("=> "),
+        ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:40}] t = {msg} s ({percent}%, eta {eta})",
+        )
+        .expect("valid template")
+        .progress_chars("=> "),
     );
     if let Ok(mut b) = BAR.lock() {
         *b = Some(pb.clone());
@@ -288,7 +298,11 @@ fn run(a: &RunArgs) -> Result<(), Error> {
     let sim = sys.time() - a.start;
     eprintln!(
         "simulated {sim} s in {elapsed:.3} s wall ({:.1}x real time), {} rows x {} columns",
-        if elapsed > 0.0 { sim / elapsed } else { f64::INFINITY },
+        if elapsed > 0.0 {
+            sim / elapsed
+        } else {
+            f64::INFINITY
+        },
         rec.len(),
         rec.columns().len()
     );

@@ -16,8 +16,11 @@ const LOOP: &str = "plant.pose -> controller.pose\nplant.velocity -> controller.
 
 #[test]
 fn gauss_seidel_matches_hand_written_loop() {
-    let Some((_dir, mut sys)) = toy_system() else { return };
-    sys.add_connections(&parse_connections(LOOP, "loop").unwrap()).unwrap();
+    let Some((_dir, mut sys)) = toy_system() else {
+        return;
+    };
+    sys.add_connections(&parse_connections(LOOP, "loop").unwrap())
+        .unwrap();
     // Level 0: plant pose/velocity (no feedthrough); level 1: controller torque.
     let levels = sys.exchange_levels().unwrap();
     assert_eq!(levels.len(), 2);
@@ -30,7 +33,10 @@ fn gauss_seidel_matches_hand_written_loop() {
     assert_eq!(rec.len(), 501);
     assert_eq!(rec.columns()[0], "time");
     assert!(rec.columns().iter().any(|c| c == "plant.pose[1]"));
-    assert!(rec.columns().iter().any(|c| c == "controller.tension_status"));
+    assert!(rec
+        .columns()
+        .iter()
+        .any(|c| c == "controller.tension_status"));
 
     // Same scheme by hand: u_k = -(kp x_k + kd v_k); explicit Euler in the plant.
     let (m, kp, kd) = (2.0, 40.0, 12.0);
@@ -40,7 +46,12 @@ fn gauss_seidel_matches_hand_written_loop() {
     let tq = rec.column("controller.torque[1]").unwrap();
     let ten = rec.column("plant.tension[1]").unwrap();
     for k in 0..rec.len() {
-        assert!((px[k] - x[0]).abs() < 1e-12, "step {k}: {} vs {}", px[k], x[0]);
+        assert!(
+            (px[k] - x[0]).abs() < 1e-12,
+            "step {k}: {} vs {}",
+            px[k],
+            x[0]
+        );
         assert!((py[k] - x[1]).abs() < 1e-12);
         let u = [-(kp * x[0] + kd * v[0]), -(kp * x[1] + kd * v[1])];
         assert!((tq[k] - u[0]).abs() < 1e-12);
@@ -60,79 +71,159 @@ fn gauss_seidel_matches_hand_written_loop() {
 
 #[test]
 fn start_values_presets_and_types() {
-    let Some((dir, mut sys)) = toy_system() else { return };
-    sys.add_connections(&parse_connections(LOOP, "loop").unwrap()).unwrap();
-    let preset_path = dir.path().join("ctrl.txt");
-    std::fs::write(&preset_path, "# gains\nkp = 0\nkd = 0\nmode = 2\nenabled = true\n").unwrap();
-    sys.apply_preset("controller", &Preset::load(&preset_path).unwrap()).unwrap();
-    sys.apply_preset("plant", &Preset::parse("pose0 = [1.5, 2]\nfrozen = false", "p").unwrap())
+    let Some((dir, mut sys)) = toy_system() else {
+        return;
+    };
+    sys.add_connections(&parse_connections(LOOP, "loop").unwrap())
         .unwrap();
+    let preset_path = dir.path().join("ctrl.txt");
+    std::fs::write(
+        &preset_path,
+        "# gains\nkp = 0\nkd = 0\nmode = 2\nenabled = true\n",
+    )
+    .unwrap();
+    sys.apply_preset("controller", &Preset::load(&preset_path).unwrap())
+        .unwrap();
+    sys.apply_preset(
+        "plant",
+        &Preset::parse("pose0 = [1.5, 2]\nfrozen = false", "p").unwrap(),
+    )
+    .unwrap();
     sys.set_start("plant", "mass", 3).unwrap(); // Integer accepted for a Real
     sys.run(0.01, 1e-3, |_, _| Ok(())).unwrap();
     // No control force: the plant stays at its (preset) start.
     assert_eq!(sys.get("plant", "pose[1]").unwrap(), Value::Real(1.5));
     assert_eq!(sys.get("plant", "pose[2]").unwrap(), Value::Real(2.0));
     assert_eq!(sys.get("controller", "mode").unwrap(), Value::Integer(2));
-    assert_eq!(sys.get("controller", "enabled").unwrap(), Value::Boolean(true));
+    assert_eq!(
+        sys.get("controller", "enabled").unwrap(),
+        Value::Boolean(true)
+    );
     assert_eq!(sys.get("plant", "mass").unwrap(), Value::Real(3.0));
 
     // Errors name the file and line / the variable.
     let bad = Preset::parse("kp = 1\nnope = 3\n", "bad.txt").unwrap();
-    let Some((_d2, mut sys2)) = toy_system() else { return };
-    let e = sys2.apply_preset("controller", &bad).unwrap_err().to_string();
+    let Some((_d2, mut sys2)) = toy_system() else {
+        return;
+    };
+    let e = sys2
+        .apply_preset("controller", &bad)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("bad.txt:2") && e.contains("nope"), "{e}");
-    let e = sys2.set_start_text("controller", "mode", "1.5").unwrap_err().to_string();
+    let e = sys2
+        .set_start_text("controller", "mode", "1.5")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("not an integer"), "{e}");
-    let e = sys2.set_start_text("controller", "torque[1]", "1").unwrap_err().to_string();
+    let e = sys2
+        .set_start_text("controller", "torque[1]", "1")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("output"), "{e}");
-    let e = sys2.apply_preset("plant", &Preset::parse("pose0 = [1, 2, 3]", "q.txt").unwrap());
+    let e = sys2.apply_preset(
+        "plant",
+        &Preset::parse("pose0 = [1, 2, 3]", "q.txt").unwrap(),
+    );
     assert!(e.unwrap_err().to_string().contains("q.txt:1"));
 }
 
 #[test]
 fn connection_errors_are_clear() {
-    let Some((_dir, mut sys)) = toy_system() else { return };
-    let e = sys.connect(VarRef::new("plant", "posex"), VarRef::new("controller", "pose[1]"));
+    let Some((_dir, mut sys)) = toy_system() else {
+        return;
+    };
+    let e = sys.connect(
+        VarRef::new("plant", "posex"),
+        VarRef::new("controller", "pose[1]"),
+    );
     assert!(matches!(e, Err(Error::UnknownVariable { ref var, .. }) if var == "posex"));
-    let e = sys.connect(VarRef::new("robot", "pose"), VarRef::new("controller", "pose"));
-    assert!(e.unwrap_err().to_string().contains("unknown FMU instance 'robot'"));
-    let e = sys.connect(VarRef::new("plant", "pose"), VarRef::new("controller", "velocity[1]"));
-    assert!(matches!(e, Err(Error::ArraySizeMismatch { n_from: 2, n_to: 1, .. })));
-    let e = sys.connect(VarRef::new("plant", "slack_cables"), VarRef::new("controller", "pose[1]"));
+    let e = sys.connect(
+        VarRef::new("robot", "pose"),
+        VarRef::new("controller", "pose"),
+    );
+    assert!(e
+        .unwrap_err()
+        .to_string()
+        .contains("unknown FMU instance 'robot'"));
+    let e = sys.connect(
+        VarRef::new("plant", "pose"),
+        VarRef::new("controller", "velocity[1]"),
+    );
+    assert!(matches!(
+        e,
+        Err(Error::ArraySizeMismatch {
+            n_from: 2,
+            n_to: 1,
+            ..
+        })
+    ));
+    let e = sys.connect(
+        VarRef::new("plant", "slack_cables"),
+        VarRef::new("controller", "pose[1]"),
+    );
     assert!(matches!(e, Err(Error::TypeMismatch { .. })));
-    let e = sys.connect(VarRef::new("controller", "pose[1]"), VarRef::new("plant", "torque[1]"));
+    let e = sys.connect(
+        VarRef::new("controller", "pose[1]"),
+        VarRef::new("plant", "torque[1]"),
+    );
     assert!(matches!(e, Err(Error::Causality { .. })));
-    sys.connect(VarRef::new("plant", "pose[1]"), VarRef::new("controller", "pose[1]")).unwrap();
-    let e = sys.connect(VarRef::new("plant", "pose[2]"), VarRef::new("controller", "pose[1]"));
+    sys.connect(
+        VarRef::new("plant", "pose[1]"),
+        VarRef::new("controller", "pose[1]"),
+    )
+    .unwrap();
+    let e = sys.connect(
+        VarRef::new("plant", "pose[2]"),
+        VarRef::new("controller", "pose[1]"),
+    );
     assert!(matches!(e, Err(Error::InputConnectedTwice { .. })));
 }
 
 #[test]
 fn algebraic_loop_is_refused() {
-    let Some((_dir, mut sys)) = toy_system() else { return };
+    let Some((_dir, mut sys)) = toy_system() else {
+        return;
+    };
     // tension depends on torque, torque depends on pose: a feedthrough cycle.
     let text = "plant.tension -> controller.pose\ncontroller.torque -> plant.torque\n";
-    sys.add_connections(&parse_connections(text, "loop").unwrap()).unwrap();
+    sys.add_connections(&parse_connections(text, "loop").unwrap())
+        .unwrap();
     let e = sys.initialize().unwrap_err();
     let msg = e.to_string();
     assert!(matches!(e, Error::AlgebraicLoop { .. }), "{msg}");
-    assert!(msg.contains("plant.tension[1]") && msg.contains("controller.torque[1]"), "{msg}");
+    assert!(
+        msg.contains("plant.tension[1]") && msg.contains("controller.torque[1]"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn fmu_error_stops_run_with_instance_and_call() {
-    let Some((_dir, mut sys)) = toy_system() else { return };
+    let Some((_dir, mut sys)) = toy_system() else {
+        return;
+    };
     sys.set_start("plant", "mass", -1.0).unwrap();
     let e = sys.run(0.1, 1e-3, |_, _| Ok(())).unwrap_err();
     let msg = e.to_string();
-    assert!(msg.contains("plant") && msg.contains("fmi2DoStep") && msg.contains("Discard"), "{msg}");
+    assert!(
+        msg.contains("plant") && msg.contains("fmi2DoStep") && msg.contains("Discard"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn recording_selection_interval_csv_and_reset() {
-    let Some((dir, mut sys)) = toy_system() else { return };
-    sys.add_connections(&parse_connections(LOOP, "loop").unwrap()).unwrap();
-    sys.record(&[VarRef::new("plant", "pose"), VarRef::new("controller", "tension_status")]).unwrap();
+    let Some((dir, mut sys)) = toy_system() else {
+        return;
+    };
+    sys.add_connections(&parse_connections(LOOP, "loop").unwrap())
+        .unwrap();
+    sys.record(&[
+        VarRef::new("plant", "pose"),
+        VarRef::new("controller", "tension_status"),
+    ])
+    .unwrap();
     sys.set_record_interval(10);
     let mut seen = 0;
     sys.run(0.105, 1e-3, |_, p| {
@@ -143,7 +234,15 @@ fn recording_selection_interval_csv_and_reset() {
     .unwrap();
     assert_eq!(seen, 105);
     let rec = sys.recorder();
-    assert_eq!(rec.columns(), ["time", "plant.pose[1]", "plant.pose[2]", "controller.tension_status"]);
+    assert_eq!(
+        rec.columns(),
+        [
+            "time",
+            "plant.pose[1]",
+            "plant.pose[2]",
+            "controller.tension_status"
+        ]
+    );
     // t0, every 10th step, and the final point.
     assert_eq!(rec.len(), 1 + 10 + 1);
     assert_eq!(rec.last_row().unwrap()[0], 0.105);
@@ -151,8 +250,16 @@ fn recording_selection_interval_csv_and_reset() {
     rec.save_csv(&csv).unwrap();
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next().unwrap(), "time,plant.pose[1],plant.pose[2],controller.tension_status");
-    let first: Vec<f64> = lines.next().unwrap().split(',').map(|s| s.parse().unwrap()).collect();
+    assert_eq!(
+        lines.next().unwrap(),
+        "time,plant.pose[1],plant.pose[2],controller.tension_status"
+    );
+    let first: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|s| s.parse().unwrap())
+        .collect();
     assert_eq!(first, rec.row(0).unwrap());
 
     // Reset and run again from the start: same result.

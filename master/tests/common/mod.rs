@@ -13,7 +13,14 @@ pub fn build_toy(dir: &Path, which: &str) -> Option<PathBuf> {
     let so = dir.join(format!("{ident}.so"));
     let define = format!("-DTOY_{}", which.to_uppercase());
     let out = Command::new("cc")
-        .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden", &define, "-o"])
+        .args([
+            "-shared",
+            "-fPIC",
+            "-O2",
+            "-fvisibility=hidden",
+            &define,
+            "-o",
+        ])
         .arg(&so)
         .arg(fixtures.join("toy_fmu.c"))
         .arg("-lm")
@@ -38,7 +45,8 @@ pub fn build_toy(dir: &Path, which: &str) -> Option<PathBuf> {
         .unix_permissions(0o755);
     zw.start_file("modelDescription.xml", opts).unwrap();
     zw.write_all(&xml).unwrap();
-    zw.start_file(format!("binaries/linux64/{ident}.so"), opts).unwrap();
+    zw.start_file(format!("binaries/linux64/{ident}.so"), opts)
+        .unwrap();
     zw.write_all(&lib).unwrap();
     zw.finish().unwrap();
     Some(fmu)
