@@ -1,0 +1,610 @@
+//! One FMU instance in safe Rust: state machine, value dispatch, lazy output
+//! calculation, stepping and FMU state. The FFI functions only check
+//! pointers, turn them into slices and call the methods here.
+
+use std::sync::Arc;
+
+use serde::{Deserialize, Serialize};
+
+use crate::fmustate;
+use crate::log::{Category, Log};
+use crate::model::{CoSimModel, Logger, ModelError, ModelInfo, StepOutcome};
+use crate::state::{Call, ModelState};
+use crate::types::{fmi2LastSuccessfulTime, fmi2Status, fmi2StatusKind, fmi2Terminated};
+use crate::values::Values;
+use crate::variables::{Causality, Initial, VarType, Variability, Variable, VariableTable};
+
+use fmi2Status::{fmi2Discard as DISCARD, fmi2Error as ERROR, fmi2Fatal as FATAL, fmi2OK as OK};
+
+/// Everything that an FMU state (`fmi2GetFMUstate`) captures.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(bound = "M: CoSimModel")]
+pub(crate) struct Core<M> {
+    pub state: ModelState,
+    pub values: Values,
+    /// `Some` from `fmi2ExitInitializationMode` on.
+    pub model: Option<M>,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    /// The time of the FMU: the next expected communication point.
+    pub time: f64,
+    pub last_successful_time: f64,
+    /// Inputs or parameters were set since the outputs were last calculated.
+    pub dirty: bool,
+}
+
+impl<M: CoSimModel> Core<M> {
+    fn fresh(values: Values) -> Core<M> {
+        Core {
+            state: ModelState::Instantiated,
+            values,
+            model: None,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            last_successful_time: 0.0,
+            dirty: true,
+        }
+    }
+}
+
+pub(crate) struct Instance<M: CoSimModel> {
+    pub log: Log,
+    pub info: ModelInfo,
+    pub table: Arc<VariableTable>,
+    start_values: Values,
+    pub core: Core<M>,
+}
+
+/// A status plus, for `Err`, the reason already logged.
+pub(crate) type Res<T> = Result<T, fmi2Status>;
+
+fn describe(v: &Variable) -> String {
+    format!("variable '{}' (vr {})", v.name, v.value_reference)
+}
+
+impl<M: CoSimModel> Instance<M> {
+    pub fn new(info: ModelInfo, table: VariableTable, log: Log) -> Instance<M> {
+        let start_values = Values::from_table(&table);
+        Instance {
+            log,
+            info,
+            table: Arc::new(table),
+            core: Core::fresh(start_values.clone()),
+            start_values,
+        }
+    }
+
+    /// Log an error and return `fmi2Error` (the state is not changed: the
+    /// caller passed a bad argument, the instance itself is still consistent).
+    pub fn fail(&self, message: &str) -> fmi2Status {
+        self.log.error(message);
+        ERROR
+    }
+
+    /// The model refused: log, enter the error (or fatal) state.
+    fn model_failed(&mut self, call: Call, e: &ModelError) -> fmi2Status {
+        if e.fatal {
+            self.log
+                .emit(Category::Fatal, &format!("{}: {}", call.name(), e.message));
+            self.core.state = ModelState::Fatal;
+            FATAL
+        } else {
+            self.log.error(&format!("{}: {}", call.name(), e.message));
+            self.core.state = ModelState::Error;
+            ERROR
+        }
+    }
+
+    /// A panic was caught in a call on this instance.
+    pub fn panicked(&mut self, function: &str, message: &str) -> fmi2Status {
+        self.core.state = ModelState::Error;
+        self.log
+            .error(&format!("{function}: internal error (panic): {message}"));
+        ERROR
+    }
+
+    /// The mask check.
+    pub fn check(&self, call: Call) -> Res<()> {
+        if call.allowed_in(self.core.state) {
+            Ok(())
+        } else {
+            Err(self.fail(&format!(
+                "{}: illegal call sequence (instance is in state {:?})",
+                call.name(),
+                self.core.state
+            )))
+        }
+    }
+
+    pub fn not_supported(&self, call: Call, what: &str) -> fmi2Status {
+        if let Err(s) = self.check(call) {
+            return s;
+        }
+        self.fail(&format!("{}: not supported ({what})", call.name()))
+    }
+
+    // ---------------------------------------------------------------- lifecycle
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> fmi2Status {
+        if let Err(s) = self.check(Call::SetDebugLogging) {
+            return s;
+        }
+        if categories.is_empty() {
+            self.log.set_all(on);
+            return OK;
+        }
+        let mut status = OK;
+        for name in categories {
+            match Category::from_name(name) {
+                Some(c) => self.log.set(c, on),
+                None => {
+                    self.log.sink.emit(
+                        fmi2Status::fmi2Warning,
+                        Category::Warning.name(),
+                        &format!("fmi2SetDebugLogging: unknown log category '{name}' ignored"),
+                    );
+                    status = fmi2Status::fmi2Warning;
+                }
+            }
+        }
+        status
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> fmi2Status {
+        if let Err(s) = self.check(Call::SetupExperiment) {
+            return s;
+        }
+        if !start.is_finite() {
+            return self.fail(&format!(
+                "fmi2SetupExperiment: startTime {start} is not finite"
+            ));
+        }
+        if let Some(stop) = stop {
+            if stop.is_nan() || stop < start {
+                return self.fail(&format!(
+                    "fmi2SetupExperiment: stopTime {stop} is before startTime {start}"
+                ));
+            }
+        }
+        self.core.start_time = start;
+        self.core.stop_time = stop;
+        self.core.time = start;
+        self.core.last_successful_time = start;
+        OK
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> fmi2Status {
+        if let Err(s) = self.check(Call::EnterInitializationMode) {
+            return s;
+        }
+        self.core.state = ModelState::InitializationMode;
+        self.core.dirty = true;
+        OK
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> fmi2Status {
+        if let Err(s) = self.check(Call::ExitInitializationMode) {
+            return s;
+        }
+        let mut values = self.core.values.clone();
+        let mut logger = Logger { log: &self.log };
+        let built = M::initialize(&values, self.core.start_time)
+            .and_then(|mut m| m.calculate_outputs(&mut values, &mut logger).map(|()| m));
+        match built {
+            Ok(model) => {
+                self.core.model = Some(model);
+                self.core.values = values;
+                self.core.dirty = false;
+                self.core.state = ModelState::StepComplete;
+                OK
+            }
+            Err(e) => self.model_failed(Call::ExitInitializationMode, &e),
+        }
+    }
+
+    pub fn terminate(&mut self) -> fmi2Status {
+        if let Err(s) = self.check(Call::Terminate) {
+            return s;
+        }
+        self.core.state = ModelState::Terminated;
+        OK
+    }
+
+    /// Back to the state right after `fmi2Instantiate`: start values, no
+    /// model, time 0 (the log settings are kept).
+    pub fn reset(&mut self) -> fmi2Status {
+        if let Err(s) = self.check(Call::Reset) {
+            return s;
+        }
+        self.core = Core::fresh(self.start_values.clone());
+        OK
+    }
+
+    // ---------------------------------------------------------------- get / set
+
+    fn variable(&self, call: Call, vr: u32, ty: VarType) -> Res<&Variable> {
+        match self.table.get(vr) {
+            None => Err(self.fail(&format!("{}: unknown value reference {vr}", call.name()))),
+            Some(v) if v.ty != ty => Err(self.fail(&format!(
+                "{}: {} is {}, not {ty}",
+                call.name(),
+                describe(v),
+                v.ty
+            ))),
+            Some(v) => Ok(v),
+        }
+    }
+
+    /// Bring outputs up to date before a get (lazy calculation).
+    fn refresh(&mut self, call: Call) -> Res<()> {
+        if !self.core.dirty {
+            return Ok(());
+        }
+        match self.core.state {
+            ModelState::InitializationMode => {
+                // Provisional model from the current values; nothing is kept
+                // but the outputs it computes.
+                let mut values = self.core.values.clone();
+                let mut logger = Logger { log: &self.log };
+                let r = M::initialize(&values, self.core.start_time)
+                    .and_then(|mut m| m.calculate_outputs(&mut values, &mut logger));
+                match r {
+                    Ok(()) => {
+                        self.core.values = values;
+                        self.core.dirty = false;
+                        Ok(())
+                    }
+                    Err(e) if e.fatal => Err(self.model_failed(call, &e)),
+                    Err(e) => Err(self.fail(&format!(
+                        "{}: cannot compute values in initialization mode: {}",
+                        call.name(),
+                        e.message
+                    ))),
+                }
+            }
+            ModelState::StepComplete => {
+                let Some(model) = self.core.model.as_mut() else {
+                    return Err(self.fail(&format!("{}: internal error: no model", call.name())));
+                };
+                let mut logger = Logger { log: &self.log };
+                match model.calculate_outputs(&mut self.core.values, &mut logger) {
+                    Ok(()) => {
+                        self.core.dirty = false;
+                        Ok(())
+                    }
+                    Err(e) => Err(self.model_failed(call, &e)),
+                }
+            }
+            // stepFailed, terminated, error: the last valid values stand.
+            _ => Ok(()),
+        }
+    }
+
+    fn get<T>(
+        &mut self,
+        call: Call,
+        ty: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+        read: impl Fn(&Values, u32) -> T,
+    ) -> fmi2Status {
+        if let Err(s) = self.check(call) {
+            return s;
+        }
+        if vrs.is_empty() {
+            return OK;
+        }
+        if let Err(s) = self.refresh(call) {
+            return s;
+        }
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.variable(call, vr, ty) {
+                return s;
+            }
+            *o = read(&self.core.values, vr);
+        }
+        OK
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        let status = self.get(Call::GetReal, VarType::Real, vrs, out, Values::real);
+        if status != OK {
+            return status;
+        }
+        for (&vr, x) in vrs.iter().zip(out.iter()) {
+            if !x.is_finite() {
+                let name = self.table.get(vr).map_or("?", |v| v.name.as_str());
+                return self.fail(&format!(
+                    "fmi2GetReal: variable '{name}' (vr {vr}) is {x}, not a finite number"
+                ));
+            }
+        }
+        OK
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        self.get(
+            Call::GetInteger,
+            VarType::Integer,
+            vrs,
+            out,
+            Values::integer,
+        )
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        self.get(Call::GetBoolean, VarType::Boolean, vrs, out, |v, vr| {
+            i32::from(v.boolean(vr))
+        })
+    }
+
+    /// There are no String variables: any value reference is an error.
+    pub fn strings(&self, call: Call, vrs: &[u32]) -> fmi2Status {
+        if let Err(s) = self.check(call) {
+            return s;
+        }
+        match vrs.first() {
+            None => OK,
+            Some(&vr) => match self.table.get(vr) {
+                None => self.fail(&format!("{}: unknown value reference {vr}", call.name())),
+                Some(v) => self.fail(&format!(
+                    "{}: {} is {}, not String",
+                    call.name(),
+                    describe(v),
+                    v.ty
+                )),
+            },
+        }
+    }
+
+    /// Whether `v` may be set in the current state (FMI 2.0 section 4.2.4).
+    fn settable(&self, v: &Variable) -> bool {
+        if v.variability == Variability::Constant || v.causality == Causality::Independent {
+            return false;
+        }
+        let input = v.causality == Causality::Input;
+        match self.core.state {
+            ModelState::Instantiated => {
+                input
+                    || matches!(
+                        v.effective_initial(),
+                        Some(Initial::Exact | Initial::Approx)
+                    )
+            }
+            ModelState::InitializationMode => {
+                input || v.effective_initial() == Some(Initial::Exact)
+            }
+            ModelState::StepComplete => {
+                input
+                    || (v.causality == Causality::Parameter
+                        && v.variability == Variability::Tunable)
+            }
+            _ => false,
+        }
+    }
+
+    fn set<T: Copy + std::fmt::Display>(
+        &mut self,
+        call: Call,
+        ty: VarType,
+        vrs: &[u32],
+        vals: &[T],
+        valid: impl Fn(T) -> bool,
+        write: impl Fn(&mut Values, u32, T),
+    ) -> fmi2Status {
+        if let Err(s) = self.check(call) {
+            return s;
+        }
+        // Check everything first, so that a refused call changes nothing.
+        let mut tunable = false;
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let v = match self.variable(call, vr, ty) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if !self.settable(v) {
+                return self.fail(&format!(
+                    "{}: {} (causality {}, variability {}) cannot be set in state {:?}",
+                    call.name(),
+                    describe(v),
+                    v.causality.as_str(),
+                    v.variability.as_str(),
+                    self.core.state
+                ));
+            }
+            if !valid(x) {
+                return self.fail(&format!(
+                    "{}: {}: value {x} is not finite",
+                    call.name(),
+                    describe(v)
+                ));
+            }
+            tunable |= v.causality == Causality::Parameter;
+        }
+        if vrs.is_empty() {
+            return OK;
+        }
+        let old = (self.core.state == ModelState::StepComplete && tunable)
+            .then(|| self.core.values.clone());
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            write(&mut self.core.values, vr, x);
+        }
+        self.core.dirty = true;
+        if let (Some(old), Some(model)) = (old, self.core.model.as_ref()) {
+            let mut candidate = model.clone();
+            match candidate.tunable_changed(&self.core.values) {
+                Ok(()) => self.core.model = Some(candidate),
+                Err(e) => {
+                    self.core.values = old;
+                    if e.fatal {
+                        return self.model_failed(call, &e);
+                    }
+                    return self.fail(&format!(
+                        "{}: tunable parameter refused: {}",
+                        call.name(),
+                        e.message
+                    ));
+                }
+            }
+        }
+        OK
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+        self.set(
+            Call::SetReal,
+            VarType::Real,
+            vrs,
+            vals,
+            f64::is_finite,
+            Values::set_real,
+        )
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        self.set(
+            Call::SetInteger,
+            VarType::Integer,
+            vrs,
+            vals,
+            |_| true,
+            Values::set_integer,
+        )
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        self.set(
+            Call::SetBoolean,
+            VarType::Boolean,
+            vrs,
+            vals,
+            |_| true,
+            |v, vr, x| v.set_boolean(vr, x != 0),
+        )
+    }
+
+    // ---------------------------------------------------------------- stepping
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
+        if let Err(s) = self.check(Call::DoStep) {
+            return s;
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return self.fail(&format!(
+                "fmi2DoStep: communicationStepSize {h} must be positive and finite"
+            ));
+        }
+        let time = self.core.time;
+        let tolerance = 1e-9 * time.abs().max(1.0);
+        if !t.is_finite() || (t - time).abs() > tolerance {
+            return self.fail(&format!(
+                "fmi2DoStep: currentCommunicationPoint {t} is not the time of the FMU {time}"
+            ));
+        }
+        let Some(model) = self.core.model.as_ref() else {
+            return self.fail("fmi2DoStep: internal error: no model");
+        };
+        // Work on copies: a Discard or an Error leaves the instance as it was.
+        let mut model = model.clone();
+        let mut values = self.core.values.clone();
+        let mut logger = Logger { log: &self.log };
+        let outcome = model
+            .do_step(&mut values, t, h, &mut logger)
+            .and_then(|o| match o {
+                StepOutcome::Discard(_) => Ok(o),
+                _ => model
+                    .calculate_outputs(&mut values, &mut logger)
+                    .map(|()| o),
+            });
+        match outcome {
+            Ok(StepOutcome::Discard(why)) => {
+                self.log.emit(
+                    Category::Discard,
+                    &format!("fmi2DoStep: step from t = {t} by h = {h} discarded: {why}"),
+                );
+                self.core.state = ModelState::StepFailed;
+                self.core.last_successful_time = time;
+                DISCARD
+            }
+            Ok(o) => {
+                self.core.model = Some(model);
+                self.core.values = values;
+                self.core.dirty = false;
+                self.core.time = t + h;
+                self.core.last_successful_time = t + h;
+                if let StepOutcome::Warning(why) = o {
+                    self.log.warning(&format!("fmi2DoStep: at t = {t}: {why}"));
+                    return fmi2Status::fmi2Warning;
+                }
+                OK
+            }
+            Err(e) => self.model_failed(Call::DoStep, &e),
+        }
+    }
+
+    pub fn get_status(&self, call: Call) -> Res<()> {
+        self.check(call)?;
+        self.log.emit(
+            Category::Discard,
+            &format!(
+                "{}: status not available (doStep is never asynchronous)",
+                call.name()
+            ),
+        );
+        Err(DISCARD)
+    }
+
+    pub fn get_real_status(&self, kind: fmi2StatusKind) -> Res<f64> {
+        self.check(Call::GetRealStatus)?;
+        if kind == fmi2LastSuccessfulTime {
+            Ok(self.core.last_successful_time)
+        } else {
+            self.get_status(Call::GetRealStatus).map(|()| 0.0)
+        }
+    }
+
+    /// `fmi2Terminated`: the model never asks to end the simulation.
+    pub fn get_boolean_status(&self, kind: fmi2StatusKind) -> Res<bool> {
+        self.check(Call::GetBooleanStatus)?;
+        if kind == fmi2Terminated {
+            Ok(false)
+        } else {
+            self.get_status(Call::GetBooleanStatus).map(|()| false)
+        }
+    }
+
+    // ---------------------------------------------------------------- FMU state
+
+    pub fn get_fmu_state(&self) -> Res<Box<Core<M>>> {
+        self.check(Call::GetFMUstate)?;
+        Ok(Box::new(self.core.clone()))
+    }
+
+    pub fn set_fmu_state(&mut self, state: &Core<M>) -> fmi2Status {
+        if let Err(s) = self.check(Call::SetFMUstate) {
+            return s;
+        }
+        self.core = state.clone();
+        OK
+    }
+
+    pub fn serialize(&self, call: Call, state: &Core<M>) -> Res<Vec<u8>> {
+        self.check(call)?;
+        fmustate::encode(&self.info.guid, state)
+            .map_err(|e| self.fail(&format!("{}: cannot serialize: {e}", call.name())))
+    }
+
+    pub fn deserialize(&self, bytes: &[u8]) -> Res<Box<Core<M>>> {
+        self.check(Call::DeSerializeFMUstate)?;
+        let mut core: Core<M> = fmustate::decode(&self.info.guid, bytes)
+            .map_err(|e| self.fail(&format!("fmi2DeSerializeFMUstate: {e}")))?;
+        core.values.layout = self.start_values.layout.clone();
+        if !core.values.matches_layout() {
+            return Err(
+                self.fail("fmi2DeSerializeFMUstate: the state does not match the variable table")
+            );
+        }
+        Ok(Box::new(core))
+    }
+}

@@ -1,0 +1,164 @@
+//! The value store of one instance: one slot per variable, grouped by type.
+
+use std::sync::Arc;
+
+use serde::{Deserialize, Serialize};
+
+use crate::variables::{Start, VarType, VariableTable};
+
+/// Where a variable lives in the store.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Slot {
+    pub ty: VarType,
+    pub index: usize,
+}
+
+/// vr -> slot (value references are table positions, so this is a Vec).
+#[derive(Debug, Default, PartialEq, Eq)]
+pub(crate) struct Layout {
+    pub slots: Vec<Slot>,
+}
+
+impl Layout {
+    pub(crate) fn of(table: &VariableTable) -> Layout {
+        let (mut r, mut i, mut b) = (0, 0, 0);
+        let slots = table
+            .variables()
+            .iter()
+            .map(|v| {
+                let counter = match v.ty {
+                    VarType::Real => &mut r,
+                    VarType::Integer => &mut i,
+                    VarType::Boolean => &mut b,
+                };
+                let s = Slot {
+                    ty: v.ty,
+                    index: *counter,
+                };
+                *counter += 1;
+                s
+            })
+            .collect();
+        Layout { slots }
+    }
+}
+
+/// The values of all variables of an instance.
+///
+/// The model reads parameters and inputs and writes outputs (and calculated
+/// parameters) through the typed accessors. The accessors take value
+/// references the model itself declared; using a value reference of the
+/// wrong type or outside the table is a programming error of the model and
+/// panics (the FFI layer turns that panic into `fmi2Error`).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Values {
+    pub(crate) reals: Vec<f64>,
+    pub(crate) integers: Vec<i32>,
+    pub(crate) booleans: Vec<bool>,
+    #[serde(skip)]
+    pub(crate) layout: Arc<Layout>,
+}
+
+impl Values {
+    /// A store holding the table's start values (0 / false where there is none).
+    pub fn from_table(table: &VariableTable) -> Values {
+        let layout = Layout::of(table);
+        let mut v = Values {
+            reals: Vec::new(),
+            integers: Vec::new(),
+            booleans: Vec::new(),
+            layout: Arc::new(Layout::default()),
+        };
+        for var in table.variables() {
+            match (var.ty, var.start) {
+                (VarType::Real, Some(Start::Real(x))) => v.reals.push(x),
+                (VarType::Real, _) => v.reals.push(0.0),
+                (VarType::Integer, Some(Start::Integer(x))) => v.integers.push(x),
+                (VarType::Integer, _) => v.integers.push(0),
+                (VarType::Boolean, Some(Start::Boolean(x))) => v.booleans.push(x),
+                (VarType::Boolean, _) => v.booleans.push(false),
+            }
+        }
+        v.layout = Arc::new(layout);
+        v
+    }
+
+    /// Whether the vectors have the sizes the layout expects (after deserializing).
+    pub(crate) fn matches_layout(&self) -> bool {
+        let count = |t| self.layout.slots.iter().filter(|s| s.ty == t).count();
+        self.reals.len() == count(VarType::Real)
+            && self.integers.len() == count(VarType::Integer)
+            && self.booleans.len() == count(VarType::Boolean)
+    }
+
+    pub(crate) fn slot(&self, vr: u32) -> Option<Slot> {
+        self.layout.slots.get(vr as usize).copied()
+    }
+
+    fn index(&self, vr: u32, ty: VarType) -> usize {
+        match self.slot(vr) {
+            Some(s) if s.ty == ty => s.index,
+            Some(s) => panic!("value reference {vr} is {} but was accessed as {ty}", s.ty),
+            None => panic!("value reference {vr} is not in the variable table"),
+        }
+    }
+
+    /// Index of the first of `n` consecutive `ty` slots starting at `vr`.
+    fn run(&self, vr: u32, n: usize, ty: VarType) -> usize {
+        let first = self.index(vr, ty);
+        if n > 0 {
+            let last = vr as usize + n - 1;
+            let ok = last <= u32::MAX as usize && self.index(last as u32, ty) == first + n - 1;
+            assert!(ok, "value references {vr}..{last} are not one {ty} array");
+        }
+        first
+    }
+
+    pub fn real(&self, vr: u32) -> f64 {
+        self.reals[self.index(vr, VarType::Real)]
+    }
+    pub fn set_real(&mut self, vr: u32, x: f64) {
+        let i = self.index(vr, VarType::Real);
+        self.reals[i] = x;
+    }
+    /// `n` consecutive Reals starting at `vr` (an array declared in one go).
+    pub fn reals(&self, vr: u32, n: usize) -> &[f64] {
+        let i = self.run(vr, n, VarType::Real);
+        &self.reals[i..i + n]
+    }
+    pub fn reals_mut(&mut self, vr: u32, n: usize) -> &mut [f64] {
+        let i = self.run(vr, n, VarType::Real);
+        &mut self.reals[i..i + n]
+    }
+    pub fn set_reals(&mut self, vr: u32, xs: &[f64]) {
+        self.reals_mut(vr, xs.len()).copy_from_slice(xs);
+    }
+    /// The Reals of an array or matrix (row-major).
+    pub fn array(&self, r: crate::VrRange) -> &[f64] {
+        self.reals(r.start, r.len())
+    }
+    pub fn array_mut(&mut self, r: crate::VrRange) -> &mut [f64] {
+        self.reals_mut(r.start, r.len())
+    }
+    pub fn integer(&self, vr: u32) -> i32 {
+        self.integers[self.index(vr, VarType::Integer)]
+    }
+    pub fn set_integer(&mut self, vr: u32, x: i32) {
+        let i = self.index(vr, VarType::Integer);
+        self.integers[i] = x;
+    }
+    pub fn boolean(&self, vr: u32) -> bool {
+        self.booleans[self.index(vr, VarType::Boolean)]
+    }
+    pub fn set_boolean(&mut self, vr: u32, x: bool) {
+        let i = self.index(vr, VarType::Boolean);
+        self.booleans[i] = x;
+    }
+    /// Non-panicking read of a Real (None if `vr` is unknown or not Real).
+    pub fn try_real(&self, vr: u32) -> Option<f64> {
+        match self.slot(vr) {
+            Some(s) if s.ty == VarType::Real => self.reals.get(s.index).copied(),
+            _ => None,
+        }
+    }
+}
