@@ -805,7 +805,7 @@ impl System {
             self.initialize()?;
         }
         let start = self.time;
-        if !(stop >= start) {
+        if stop.is_nan() || stop < start {
             return Err(Error::InvalidArgument(format!(
                 "stop time {stop} is before the current time {start}"
             )));
