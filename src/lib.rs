@@ -8,6 +8,7 @@
 
 pub mod dynamics;
 pub mod kinematics;
+pub mod ode;
 pub mod preset;
 pub mod tension;
 pub mod trajectory;

@@ -1,0 +1,169 @@
+//! Dormand-Prince 5(4) integrator with error control, allocation-free.
+//!
+//! Used by the plant: the step is chosen from the local error estimate of the
+//! embedded 4th-order solution, so the plant stays accurate and stable for any
+//! communication step a master chooses (the smooth Coulomb friction makes the
+//! system stiff near rest; the controller then simply takes smaller steps).
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+/// Error tolerances of the step-size control.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Tolerance {
+    /// Relative tolerance per component.
+    pub relative: f64,
+    /// Absolute tolerance per component (in the state's units).
+    pub absolute: f64,
+}
+
+/// Counters of one integration.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Statistics {
+    /// Accepted steps.
+    pub accepted: u64,
+    /// Rejected steps.
+    pub rejected: u64,
+}
+
+/// Why an integration failed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum IntegrationError<E> {
+    /// The right-hand side refused the state.
+    #[error("right-hand side failed at t = {time}: {source}")]
+    RightHandSide {
+        /// Time of the failed evaluation [s].
+        time: f64,
+        /// What the right-hand side said.
+        source: E,
+    },
+    /// The step size fell below the resolution of the time axis.
+    #[error("step size underflow at t = {time} (h = {step:e})")]
+    StepSizeUnderflow {
+        /// Time reached [s].
+        time: f64,
+        /// Last step tried [s].
+        step: f64,
+    },
+    /// The state became NaN or infinite.
+    #[error("state is not finite at t = {time}")]
+    NotFinite {
+        /// Time reached [s].
+        time: f64,
+    },
+}
+
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const B1: f64 = 35.0 / 384.0;
+const B3: f64 = 500.0 / 1113.0;
+const B4: f64 = 125.0 / 192.0;
+const B5: f64 = -2187.0 / 6784.0;
+const B6: f64 = 11.0 / 84.0;
+// Difference between the 5th- and the embedded 4th-order weights.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+/// Integrates y' = f(t, y) from `t0` to `t1` and returns y(t1).
+///
+/// `step` is the initial step guess; on return it holds the step the error
+/// control proposes next, so that consecutive calls continue smoothly.
+pub fn integrate<const N: usize, E, F>(
+    mut f: F,
+    t0: f64,
+    t1: f64,
+    y0: &SVector<f64, N>,
+    tolerance: &Tolerance,
+    step: &mut f64,
+    stats: &mut Statistics,
+) -> Result<SVector<f64, N>, IntegrationError<E>>
+where
+    F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+{
+    let mut rhs = |t: f64, y: &SVector<f64, N>| {
+        f(t, y).map_err(|source| IntegrationError::RightHandSide { time: t, source })
+    };
+    let span = t1 - t0;
+    let mut t = t0;
+    let mut y = *y0;
+    if span <= 0.0 {
+        return Ok(y);
+    }
+    let mut h = if step.is_finite() && *step > 0.0 { step.min(span) } else { span };
+    let mut k1 = rhs(t, &y)?;
+    loop {
+        let remaining = t1 - t;
+        // Land exactly on t1, and avoid a sliver of a last step.
+        let last = h >= remaining * (1.0 - 1e-12) || remaining - h < 1e-3 * h;
+        let h_try = if last { remaining } else { h };
+        let k2 = rhs(t + C2 * h_try, &(y + k1 * (A21 * h_try)))?;
+        let k3 = rhs(t + C3 * h_try, &(y + (k1 * A31 + k2 * A32) * h_try))?;
+        let k4 = rhs(t + C4 * h_try, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h_try))?;
+        let k5 = rhs(
+            t + C5 * h_try,
+            &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h_try),
+        )?;
+        let k6 = rhs(
+            t + h_try,
+            &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h_try),
+        )?;
+        let y_new = y + (k1 * B1 + k3 * B3 + k4 * B4 + k5 * B5 + k6 * B6) * h_try;
+        let t_new = if last { t1 } else { t + h_try };
+        let k7 = rhs(t_new, &y_new)?;
+        let error = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h_try;
+        let mut sum = 0.0;
+        for i in 0..N {
+            let scale = tolerance.absolute + tolerance.relative * y[i].abs().max(y_new[i].abs());
+            sum += (error[i] / scale).powi(2);
+        }
+        let norm = (sum / N as f64).sqrt();
+        if !norm.is_finite() {
+            stats.rejected += 1;
+            h = h_try * 0.2;
+        } else if norm <= 1.0 {
+            stats.accepted += 1;
+            t = t_new;
+            y = y_new;
+            k1 = k7; // first same as last
+            let factor = if norm == 0.0 { 5.0 } else { (0.9 * norm.powf(-0.2)).clamp(0.2, 5.0) };
+            let proposal = h_try * factor;
+            if last {
+                if !y.iter().all(|v| v.is_finite()) {
+                    return Err(IntegrationError::NotFinite { time: t });
+                }
+                // A last step shortened to land on t1 says little about the
+                // step the dynamics allow: keep the larger proposal.
+                *step = if h_try < h { h.max(proposal) } else { proposal };
+                return Ok(y);
+            }
+            h = proposal;
+        } else {
+            stats.rejected += 1;
+            h = h_try * (0.9 * norm.powf(-0.2)).max(0.2);
+        }
+        if h <= 1e-14 * t.abs().max(1.0) {
+            return Err(IntegrationError::StepSizeUnderflow { time: t, step: h });
+        }
+    }
+}

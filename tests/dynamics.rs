@@ -1,0 +1,202 @@
+//! Dynamics: the regressor against an independent Newton-Euler computation,
+//! A_eq positive definite, energy conservation of the free platform, and the
+//! forward dynamics consistent with the inverse (regressor) model.
+
+use cogiro::dynamics::{
+    forward_dynamics, parameter_vector, platform_force, platform_mass_matrix, platform_regressor,
+    regressor, OperationalSpaceModel,
+};
+use cogiro::kinematics::{rotation, CableState};
+use cogiro::ode::{integrate, Statistics, Tolerance};
+use cogiro::preset::{cogiro_robot, CableVector, InertialParameters};
+use nalgebra::{Matrix3, SVector, Vector3, Vector6};
+use proptest::prelude::*;
+
+fn workspace_pose() -> impl Strategy<Value = Vector6<f64>> {
+    (-3.5..3.5f64, -2.5..2.5f64, 1.2..2.5f64, -0.3..0.3f64, -0.3..0.3f64, -0.9..0.9f64)
+        .prop_map(|(x, y, z, a, b, c)| Vector6::new(x, y, z, a, b, c))
+}
+
+fn six(range: f64) -> impl Strategy<Value = Vector6<f64>> {
+    prop::array::uniform6(-range..range).prop_map(Vector6::from)
+}
+
+/// Newton-Euler written about the centre of mass, independently of the
+/// regressor's origin-based form: F = M a_G, N_G = I_G alpha + omega x I_G omega,
+/// with I_G = I_p + M [S]x [S]x (the parallel-axis theorem of section 2.2).
+fn newton_euler_about_com(
+    params: &InertialParameters,
+    pose: &Vector6<f64>,
+    velocity: &Vector6<f64>,
+    acceleration: &Vector6<f64>,
+    gravity: &Vector3<f64>,
+) -> Vector6<f64> {
+    let angles = pose.fixed_rows::<3>(3).into_owned();
+    let r = rotation(&angles);
+    // Angular velocity and acceleration from finite differences of R, so that
+    // nothing of the Euler-rate map of the library is reused.
+    let h = 1e-5;
+    let rot_at = |s: f64| {
+        let a = angles + velocity.fixed_rows::<3>(3) * s + acceleration.fixed_rows::<3>(3) * (0.5 * s * s);
+        rotation(&a)
+    };
+    let omega_at = |s: f64| {
+        let w = (rot_at(s + h) - rot_at(s - h)) / (2.0 * h) * rot_at(s).transpose();
+        Vector3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)])
+    };
+    let omega = omega_at(0.0);
+    let alpha = (omega_at(h) - omega_at(-h)) / (2.0 * h);
+    let mass = params.mass();
+    let s = params.first_moment() / mass;
+    let c = r * s;
+    let a_origin = acceleration.fixed_rows::<3>(0).into_owned();
+    let a_com = a_origin + alpha.cross(&c) + omega.cross(&omega.cross(&c));
+    let force = (a_com - gravity) * mass;
+    let s_x = s.cross_matrix();
+    let inertia_com = r * (params.inertia() + s_x * s_x * mass) * r.transpose();
+    let moment_com = inertia_com * alpha + omega.cross(&(inertia_com * omega));
+    let moment_origin = moment_com + c.cross(&force);
+    // Euler-rate coordinates: the moment is mapped by T^T, T from omega = T phi_dot.
+    let t = CableState::new(&cogiro_robot().geometry, pose).euler_rate;
+    let n = t.transpose() * moment_origin;
+    Vector6::new(force[0], force[1], force[2], n[0], n[1], n[2])
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    #[test]
+    fn platform_regressor_equals_newton_euler(pose in workspace_pose(), v in six(1.0), a in six(2.0), loaded: bool) {
+        let robot = cogiro_robot();
+        let params = if loaded { robot.platform_with_payload } else { robot.platform };
+        let cables = CableState::new(&robot.geometry, &pose);
+        let phi = platform_regressor(&cables, &pose, &v, &a, &robot.gravity);
+        let by_regressor = phi * params.0;
+        let direct = newton_euler_about_com(&params, &pose, &v, &a, &robot.gravity);
+        let scale = direct.norm().max(1.0);
+        prop_assert!((by_regressor - direct).norm() < 1e-6 * scale, "{by_regressor} vs {direct}");
+        let fast = platform_force(&params, &cables, &pose, &v, &a, &robot.gravity);
+        prop_assert!((fast - by_regressor).norm() < 1e-9 * scale);
+    }
+
+    #[test]
+    fn full_regressor_equals_operational_space_model(pose in workspace_pose(), v in six(0.5), a in six(1.0)) {
+        let robot = cogiro_robot();
+        let cables = CableState::new(&robot.geometry, &pose);
+        let chi = parameter_vector(&robot.platform, &robot.winches);
+        let lhs = regressor(&robot, &cables, &pose, &v, &a) * chi;
+        let model = OperationalSpaceModel::new(&robot.platform, &robot.winches, &robot.gravity, robot.friction_speed, &cables, &pose, &v);
+        let rhs = model.inertia * a + model.bias();
+        prop_assert!((lhs - rhs).norm() < 1e-9 * rhs.norm().max(1.0));
+    }
+
+    #[test]
+    fn equivalent_inertia_is_symmetric_positive_definite(pose in workspace_pose(), loaded: bool) {
+        let robot = cogiro_robot();
+        let params = if loaded { robot.platform_with_payload } else { robot.platform };
+        let cables = CableState::new(&robot.geometry, &pose);
+        let model = OperationalSpaceModel::new(&params, &robot.winches, &robot.gravity, robot.friction_speed, &cables, &pose, &Vector6::zeros());
+        let a = model.inertia;
+        prop_assert!((a - a.transpose()).amax() < 1e-9 * a.amax());
+        let eig = a.symmetric_eigen().eigenvalues;
+        prop_assert!(eig.min() > 1.0, "eigenvalues {eig}");
+        // The winches add inertia: A_eq - A is positive semi-definite.
+        let extra = (a - platform_mass_matrix(&params, &cables)).symmetric_eigen().eigenvalues;
+        prop_assert!(extra.min() > -1e-9, "winch part {extra}");
+    }
+
+    #[test]
+    fn forward_dynamics_inverts_the_regressor(pose in workspace_pose(), v in six(0.5), tau in prop::array::uniform8(20.0..60.0f64), fd in six(50.0)) {
+        let robot = cogiro_robot();
+        let cables = CableState::new(&robot.geometry, &pose);
+        let torque = CableVector::from(tau);
+        let out = forward_dynamics(&robot, &robot.platform, &cables, &pose, &v, &torque, &fd).unwrap();
+        // Phi(x, x_dot, x_ddot) chi = F_ext + E^T F_d with F_ext = -J^T R^-1 Gamma.
+        let chi = parameter_vector(&robot.platform, &robot.winches);
+        let lhs = regressor(&robot, &cables, &pose, &v, &out.acceleration) * chi;
+        let f_ext = -cables.jacobian.transpose() * torque.component_div(&robot.winches.ratio);
+        let rhs = f_ext + cogiro::dynamics::generalised_force(&cables, &fd);
+        prop_assert!((lhs - rhs).norm() < 1e-9 * rhs.norm().max(1.0));
+        // The tensions are the ones the platform feels: Phi_p chi_p = -J^T t + E^T F_d.
+        let platform_side = platform_force(&robot.platform, &cables, &pose, &v, &out.acceleration, &robot.gravity);
+        let cable_side = -cables.jacobian.transpose() * out.tensions + cogiro::dynamics::generalised_force(&cables, &fd);
+        prop_assert!((platform_side - cable_side).norm() < 1e-9 * platform_side.norm().max(1.0));
+    }
+}
+
+#[test]
+fn static_torques_are_ratio_times_tension() {
+    // At rest (no friction, no acceleration) the motor torque balances the
+    // tension: Gamma = r t, the sign convention of the FMU interface.
+    let robot = cogiro_robot();
+    let pose = Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0);
+    let cables = CableState::new(&robot.geometry, &pose);
+    let weight = platform_force(&robot.platform, &cables, &pose, &Vector6::zeros(), &Vector6::zeros(), &robot.gravity);
+    // Tensions holding the platform: minimum-norm solution of -J^T t = weight.
+    let w = cables.wrench_matrix();
+    let t = w.transpose() * (w * w.transpose()).try_inverse().unwrap() * weight;
+    let torque = robot.winches.ratio.component_mul(&t);
+    let out = forward_dynamics(&robot, &robot.platform, &cables, &pose, &Vector6::zeros(), &torque, &Vector6::zeros()).unwrap();
+    assert!(out.acceleration.norm() < 1e-9, "{}", out.acceleration);
+    assert!((out.tensions - t).norm() < 1e-9 * t.norm());
+    // Weight is carried upwards: the z-component of the cable force is +M g.
+    assert!((weight[2] - 79.0 * 9.81).abs() < 1e-9);
+}
+
+#[test]
+fn more_torque_winds_the_cables_in() {
+    // Adding torque on every winch (winding in) must lift the platform.
+    let robot = cogiro_robot();
+    let pose = Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0);
+    let cables = CableState::new(&robot.geometry, &pose);
+    let base = forward_dynamics(&robot, &robot.platform, &cables, &pose, &Vector6::zeros(), &CableVector::repeat(20.0), &Vector6::zeros()).unwrap();
+    let more = forward_dynamics(&robot, &robot.platform, &cables, &pose, &Vector6::zeros(), &CableVector::repeat(25.0), &Vector6::zeros()).unwrap();
+    assert!(more.acceleration[2] > base.acceleration[2] + 1e-3);
+    // And the cables shorten faster: J x_ddot decreases.
+    assert!((cables.jacobian * (more.acceleration - base.acceleration)).max() < 0.0);
+}
+
+#[test]
+fn free_platform_conserves_energy() {
+    // No cables, no winches, only gravity: E = 1/2 x_dot^T A x_dot - g^T (M p + R MS)
+    // must be conserved. A wrong Coriolis sign or a wrong T_dot breaks this.
+    let robot = cogiro_robot();
+    let params = robot.platform_with_payload;
+    let gravity = robot.gravity;
+    let energy = |y: &SVector<f64, 12>| {
+        let pose = y.fixed_rows::<6>(0).into_owned();
+        let vel = y.fixed_rows::<6>(6).into_owned();
+        let cables = CableState::new(&robot.geometry, &pose);
+        let a = platform_mass_matrix(&params, &cables);
+        let p = pose.fixed_rows::<3>(0).into_owned();
+        let r: Matrix3<f64> = cables.rotation;
+        0.5 * vel.dot(&(a * vel)) - gravity.dot(&(p * params.mass() + r * params.first_moment()))
+    };
+    let rhs = |_t: f64, y: &SVector<f64, 12>| -> Result<SVector<f64, 12>, String> {
+        let pose = y.fixed_rows::<6>(0).into_owned();
+        let vel = y.fixed_rows::<6>(6).into_owned();
+        let cables = CableState::new(&robot.geometry, &pose);
+        let a = platform_mass_matrix(&params, &cables);
+        let bias = platform_force(&params, &cables, &pose, &vel, &Vector6::zeros(), &gravity);
+        let acc = a.cholesky().ok_or("A not SPD")?.solve(&(-bias));
+        let mut d = SVector::<f64, 12>::zeros();
+        d.fixed_rows_mut::<6>(0).copy_from(&vel);
+        d.fixed_rows_mut::<6>(6).copy_from(&acc);
+        Ok(d)
+    };
+    let mut y = SVector::<f64, 12>::zeros();
+    y.fixed_rows_mut::<6>(0).copy_from(&Vector6::new(0.5, -0.3, 2.0, 0.1, -0.2, 0.3));
+    y.fixed_rows_mut::<6>(6).copy_from(&Vector6::new(0.3, 0.2, 1.0, 0.4, -0.3, 0.6));
+    let e0 = energy(&y);
+    let tol = Tolerance { relative: 1e-13, absolute: 1e-13 };
+    let (mut h, mut stats) = (1e-3, Statistics::default());
+    let mut worst: f64 = 0.0;
+    for k in 0..200 {
+        let t0 = k as f64 * 0.01;
+        y = integrate(rhs, t0, t0 + 0.01, &y, &tol, &mut h, &mut stats).unwrap();
+        worst = worst.max(((energy(&y) - e0) / e0).abs());
+    }
+    assert!(worst < 1e-9, "relative energy drift {worst:e}");
+    // The platform really moved and turned, so the test is not trivially true.
+    assert!((y[2] - 2.0).abs() > 1.0 && y.fixed_rows::<3>(9).norm() > 0.1);
+}

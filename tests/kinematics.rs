@@ -1,0 +1,109 @@
+//! Kinematics against finite differences: a wrong sign or factor in J, T or
+//! J_dot x_dot makes these fail.
+
+use cogiro::kinematics::{rotation, CableState};
+use cogiro::preset::{cogiro_geometry, CableVector};
+use nalgebra::{Vector3, Vector6};
+use proptest::prelude::*;
+
+fn lengths(pose: &Vector6<f64>) -> CableVector {
+    CableState::new(&cogiro_geometry(), pose).lengths
+}
+
+/// Central difference of the cable lengths along x_dot: (L(x + h v) - L(x - h v)) / 2h.
+fn length_rate(pose: &Vector6<f64>, velocity: &Vector6<f64>, h: f64) -> CableVector {
+    (lengths(&(pose + velocity * h)) - lengths(&(pose - velocity * h))) / (2.0 * h)
+}
+
+/// Second central difference along the straight path x + tau v: L'' = J_dot x_dot.
+fn length_second_derivative(pose: &Vector6<f64>, velocity: &Vector6<f64>, h: f64) -> CableVector {
+    (lengths(&(pose + velocity * h)) - lengths(pose) * 2.0 + lengths(&(pose - velocity * h)))
+        / (h * h)
+}
+
+fn workspace_pose() -> impl Strategy<Value = Vector6<f64>> {
+    (-3.5..3.5f64, -2.5..2.5f64, 1.2..2.5f64, -0.3..0.3f64, -0.3..0.3f64, -0.9..0.9f64)
+        .prop_map(|(x, y, z, a, b, c)| Vector6::new(x, y, z, a, b, c))
+}
+
+fn rates() -> impl Strategy<Value = Vector6<f64>> {
+    prop::array::uniform6(-1.0..1.0f64).prop_map(Vector6::from)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn jacobian_matches_finite_differences(pose in workspace_pose(), v in rates()) {
+        let cables = CableState::new(&cogiro_geometry(), &pose);
+        let analytic = cables.cable_speeds(&v);
+        let numeric = length_rate(&pose, &v, 1e-6);
+        prop_assert!((analytic - numeric).amax() < 1e-7, "J x_dot {analytic} vs {numeric}");
+    }
+
+    #[test]
+    fn jacobian_rate_matches_finite_differences(pose in workspace_pose(), v in rates()) {
+        let cables = CableState::new(&cogiro_geometry(), &pose);
+        let angles = pose.fixed_rows::<3>(3).into_owned();
+        let analytic = cables.jacobian_rate_times_velocity(&angles, &v);
+        let numeric = length_second_derivative(&pose, &v, 1e-4);
+        prop_assert!((analytic - numeric).amax() < 1e-5, "J_dot x_dot {analytic} vs {numeric}");
+    }
+
+    #[test]
+    fn lengths_are_distances_between_attach_points(pose in workspace_pose()) {
+        let g = cogiro_geometry();
+        let cables = CableState::new(&g, &pose);
+        let r = rotation(&pose.fixed_rows::<3>(3).into_owned());
+        let p = pose.fixed_rows::<3>(0).into_owned();
+        for i in 0..8 {
+            let b_world = p + r * g.platform_points[i];
+            prop_assert!(((b_world - g.base_points[i]).norm() - cables.lengths[i]).abs() < 1e-12);
+            // The unit vector points from the base exit point to the platform.
+            prop_assert!((cables.unit_vectors[i] - (b_world - g.base_points[i]).normalize()).norm() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn rotation_is_proper_orthogonal(pose in workspace_pose()) {
+        let r = rotation(&pose.fixed_rows::<3>(3).into_owned());
+        prop_assert!((r.transpose() * r - nalgebra::Matrix3::identity()).amax() < 1e-12);
+        prop_assert!((r.determinant() - 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn rotation_order_is_x_then_y_then_z() {
+    // R = Rot(x, phi) Rot(y, theta) Rot(z, psi), eq. (1): compare to the
+    // product of nalgebra's elementary rotations.
+    let angles = Vector3::new(0.3, -0.2, 0.7);
+    let rx = nalgebra::Rotation3::from_axis_angle(&Vector3::x_axis(), angles[0]);
+    let ry = nalgebra::Rotation3::from_axis_angle(&Vector3::y_axis(), angles[1]);
+    let rz = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), angles[2]);
+    let expected = (rx * ry * rz).into_inner();
+    assert!((rotation(&angles) - expected).amax() < 1e-14);
+}
+
+#[test]
+fn euler_rates_give_the_angular_velocity() {
+    // omega from R_dot R^T (finite differences) must equal T phi_dot.
+    let pose = Vector6::new(0.0, 0.0, 1.3, 0.25, -0.15, 0.6);
+    let v = Vector6::new(0.0, 0.0, 0.0, 0.4, -0.7, 0.9);
+    let h = 1e-6;
+    let ang = |s: f64| (pose + v * s).fixed_rows::<3>(3).into_owned();
+    let r_dot = (rotation(&ang(h)) - rotation(&ang(-h))) / (2.0 * h);
+    let w = r_dot * rotation(&ang(0.0)).transpose();
+    let omega_numeric = Vector3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)]);
+    let cables = CableState::new(&cogiro_geometry(), &pose);
+    assert!((cables.angular_velocity(&v) - omega_numeric).norm() < 1e-8);
+}
+
+#[test]
+fn cables_at_rest_pose_go_up_to_the_frame() {
+    // At x0 every cable rises from the platform to the base exit point at z = 6 m,
+    // so u_i (base -> platform) points down.
+    let cables = CableState::new(&cogiro_geometry(), &Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0));
+    for u in cables.unit_vectors {
+        assert!(u.z < -0.3, "{u}");
+    }
+}
