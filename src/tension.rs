@@ -1,1 +1,720 @@
-//! Tension distribution (being written).
+//! Cable tension distribution for CoGiRo's m = n + 2 = 8 cables, eq. (25).
+//!
+//! # Problem
+//!
+//! The wrench matrix W = -J^T (6 x 8, see `kinematics::CableState::wrench_matrix`)
+//! maps cable tensions t [N] to the generalised force w = W t on the platform
+//! [N, N m per rad of Euler angle]. Every solution of W t = w is
+//!
+//! ```text
+//! t = t_p + N lambda,   t_p = W^+ w,   lambda in R^2,
+//! ```
+//!
+//! with W^+ = W^T (W W^T)^-1 the Moore-Penrose pseudo-inverse (computed from
+//! the 6 x 6 Cholesky factor of W W^T) and N an 8 x 2 basis of ker W. The
+//! 16 bounds t_min <= t_p,i + n_i^T lambda <= t_max (n_i^T = row i of N) are
+//! half-planes in the lambda plane; their intersection is the convex
+//! *feasible polygon* of Gouttefarde, Lamaury, Reichert and Bruckmann,
+//! "A versatile tension distribution algorithm for n-DOF parallel robots
+//! driven by n+2 cables", IEEE T-RO 31(6), 2015.
+//!
+//! # Algorithm ([`distribute`], [`distribute_with_basis`])
+//!
+//! 1. Cholesky of W W^T; t_p = W^T (W W^T)^-1 w; N from the projector
+//!    I - W^+ W ([`null_space_basis`]).
+//! 2. A bounding box of the polygon, exact by interval arithmetic: every
+//!    feasible lambda equals P (t - t_p) with P = (N^T N)^-1 N^T and t in the
+//!    tension box, so lambda_k lies between the sums of the smaller and of the
+//!    larger of P_ki (t_min - t_p,i), P_ki (t_max - t_p,i).
+//! 3. Sutherland-Hodgman clipping of that box by the 16 half-planes. Clipping
+//!    a convex polygon by one half-plane adds at most one vertex, so the
+//!    polygon never has more than 4 + 16 = 20 vertices; they live in a fixed
+//!    array ([`FeasiblePolygon`]). Each bound is relaxed by
+//!    [`FEASIBILITY_TOLERANCE`] times the tension scale so that a polygon that
+//!    degenerates to a segment or a point is not lost to rounding.
+//! 4. The **area centroid** of the polygon (shoelace formula about its first
+//!    vertex), or, if the area is below [`DEGENERATE_AREA`] times its squared
+//!    diameter, the midpoint of its two farthest vertices (the midpoint of a
+//!    segment, the point itself for a point).
+//! 5. t = t_p + N lambda, clamped into [t_min, t_max] (the clamp only removes
+//!    the tolerance of step 3 and rounding).
+//!
+//! The area centroid is affine-equivariant, so the tensions do not depend on
+//! which basis N of ker W is used (tested to 1e-9).
+//!
+//! # Infeasible wrenches
+//!
+//! When the polygon is empty, lambda minimises the sum of the squared bound
+//! violations
+//!
+//! ```text
+//! f(lambda) = sum_i dist(t_p,i + n_i^T lambda, [t_min, t_max])^2,
+//! ```
+//!
+//! a convex, C^1, piecewise-quadratic function of two variables, by Newton
+//! steps on the active (violated) set with Armijo backtracking (at most
+//! [`MAX_NEWTON_ITERATIONS`]); the tensions are then clamped into the box.
+//! So t_eq = t_p + N lambda* is the exact solution of W t = w nearest
+//! (Euclidean, in tension space) to the box of admissible tensions, and the
+//! returned t = clamp(t_eq) is the admissible tension vector nearest to t_eq:
+//! "closest" means the pair (exact solution, admissible tensions) at minimum
+//! Euclidean distance. The status is [`TensionStatus::Saturated`] and
+//! `wrench_residual` = |W t - w| tells how much wrench is missing.
+//!
+//! # Cost
+//!
+//! No heap allocation (fixed-size `nalgebra` types and arrays only; checked
+//! by a counting global allocator in `tests/tension_alloc.rs`); see
+//! `benches/tension.rs` for the timing.
+
+use nalgebra::{Cholesky, Const, DMatrix, DVector, Matrix2, SMatrix, Vector2, Vector6};
+use thiserror::Error;
+
+use crate::preset::{CableVector, TensionLimits, CABLES, DOF};
+
+/// Degree of redundancy m - n of CoGiRo: the dimension of ker W.
+pub const REDUNDANCY: usize = CABLES - DOF;
+/// The 6 x 8 wrench matrix W = -J^T.
+pub type WrenchMatrix = SMatrix<f64, DOF, CABLES>;
+/// An 8 x 2 basis of the null space of W.
+pub type NullSpaceBasis = SMatrix<f64, CABLES, REDUNDANCY>;
+
+/// Relative relaxation of the tension bounds when clipping the polygon,
+/// in units of max(|t_min|, |t_max|, |t_p|_inf) (5e-8 N for CoGiRo).
+pub const FEASIBILITY_TOLERANCE: f64 = 1e-11;
+/// A polygon whose area is below this times its squared diameter is treated
+/// as a segment (or a point).
+pub const DEGENERATE_AREA: f64 = 1e-9;
+/// W W^T counts as singular when the ratio of the smallest to the largest
+/// diagonal entry of its Cholesky factor is below this (condition number of
+/// W W^T above about 1e14).
+pub const SINGULAR_RATIO: f64 = 1e-7;
+/// Iteration cap of the infeasible-wrench fallback.
+pub const MAX_NEWTON_ITERATIONS: usize = 50;
+/// Vertex capacity of a [`FeasiblePolygon`]: 4 box corners + 16 clips, with margin.
+pub const POLYGON_CAPACITY: usize = 24;
+
+/// How a [`TensionSolution`] was obtained.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TensionStatus {
+    /// The wrench is feasible: W t = w and t_min <= t <= t_max; t is the
+    /// area centroid of the feasible polygon.
+    Feasible,
+    /// The wrench is not feasible within the limits: t is admissible and as
+    /// close as possible to an exact solution (see the module docs);
+    /// `wrench_residual` > 0.
+    Saturated,
+    /// W is (numerically) rank-deficient, a singular pose: no distribution is
+    /// attempted and t = t_min for every cable.
+    Singular,
+    /// Non-finite W or w, invalid limits (non-finite or t_min > t_max), or a
+    /// given basis that is not a basis of ker W: t = t_min for every cable
+    /// (0 if the limits themselves are invalid).
+    InvalidInput,
+}
+
+/// Result of a tension distribution. Always finite.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TensionSolution {
+    /// Cable tensions t [N], always within [t_min, t_max] (when the limits are valid).
+    pub tensions: CableVector,
+    /// See [`TensionStatus`].
+    pub status: TensionStatus,
+    /// |W t - w| (Euclidean) [N, N m]; `f64::INFINITY` when W or w is not finite.
+    pub wrench_residual: f64,
+    /// Null-space coordinates lambda of t = t_p + N lambda in the basis used
+    /// [N per unit of the basis vectors]; zero unless Feasible or Saturated.
+    pub lambda: Vector2<f64>,
+}
+
+impl TensionSolution {
+    /// True when the wrench was feasible.
+    pub fn is_feasible(&self) -> bool {
+        self.status == TensionStatus::Feasible
+    }
+}
+
+/// Errors of the helper functions of this module.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum TensionError {
+    /// The wrench matrix or the wrench holds a NaN or an infinity.
+    #[error("wrench matrix or wrench is not finite")]
+    NonFinite,
+    /// t_min > t_max or a limit is not finite.
+    #[error("invalid tension limits: min {min} N, max {max} N")]
+    InvalidLimits {
+        /// t_min [N].
+        min: f64,
+        /// t_max [N].
+        max: f64,
+    },
+    /// W is rank-deficient (singular pose).
+    #[error("wrench matrix is rank-deficient (singular pose)")]
+    Singular,
+    /// Sizes of W and w do not match, or fewer cables than DOFs.
+    #[error("dimension mismatch: W is {rows} x {cols}, w has {wrench} entries")]
+    Dimensions {
+        /// Rows of W (must equal the length of w).
+        rows: usize,
+        /// Columns of W, the number of cables (must be >= rows).
+        cols: usize,
+        /// Length of w.
+        wrench: usize,
+    },
+    /// The QP solver stopped without a solution nor an infeasibility certificate.
+    #[error("QP solver failed: {0}")]
+    Solver(String),
+}
+
+fn limits_valid(limits: &TensionLimits) -> bool {
+    limits.min.is_finite() && limits.max.is_finite() && limits.min <= limits.max
+}
+
+fn all_finite<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> bool {
+    m.iter().all(|v| v.is_finite())
+}
+
+/// Cholesky factor of W W^T, or `Singular`.
+fn gram_cholesky(w: &WrenchMatrix) -> Result<Cholesky<f64, Const<DOF>>, TensionError> {
+    let gram = w * w.transpose();
+    let chol = Cholesky::new(gram).ok_or(TensionError::Singular)?;
+    let l = chol.l_dirty();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    for i in 0..DOF {
+        let d = l[(i, i)].abs();
+        lo = lo.min(d);
+        hi = hi.max(d);
+    }
+    if hi <= 0.0 || lo < SINGULAR_RATIO * hi {
+        return Err(TensionError::Singular);
+    }
+    Ok(chol)
+}
+
+/// The minimum-norm solution t_p = W^+ w = W^T (W W^T)^-1 w of W t = w [N].
+pub fn particular_solution(
+    wrench_matrix: &WrenchMatrix,
+    wrench: &Vector6<f64>,
+) -> Result<CableVector, TensionError> {
+    if !all_finite(wrench_matrix) || !all_finite(wrench) {
+        return Err(TensionError::NonFinite);
+    }
+    let chol = gram_cholesky(wrench_matrix)?;
+    Ok(wrench_matrix.transpose() * chol.solve(wrench))
+}
+
+/// Orthonormal basis of ker W from the projector I - W^+ W.
+///
+/// n_1 is the largest column of the projector, normalised; n_2 the largest
+/// column after removing its n_1 component, normalised; both are then
+/// projected once more onto ker W and re-orthonormalised, which makes
+/// |W N| of the order of 1e-16 |W|. The column choice makes the basis
+/// piecewise continuous in W; the tensions do not depend on the basis.
+fn basis_from_cholesky(w: &WrenchMatrix, chol: &Cholesky<f64, Const<DOF>>) -> NullSpaceBasis {
+    let x = chol.solve(w); // (W W^T)^-1 W, 6 x 8
+    let projector = SMatrix::<f64, CABLES, CABLES>::identity() - w.transpose() * x;
+    let mut best = (0, -1.0);
+    for j in 0..CABLES {
+        let n = projector.column(j).norm_squared();
+        if n > best.1 {
+            best = (j, n);
+        }
+    }
+    let n1 = projector.column(best.0).normalize();
+    let mut best = (CableVector::zeros(), -1.0);
+    for j in 0..CABLES {
+        let c = projector.column(j);
+        let r = c - n1 * n1.dot(&c);
+        let n = r.norm_squared();
+        if n > best.1 {
+            best = (r, n);
+        }
+    }
+    let n2 = best.0.normalize();
+    // One more projection onto ker W, then Gram-Schmidt.
+    let refine = |v: CableVector| v - w.transpose() * chol.solve(&(w * v));
+    let n1 = refine(n1).normalize();
+    let n2 = refine(n2);
+    let n2 = (n2 - n1 * n1.dot(&n2)).normalize();
+    NullSpaceBasis::from_columns(&[n1, n2])
+}
+
+/// An orthonormal 8 x 2 basis N of ker W (W N = 0 to about 1e-15 |W|).
+///
+/// Errors: `NonFinite` for a NaN/infinite W, `Singular` when W is
+/// rank-deficient (then ker W has dimension > 2).
+pub fn null_space_basis(wrench_matrix: &WrenchMatrix) -> Result<NullSpaceBasis, TensionError> {
+    if !all_finite(wrench_matrix) {
+        return Err(TensionError::NonFinite);
+    }
+    let chol = gram_cholesky(wrench_matrix)?;
+    Ok(basis_from_cholesky(wrench_matrix, &chol))
+}
+
+/// A convex polygon in the lambda plane with at most [`POLYGON_CAPACITY`]
+/// vertices in counter-clockwise order, stored without heap allocation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FeasiblePolygon {
+    vertices: [Vector2<f64>; POLYGON_CAPACITY],
+    len: usize,
+}
+
+impl FeasiblePolygon {
+    /// The axis-aligned box [lo_x, hi_x] x [lo_y, hi_y] (empty if lo > hi).
+    pub fn from_box(lo: Vector2<f64>, hi: Vector2<f64>) -> Self {
+        let mut vertices = [Vector2::zeros(); POLYGON_CAPACITY];
+        if lo.x.is_nan()
+            || lo.y.is_nan()
+            || hi.x.is_nan()
+            || hi.y.is_nan()
+            || lo.x > hi.x
+            || lo.y > hi.y
+        {
+            return Self { vertices, len: 0 };
+        }
+        vertices[0] = Vector2::new(lo.x, lo.y);
+        vertices[1] = Vector2::new(hi.x, lo.y);
+        vertices[2] = Vector2::new(hi.x, hi.y);
+        vertices[3] = Vector2::new(lo.x, hi.y);
+        Self { vertices, len: 4 }
+    }
+
+    /// The vertices, counter-clockwise (consecutive duplicates possible).
+    pub fn vertices(&self) -> &[Vector2<f64>] {
+        &self.vertices[..self.len]
+    }
+
+    /// True when nothing is left.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Keeps the part where a . lambda <= c (Sutherland-Hodgman step).
+    pub fn clip(&mut self, a: &Vector2<f64>, c: f64) {
+        if self.len == 0 {
+            return;
+        }
+        let input = self.vertices;
+        let n = self.len;
+        let mut len = 0;
+        let mut push = |v: Vector2<f64>, vertices: &mut [Vector2<f64>; POLYGON_CAPACITY]| {
+            // Exact arithmetic never exceeds 4 + 16 vertices; rounding on
+            // nearly collinear vertices could, so extra ones are dropped.
+            if len < POLYGON_CAPACITY {
+                vertices[len] = v;
+                len += 1;
+            }
+        };
+        let mut prev = input[n - 1];
+        let mut d_prev = a.dot(&prev) - c;
+        for &cur in &input[..n] {
+            let d_cur = a.dot(&cur) - c;
+            if d_cur <= 0.0 {
+                if d_prev > 0.0 {
+                    let s = d_prev / (d_prev - d_cur);
+                    push(prev + (cur - prev) * s, &mut self.vertices);
+                }
+                push(cur, &mut self.vertices);
+            } else if d_prev <= 0.0 {
+                let s = d_prev / (d_prev - d_cur);
+                push(prev + (cur - prev) * s, &mut self.vertices);
+            }
+            prev = cur;
+            d_prev = d_cur;
+        }
+        self.len = len;
+    }
+
+    /// Signed area (positive for counter-clockwise vertices), shoelace formula.
+    pub fn area(&self) -> f64 {
+        self.moments().0
+    }
+
+    /// Area and area-weighted centroid sum about the first vertex.
+    fn moments(&self) -> (f64, Vector2<f64>) {
+        let v = self.vertices();
+        if v.len() < 3 {
+            return (0.0, Vector2::zeros());
+        }
+        let origin = v[0];
+        let mut area2 = 0.0;
+        let mut first = Vector2::zeros();
+        for k in 1..v.len() - 1 {
+            let p = v[k] - origin;
+            let q = v[k + 1] - origin;
+            let cross = p.x * q.y - p.y * q.x;
+            area2 += cross;
+            first += (p + q) * cross;
+        }
+        (0.5 * area2, first)
+    }
+
+    /// Area centroid; for a degenerate polygon (area below [`DEGENERATE_AREA`]
+    /// times the squared diameter) the midpoint of the two farthest vertices.
+    /// `None` when empty.
+    pub fn centroid(&self) -> Option<Vector2<f64>> {
+        let v = self.vertices();
+        if v.is_empty() {
+            return None;
+        }
+        let (area, first) = self.moments();
+        // Diameter estimate from the bounding box of the vertices.
+        let (mut lo, mut hi) = (v[0], v[0]);
+        for p in v {
+            lo = lo.inf(p);
+            hi = hi.sup(p);
+        }
+        let diameter2 = (hi - lo).norm_squared();
+        if area.abs() > DEGENERATE_AREA * diameter2 && area.abs() > 0.0 {
+            // sum (p + q) cross / 6 / area, with cross summed as 2 * area.
+            return Some(v[0] + first / (6.0 * area));
+        }
+        let mut best = (v[0], v[0], -1.0);
+        for (i, p) in v.iter().enumerate() {
+            for q in &v[i..] {
+                let d = (q - p).norm_squared();
+                if d > best.2 {
+                    best = (*p, *q, d);
+                }
+            }
+        }
+        Some((best.0 + best.1) * 0.5)
+    }
+}
+
+/// Tension scale used by the tolerances [N].
+fn tension_scale(tp: &CableVector, limits: &TensionLimits) -> f64 {
+    limits
+        .min
+        .abs()
+        .max(limits.max.abs())
+        .max(tp.amax())
+        .max(f64::MIN_POSITIVE)
+}
+
+/// The feasible polygon {lambda : t_min <= t_p + N lambda <= t_max}, each
+/// bound relaxed by `tolerance` [N]. Empty when infeasible. `N` must have
+/// full column rank (else the result is empty).
+pub fn feasible_polygon(
+    particular: &CableVector,
+    null_basis: &NullSpaceBasis,
+    limits: &TensionLimits,
+    tolerance: f64,
+) -> FeasiblePolygon {
+    let gram = null_basis.transpose() * null_basis;
+    let Some(gram_inv) = gram.try_inverse() else {
+        return FeasiblePolygon::from_box(Vector2::repeat(1.0), Vector2::repeat(-1.0));
+    };
+    let pinv = gram_inv * null_basis.transpose(); // 2 x 8, P N = I
+    let (mut lo, mut hi) = (Vector2::zeros(), Vector2::zeros());
+    for i in 0..CABLES {
+        let below = limits.min - tolerance - particular[i];
+        let above = limits.max + tolerance - particular[i];
+        for k in 0..REDUNDANCY {
+            let a = pinv[(k, i)] * below;
+            let b = pinv[(k, i)] * above;
+            lo[k] += a.min(b);
+            hi[k] += a.max(b);
+        }
+    }
+    // Enlarge a little so that rounding in the box never cuts the polygon.
+    let pad = (hi - lo) * 1e-3 + Vector2::repeat(f64::MIN_POSITIVE);
+    let mut polygon = FeasiblePolygon::from_box(lo - pad, hi + pad);
+    for i in 0..CABLES {
+        let n = Vector2::new(null_basis[(i, 0)], null_basis[(i, 1)]);
+        polygon.clip(&n, limits.max + tolerance - particular[i]);
+        polygon.clip(&(-n), particular[i] - limits.min + tolerance);
+        if polygon.is_empty() {
+            break;
+        }
+    }
+    polygon
+}
+
+/// Sum of squared bound violations f(lambda), its gradient and (generalised) Hessian.
+fn violation(
+    tp: &CableVector,
+    basis: &NullSpaceBasis,
+    limits: &TensionLimits,
+    lambda: &Vector2<f64>,
+) -> (f64, Vector2<f64>, Matrix2<f64>) {
+    let t = tp + basis * lambda;
+    let mut f = 0.0;
+    let mut g = Vector2::zeros();
+    let mut h = Matrix2::zeros();
+    for i in 0..CABLES {
+        let e = if t[i] < limits.min {
+            t[i] - limits.min
+        } else if t[i] > limits.max {
+            t[i] - limits.max
+        } else {
+            continue;
+        };
+        let n = Vector2::new(basis[(i, 0)], basis[(i, 1)]);
+        f += e * e;
+        g += n * (2.0 * e);
+        h += n * n.transpose() * 2.0;
+    }
+    (f, g, h)
+}
+
+/// lambda minimising the sum of squared bound violations (module docs).
+fn least_violation(
+    tp: &CableVector,
+    basis: &NullSpaceBasis,
+    limits: &TensionLimits,
+) -> Vector2<f64> {
+    let gram = basis.transpose() * basis;
+    let mu = 1e-12 * gram.trace() + f64::MIN_POSITIVE;
+    let scale = tension_scale(tp, limits);
+    let mut lambda = Vector2::zeros();
+    let (mut f, mut g, mut h) = violation(tp, basis, limits, &lambda);
+    for _ in 0..MAX_NEWTON_ITERATIONS {
+        if f <= 0.0 {
+            break;
+        }
+        let Some(inv) = (h + Matrix2::identity() * mu).try_inverse() else {
+            break;
+        };
+        let step = -(inv * g);
+        let slope = g.dot(&step);
+        if slope.is_nan() || slope >= 0.0 {
+            break;
+        }
+        let mut alpha = 1.0;
+        let mut accepted = None;
+        for _ in 0..60 {
+            let candidate = lambda + step * alpha;
+            let next = violation(tp, basis, limits, &candidate);
+            if next.0 <= f + 1e-4 * alpha * slope {
+                accepted = Some((candidate, next));
+                break;
+            }
+            alpha *= 0.5;
+        }
+        let Some((candidate, next)) = accepted else {
+            break;
+        };
+        let moved = (basis * (candidate - lambda)).amax();
+        lambda = candidate;
+        (f, g, h) = next;
+        if moved <= 1e-14 * scale {
+            break;
+        }
+    }
+    lambda
+}
+
+fn clamp(t: &CableVector, limits: &TensionLimits) -> CableVector {
+    t.map(|v| v.clamp(limits.min, limits.max))
+}
+
+fn fallback(
+    wrench_matrix: &WrenchMatrix,
+    wrench: &Vector6<f64>,
+    limits: &TensionLimits,
+    status: TensionStatus,
+) -> TensionSolution {
+    let tensions = if limits_valid(limits) {
+        CableVector::repeat(limits.min)
+    } else {
+        CableVector::zeros()
+    };
+    let residual = (wrench_matrix * tensions - wrench).norm();
+    TensionSolution {
+        tensions,
+        status,
+        wrench_residual: if residual.is_finite() {
+            residual
+        } else {
+            f64::INFINITY
+        },
+        lambda: Vector2::zeros(),
+    }
+}
+
+fn solve(
+    wrench_matrix: &WrenchMatrix,
+    wrench: &Vector6<f64>,
+    tp: &CableVector,
+    basis: &NullSpaceBasis,
+    limits: &TensionLimits,
+) -> TensionSolution {
+    let tolerance = FEASIBILITY_TOLERANCE * tension_scale(tp, limits);
+    let polygon = feasible_polygon(tp, basis, limits, tolerance);
+    let (lambda, status) = match polygon.centroid() {
+        Some(c) => (c, TensionStatus::Feasible),
+        None => (least_violation(tp, basis, limits), TensionStatus::Saturated),
+    };
+    let tensions = clamp(&(tp + basis * lambda), limits);
+    TensionSolution {
+        tensions,
+        status,
+        wrench_residual: (wrench_matrix * tensions - wrench).norm(),
+        lambda,
+    }
+}
+
+/// Tension distribution of eq. (25) by the feasible-polygon centroid method
+/// (module docs), with the null-space basis of [`null_space_basis`].
+///
+/// `wrench_matrix` is W = -J^T, `wrench` the generalised force w [N, N m]
+/// the cables must produce (W t = w), `limits` the admissible tensions [N].
+/// Never panics, never returns NaN; allocation-free.
+pub fn distribute(
+    wrench_matrix: &WrenchMatrix,
+    wrench: &Vector6<f64>,
+    limits: &TensionLimits,
+) -> TensionSolution {
+    if !limits_valid(limits) || !all_finite(wrench_matrix) || !all_finite(wrench) {
+        return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
+    }
+    let Ok(chol) = gram_cholesky(wrench_matrix) else {
+        return fallback(wrench_matrix, wrench, limits, TensionStatus::Singular);
+    };
+    let tp = wrench_matrix.transpose() * chol.solve(wrench);
+    let basis = basis_from_cholesky(wrench_matrix, &chol);
+    solve(wrench_matrix, wrench, &tp, &basis, limits)
+}
+
+/// As [`distribute`] with a caller-supplied basis N of ker W (any full-rank
+/// 8 x 2 matrix with W N = 0; `lambda` is then in its coordinates).
+/// A basis that is rank-deficient, non-finite or with |W N| above 1e-8
+/// |W| |N| gives [`TensionStatus::InvalidInput`].
+pub fn distribute_with_basis(
+    wrench_matrix: &WrenchMatrix,
+    wrench: &Vector6<f64>,
+    null_basis: &NullSpaceBasis,
+    limits: &TensionLimits,
+) -> TensionSolution {
+    if !limits_valid(limits) || !all_finite(wrench_matrix) || !all_finite(wrench) {
+        return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
+    }
+    let Ok(chol) = gram_cholesky(wrench_matrix) else {
+        return fallback(wrench_matrix, wrench, limits, TensionStatus::Singular);
+    };
+    if !all_finite(null_basis) {
+        return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
+    }
+    let gram = null_basis.transpose() * null_basis;
+    let det = gram.determinant();
+    let residual = (wrench_matrix * null_basis).norm();
+    if det.is_nan()
+        || det <= 1e-20 * gram.trace() * gram.trace()
+        || residual > 1e-8 * wrench_matrix.norm() * null_basis.norm()
+    {
+        return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
+    }
+    let tp = wrench_matrix.transpose() * chol.solve(wrench);
+    solve(wrench_matrix, wrench, &tp, null_basis, limits)
+}
+
+/// General tension distribution for any number of cables m >= n (the
+/// cross-check of the tests; heap-allocating, not for the control loop):
+///
+/// ```text
+/// min |t - t_mid|^2   s.t.   W t = w,   t_min <= t <= t_max,   t_mid = (t_min + t_max) / 2,
+/// ```
+///
+/// solved by the Clarabel interior-point solver in the scaled variable
+/// s = (t - t_mid) / h, h = (t_max - t_min) / 2, so that s is in [-1, 1].
+/// `Ok(Some(t))` for a feasible wrench, `Ok(None)` when the solver certifies
+/// infeasibility, `Err` for bad input or a solver failure.
+pub fn general_qp(
+    wrench_matrix: &DMatrix<f64>,
+    wrench: &DVector<f64>,
+    limits: &TensionLimits,
+) -> Result<Option<DVector<f64>>, TensionError> {
+    use clarabel::algebra::CscMatrix;
+    use clarabel::solver::{
+        DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT,
+    };
+
+    let (rows, m) = wrench_matrix.shape();
+    if rows != wrench.len() || m < rows || m == 0 {
+        return Err(TensionError::Dimensions {
+            rows,
+            cols: m,
+            wrench: wrench.len(),
+        });
+    }
+    if !limits_valid(limits) {
+        return Err(TensionError::InvalidLimits {
+            min: limits.min,
+            max: limits.max,
+        });
+    }
+    if !wrench_matrix
+        .iter()
+        .chain(wrench.iter())
+        .all(|v| v.is_finite())
+    {
+        return Err(TensionError::NonFinite);
+    }
+    let mid = 0.5 * (limits.min + limits.max);
+    let half = 0.5 * (limits.max - limits.min);
+    let t_mid = DVector::from_element(m, mid);
+    let rhs = wrench - wrench_matrix * &t_mid;
+    if half <= 0.0 {
+        // A single admissible tension vector.
+        let scale = wrench.amax().max(wrench_matrix.amax() * mid.abs()).max(1.0);
+        return Ok((rhs.amax() <= 1e-9 * scale).then_some(t_mid));
+    }
+    // Equality rows scaled to unit norm (row scaling leaves W t = w unchanged).
+    let mut a_eq = wrench_matrix * half;
+    let mut b_eq = rhs;
+    for r in 0..rows {
+        let norm = a_eq.row(r).norm();
+        if norm > 0.0 {
+            a_eq.row_mut(r).scale_mut(1.0 / norm);
+            b_eq[r] /= norm;
+        }
+    }
+    // Constraint rows: [W h; I; -I] s (+ slack) = [b; 1; 1].
+    let mut a = DMatrix::<f64>::zeros(rows + 2 * m, m);
+    a.view_mut((0, 0), (rows, m)).copy_from(&a_eq);
+    for i in 0..m {
+        a[(rows + i, i)] = 1.0;
+        a[(rows + m + i, i)] = -1.0;
+    }
+    let mut b = vec![1.0; rows + 2 * m];
+    b[..rows].copy_from_slice(b_eq.as_slice());
+    let dense_to_csc = |mat: &DMatrix<f64>| {
+        let (nr, nc) = mat.shape();
+        let mut colptr = Vec::with_capacity(nc + 1);
+        let mut rowval = Vec::new();
+        let mut nzval = Vec::new();
+        colptr.push(0);
+        for j in 0..nc {
+            for i in 0..nr {
+                let v = mat[(i, j)];
+                if v != 0.0 {
+                    rowval.push(i);
+                    nzval.push(v);
+                }
+            }
+            colptr.push(rowval.len());
+        }
+        CscMatrix::new(nr, nc, colptr, rowval, nzval)
+    };
+    let p = dense_to_csc(&DMatrix::identity(m, m));
+    let a = dense_to_csc(&a);
+    let q = vec![0.0; m];
+    let cones = [ZeroConeT(rows), NonnegativeConeT(2 * m)];
+    let settings = DefaultSettings {
+        verbose: false,
+        ..DefaultSettings::default()
+    };
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings)
+        .map_err(|e| TensionError::Solver(e.to_string()))?;
+    solver.solve();
+    match solver.solution.status {
+        SolverStatus::Solved | SolverStatus::AlmostSolved => {
+            let s = DVector::from_column_slice(&solver.solution.x);
+            let t = (t_mid + s * half).map(|v| v.clamp(limits.min, limits.max));
+            Ok(Some(t))
+        }
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Ok(None),
+        other => Err(TensionError::Solver(other.to_string())),
+    }
+}

@@ -1,0 +1,2 @@
+//! Benchmark of the tension distribution (filled in below).
+fn main() {}
