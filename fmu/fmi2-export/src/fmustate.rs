@@ -70,7 +70,7 @@ pub(crate) fn decode<T: DeserializeOwned>(guid: &str, mut bytes: &[u8]) -> Resul
     let m = u64::from_le_bytes(l);
     if m != bytes.len() as u64 {
         return Err(format!(
-            "payload length {m} but {} bytes follow",
+            "the serialized FMU state is truncated or too long (payload length {m}, {} bytes follow)",
             bytes.len()
         ));
     }
