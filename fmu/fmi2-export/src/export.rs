@@ -42,6 +42,7 @@ macro_rules! export_fmu {
                 nCategories: usize,
                 categories: *const fmi2String,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::set_debug_logging::<M>(c, loggingOn, nCategories, categories) }
             }
             #[unsafe(no_mangle)]
@@ -54,6 +55,7 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 loggingOn: fmi2Boolean,
             ) -> fmi2Component {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe {
                     ffi::instantiate::<M>(
                         instanceName,
@@ -68,6 +70,7 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::free_instance::<M>(c) }
             }
             #[unsafe(no_mangle)]
@@ -79,6 +82,7 @@ macro_rules! export_fmu {
                 stopTimeDefined: fmi2Boolean,
                 stopTime: fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe {
                     ffi::setup_experiment::<M>(
                         c,
@@ -92,18 +96,22 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::enter_initialization_mode::<M>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::exit_initialization_mode::<M>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::terminate::<M>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::reset::<M>(c) }
             }
             #[unsafe(no_mangle)]
@@ -113,6 +121,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_real::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -122,6 +131,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_integer::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -131,6 +141,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_boolean::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -140,6 +151,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2String,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_string::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -149,6 +161,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::set_real::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -158,6 +171,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::set_integer::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -167,6 +181,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::set_boolean::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -176,6 +191,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2String,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::set_string::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
@@ -183,6 +199,7 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 FMUstate: *mut fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_fmu_state::<M>(c, FMUstate) }
             }
             #[unsafe(no_mangle)]
@@ -190,6 +207,7 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 FMUstate: fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::set_fmu_state::<M>(c, FMUstate) }
             }
             #[unsafe(no_mangle)]
@@ -197,6 +215,7 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 FMUstate: *mut fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::free_fmu_state::<M>(c, FMUstate) }
             }
             #[unsafe(no_mangle)]
@@ -205,6 +224,7 @@ macro_rules! export_fmu {
                 FMUstate: fmi2FMUstate,
                 size: *mut usize,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::serialized_fmu_state_size::<M>(c, FMUstate, size) }
             }
             #[unsafe(no_mangle)]
@@ -214,6 +234,7 @@ macro_rules! export_fmu {
                 serializedState: *mut fmi2Byte,
                 size: usize,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::serialize_fmu_state::<M>(c, FMUstate, serializedState, size) }
             }
             #[unsafe(no_mangle)]
@@ -223,6 +244,7 @@ macro_rules! export_fmu {
                 size: usize,
                 FMUstate: *mut fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::de_serialize_fmu_state::<M>(c, serializedState, size, FMUstate) }
             }
             #[unsafe(no_mangle)]
@@ -235,6 +257,7 @@ macro_rules! export_fmu {
                 dvKnown: *const fmi2Real,
                 dvUnknown: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe {
                     ffi::get_directional_derivative::<M>(
                         c,
@@ -255,6 +278,7 @@ macro_rules! export_fmu {
                 order: *const fmi2Integer,
                 value: *const fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::set_real_input_derivatives::<M>(c, vr, nvr, order, value) }
             }
             #[unsafe(no_mangle)]
@@ -265,6 +289,7 @@ macro_rules! export_fmu {
                 order: *const fmi2Integer,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_real_output_derivatives::<M>(c, vr, nvr, order, value) }
             }
             #[unsafe(no_mangle)]
@@ -274,6 +299,7 @@ macro_rules! export_fmu {
                 communicationStepSize: fmi2Real,
                 noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe {
                     ffi::do_step::<M>(
                         c,
@@ -285,6 +311,7 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::cancel_step::<M>(c) }
             }
             #[unsafe(no_mangle)]
@@ -293,6 +320,7 @@ macro_rules! export_fmu {
                 s: fmi2StatusKind,
                 value: *mut fmi2Status,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_status::<M>(c, s, value) }
             }
             #[unsafe(no_mangle)]
@@ -301,6 +329,7 @@ macro_rules! export_fmu {
                 s: fmi2StatusKind,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_real_status::<M>(c, s, value) }
             }
             #[unsafe(no_mangle)]
@@ -309,6 +338,7 @@ macro_rules! export_fmu {
                 s: fmi2StatusKind,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_integer_status::<M>(c, s, value) }
             }
             #[unsafe(no_mangle)]
@@ -317,6 +347,7 @@ macro_rules! export_fmu {
                 s: fmi2StatusKind,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_boolean_status::<M>(c, s, value) }
             }
             #[unsafe(no_mangle)]
@@ -325,12 +356,14 @@ macro_rules! export_fmu {
                 s: fmi2StatusKind,
                 value: *mut fmi2String,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::get_string_status::<M>(c, s, value) }
             }
 
             // Model Exchange only: logged, fmi2Error.
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::model_exchange_only::<M>(c, "fmi2EnterEventMode") }
             }
             #[unsafe(no_mangle)]
@@ -338,10 +371,12 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 _eventInfo: ffi::EventInfoPtr,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::model_exchange_only::<M>(c, "fmi2NewDiscreteStates") }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::model_exchange_only::<M>(c, "fmi2EnterContinuousTimeMode") }
             }
             #[unsafe(no_mangle)]
@@ -351,10 +386,12 @@ macro_rules! export_fmu {
                 _enterEventMode: *mut fmi2Boolean,
                 _terminateSimulation: *mut fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::model_exchange_only::<M>(c, "fmi2CompletedIntegratorStep") }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _time: fmi2Real) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::model_exchange_only::<M>(c, "fmi2SetTime") }
             }
             #[unsafe(no_mangle)]
@@ -363,6 +400,7 @@ macro_rules! export_fmu {
                 _x: *const fmi2Real,
                 _nx: usize,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::model_exchange_only::<M>(c, "fmi2SetContinuousStates") }
             }
             #[unsafe(no_mangle)]
@@ -371,6 +409,7 @@ macro_rules! export_fmu {
                 _derivatives: *mut fmi2Real,
                 _nx: usize,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::model_exchange_only::<M>(c, "fmi2GetDerivatives") }
             }
             #[unsafe(no_mangle)]
@@ -379,6 +418,7 @@ macro_rules! export_fmu {
                 _eventIndicators: *mut fmi2Real,
                 _ni: usize,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::model_exchange_only::<M>(c, "fmi2GetEventIndicators") }
             }
             #[unsafe(no_mangle)]
@@ -387,6 +427,7 @@ macro_rules! export_fmu {
                 _x: *mut fmi2Real,
                 _nx: usize,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::model_exchange_only::<M>(c, "fmi2GetContinuousStates") }
             }
             #[unsafe(no_mangle)]
@@ -395,6 +436,7 @@ macro_rules! export_fmu {
                 _x_nominal: *mut fmi2Real,
                 _nx: usize,
             ) -> fmi2Status {
+                // SAFETY: forwards the importer's arguments under the FMI 2.0 contract documented in `ffi`.
                 unsafe { ffi::model_exchange_only::<M>(c, "fmi2GetNominalsOfContinuousStates") }
             }
         }
