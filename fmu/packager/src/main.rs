@@ -83,9 +83,11 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, String> {
 
 /// The workspace root: `--workspace`, else two levels above this crate.
 fn workspace_root(a: &Args) -> PathBuf {
-    a.workspace
+    let root = a
+        .workspace
         .clone()
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../.."))
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../.."));
+    root.canonicalize().unwrap_or(root)
 }
 
 fn build(workspace: &Path, id: &str) -> Result<(), String> {
