@@ -6,9 +6,11 @@
 //! convention and every deviation from the printed paper.
 #![forbid(unsafe_code)]
 
+pub mod control;
 pub mod dynamics;
 pub mod kinematics;
 pub mod ode;
+pub mod plant;
 pub mod preset;
 pub mod tension;
 pub mod trajectory;

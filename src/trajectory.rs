@@ -77,7 +77,7 @@ pub struct TrajectorySample {
 }
 
 /// The whole multi-segment trajectory, built once, sampled without allocation.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Trajectory {
     /// The poses x_0 .. x_{n-1} [m, rad].
     poses: Vec<Vector6<f64>>,

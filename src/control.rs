@@ -1,0 +1,330 @@
+//! Adaptive non-singular terminal sliding mode controller, eqs. (36), (49)-(52),
+//! with the tension distribution of eq. (25) (see docs/model.md for the signs).
+//!
+//! One control update, at time t with the measured pose x and rates x_dot:
+//! - e = x - x_d, e_dot = x_dot - x_d_dot;
+//! - s = e + beta |e_dot|^gamma sign(e_dot) (36);
+//! - v = x_d_ddot - 1/(beta gamma) |e_dot|^(2 - gamma) sign(e_dot) (50);
+//! - u_s = -K1 s - K2 |s|^rho sign(s) (51);
+//! - F_ext = Phi(x, x_dot, v) chi_hat + u_s (49);
+//! - the platform part w = Phi_p chi_hat_p + u_s is distributed on the cables
+//!   (-J^T t = w, t in [t_min, t_max]) and the torques are
+//!   Gamma = R t - Phi_a chi_hat_a, so that -J^T R^-1 Gamma = F_ext;
+//! - chi_hat_dot = -beta gamma Lambda Phi^T (|e_dot|^(gamma - 1) o s), the
+//!   corrected eq. (52).
+
+use nalgebra::Vector6;
+use serde::{Deserialize, Serialize};
+
+use crate::dynamics::{platform_regressor, WinchMotion};
+use crate::kinematics::{orientation_margin, CableState};
+use crate::preset::{
+    CableVector, ControllerGains, ParameterVector, RobotParameters, TrajectorySpec, CABLES,
+    PLATFORM_PARAMETERS,
+};
+use crate::tension::{distribute, TensionStatus};
+use crate::trajectory::{Trajectory, TrajectoryError, TrajectorySample};
+
+/// Everything the controller is configured with.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControllerConfig {
+    /// The controller's own model of the robot. Only the geometry, the winch
+    /// ratios, gravity, the friction-sign width and the tension limits are
+    /// read; the inertial and friction parameters come from `chi_hat_start`.
+    pub model: RobotParameters,
+    /// beta, gamma, rho, K1, K2, Lambda.
+    pub gains: ControllerGains,
+    /// Initial estimate of chi = [chi_p; I_a; F_v; F_c].
+    pub chi_hat_start: ParameterVector,
+    /// The reference trajectory.
+    pub trajectory: TrajectorySpec,
+}
+
+/// A configuration value out of its range.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ControlError {
+    /// A named parameter is invalid.
+    #[error("{name} = {value} is invalid: {reason}")]
+    InvalidParameter {
+        /// Parameter name as in the FMU interface.
+        name: String,
+        /// Offending value.
+        value: f64,
+        /// What is expected.
+        reason: &'static str,
+    },
+    /// The trajectory specification is invalid.
+    #[error("trajectory: {0}")]
+    Trajectory(#[from] TrajectoryError),
+}
+
+fn invalid(name: impl Into<String>, value: f64, reason: &'static str) -> ControlError {
+    ControlError::InvalidParameter {
+        name: name.into(),
+        value,
+        reason,
+    }
+}
+
+/// Result of one control update.
+#[derive(Clone, Copy, Debug)]
+pub struct ControlOutput {
+    /// Motor torques Gamma, positive when winding in [N m].
+    pub torque: CableVector,
+    /// Cable tensions the torques are meant to produce [N].
+    pub tension_command: CableVector,
+    /// Desired pose, rates and accelerations.
+    pub desired: TrajectorySample,
+    /// e = x - x_d [m, rad].
+    pub tracking_error: Vector6<f64>,
+    /// e_dot [m/s, rad/s].
+    pub error_rate: Vector6<f64>,
+    /// s of eq. (36).
+    pub sliding_variable: Vector6<f64>,
+    /// chi_hat_dot of the corrected eq. (52).
+    pub chi_hat_rate: ParameterVector,
+    /// Whether the platform wrench was feasible within the tension limits.
+    pub tension_status: TensionStatus,
+    /// |W t - w| of the distribution [N, N m]: 0 when feasible.
+    pub wrench_residual: f64,
+}
+
+/// `|x|^p sign(x)`, with 0 at 0.
+#[inline]
+fn signed_power(x: f64, p: f64) -> f64 {
+    if x == 0.0 {
+        0.0
+    } else {
+        x.abs().powf(p).copysign(x)
+    }
+}
+
+/// The adaptive NTSM controller: configuration, trajectory and the estimate chi_hat.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AdaptiveNtsm {
+    config: ControllerConfig,
+    trajectory: Trajectory,
+    chi_hat: ParameterVector,
+}
+
+impl AdaptiveNtsm {
+    /// Checks the configuration and builds the controller.
+    pub fn new(config: ControllerConfig) -> Result<Self, ControlError> {
+        let g = &config.gains;
+        if !(g.beta.is_finite() && g.beta > 0.0) {
+            return Err(invalid("beta", g.beta, "must be > 0"));
+        }
+        if !(g.gamma > 1.0 && g.gamma < 2.0) {
+            return Err(invalid("gamma", g.gamma, "must be in (1, 2)"));
+        }
+        if !(g.rho > 0.0 && g.rho < 1.0) {
+            return Err(invalid("rho", g.rho, "must be in (0, 1)"));
+        }
+        for i in 0..6 {
+            if !(g.k1[i].is_finite() && g.k1[i] > 0.0) {
+                return Err(invalid(format!("K1[{}]", i + 1), g.k1[i], "must be > 0"));
+            }
+            if !(g.k2[i].is_finite() && g.k2[i] > 0.0) {
+                return Err(invalid(format!("K2[{}]", i + 1), g.k2[i], "must be > 0"));
+            }
+        }
+        for (i, &l) in g.lambda.iter().enumerate() {
+            if !(l.is_finite() && l >= 0.0) {
+                return Err(invalid(format!("Lambda[{}]", i + 1), l, "must be >= 0"));
+            }
+        }
+        for (i, &c) in config.chi_hat_start.iter().enumerate() {
+            if !c.is_finite() {
+                return Err(invalid(
+                    format!("chi_hat_start[{}]", i + 1),
+                    c,
+                    "must be finite",
+                ));
+            }
+        }
+        let limits = &config.model.tension_limits;
+        if !(limits.min.is_finite() && limits.min >= 0.0) {
+            return Err(invalid("t_min", limits.min, "must be finite and >= 0"));
+        }
+        if !(limits.max.is_finite() && limits.max > limits.min) {
+            return Err(invalid("t_max", limits.max, "must be finite and > t_min"));
+        }
+        validate_known_model(&config.model)?;
+        let trajectory = Trajectory::new(&config.trajectory)?;
+        for (k, pose) in trajectory.poses().iter().enumerate() {
+            if orientation_margin(pose) < 0.1 {
+                return Err(invalid(
+                    format!("trajectory pose {k} theta"),
+                    pose[4],
+                    "too close to the Euler-angle singularity |theta| = 90 deg",
+                ));
+            }
+        }
+        let chi_hat = config.chi_hat_start;
+        Ok(Self {
+            config,
+            trajectory,
+            chi_hat,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &ControllerConfig {
+        &self.config
+    }
+
+    /// The reference trajectory.
+    pub fn trajectory(&self) -> &Trajectory {
+        &self.trajectory
+    }
+
+    /// The current estimate chi_hat.
+    pub fn chi_hat(&self) -> &ParameterVector {
+        &self.chi_hat
+    }
+
+    /// Puts the estimate back to `chi_hat_start`.
+    pub fn reset_estimate(&mut self) {
+        self.chi_hat = self.config.chi_hat_start;
+    }
+
+    /// Replaces the gains (tunable during a simulation).
+    pub fn set_gains(&mut self, gains: ControllerGains) -> Result<(), ControlError> {
+        let mut config = self.config.clone();
+        config.gains = gains;
+        let checked = Self::new(config)?;
+        self.config = checked.config;
+        Ok(())
+    }
+
+    /// One control update at time `t` [s] from the measured pose and rates.
+    pub fn compute(&self, t: f64, pose: &Vector6<f64>, velocity: &Vector6<f64>) -> ControlOutput {
+        let ControllerGains {
+            beta,
+            gamma,
+            rho,
+            k1,
+            k2,
+            lambda,
+        } = &self.config.gains;
+        let model = &self.config.model;
+        let desired = self.trajectory.sample(t);
+        let e = pose - desired.position;
+        let e_dot = velocity - desired.velocity;
+
+        let s = Vector6::from_fn(|i, _| e[i] + beta * signed_power(e_dot[i], *gamma));
+        let v = Vector6::from_fn(|i, _| {
+            desired.acceleration[i] - signed_power(e_dot[i], 2.0 - gamma) / (beta * gamma)
+        });
+        let u_s = Vector6::from_fn(|i, _| -k1[i] * s[i] - k2[i] * signed_power(s[i], *rho));
+
+        let cables = CableState::new(&model.geometry, pose);
+        let angles = pose.fixed_rows::<3>(3).into_owned();
+        let phi_p = platform_regressor(&cables, pose, velocity, &v, &model.gravity);
+        let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
+        let ratio = &model.winches.ratio;
+        let winch = WinchMotion::new(
+            &model.winches,
+            model.friction_speed,
+            &cables.cable_speeds(velocity),
+            &(cables.jacobian * v + cables.jacobian_rate_times_velocity(&angles, velocity)),
+        );
+        let ia = self.chi_hat.fixed_rows::<CABLES>(PLATFORM_PARAMETERS);
+        let fv = self
+            .chi_hat
+            .fixed_rows::<CABLES>(PLATFORM_PARAMETERS + CABLES);
+        let fc = self
+            .chi_hat
+            .fixed_rows::<CABLES>(PLATFORM_PARAMETERS + 2 * CABLES);
+        // Phi_a chi_hat_a: what the winches need on top of R t [N m].
+        let winch_torque = ia.component_mul(&winch.acceleration)
+            + fv.component_mul(&winch.speed)
+            + fc.component_mul(&winch.friction_sign);
+
+        let platform_wrench = phi_p * chi_p + u_s;
+        let solution = distribute(
+            &cables.wrench_matrix(),
+            &platform_wrench,
+            &model.tension_limits,
+        );
+        let torque = ratio.component_mul(&solution.tensions) - winch_torque;
+
+        // chi_hat_dot = -beta gamma Lambda Phi^T y with y = |e_dot|^(gamma-1) o s.
+        let y = Vector6::from_fn(|i, _| e_dot[i].abs().powf(gamma - 1.0) * s[i]);
+        let mut rate = ParameterVector::zeros();
+        rate.fixed_rows_mut::<PLATFORM_PARAMETERS>(0)
+            .copy_from(&(phi_p.transpose() * y));
+        // Winch columns of Phi are J_i^T / r_i times q_ddot_i, q_dot_i, sigma_i.
+        let z = (cables.jacobian * y).component_div(ratio);
+        rate.fixed_rows_mut::<CABLES>(PLATFORM_PARAMETERS)
+            .copy_from(&z.component_mul(&winch.acceleration));
+        rate.fixed_rows_mut::<CABLES>(PLATFORM_PARAMETERS + CABLES)
+            .copy_from(&z.component_mul(&winch.speed));
+        rate.fixed_rows_mut::<CABLES>(PLATFORM_PARAMETERS + 2 * CABLES)
+            .copy_from(&z.component_mul(&winch.friction_sign));
+        let chi_hat_rate = -rate.component_mul(lambda) * (beta * gamma);
+
+        ControlOutput {
+            torque,
+            tension_command: solution.tensions,
+            desired,
+            tracking_error: e,
+            error_rate: e_dot,
+            sliding_variable: s,
+            chi_hat_rate,
+            tension_status: solution.status,
+            wrench_residual: solution.wrench_residual,
+        }
+    }
+
+    /// Integrates the adaptation law over `h` [s] (explicit Euler with the rate
+    /// of the last update, i.e. the inputs held over the step).
+    pub fn advance(&mut self, output: &ControlOutput, h: f64) {
+        self.chi_hat += output.chi_hat_rate * h;
+    }
+}
+
+/// Checks the parts of a robot model that both plant and controller rely on.
+pub fn validate_known_model(model: &RobotParameters) -> Result<(), ControlError> {
+    for i in 0..CABLES {
+        let r = model.winches.ratio[i];
+        if !(r.is_finite() && r > 0.0) {
+            return Err(invalid(format!("r[{}]", i + 1), r, "must be > 0"));
+        }
+        for k in 0..3 {
+            let a = model.geometry.base_points[i][k];
+            if !a.is_finite() {
+                return Err(invalid(
+                    format!("base_point[{},{}]", i + 1, k + 1),
+                    a,
+                    "must be finite",
+                ));
+            }
+            let b = model.geometry.platform_points[i][k];
+            if !b.is_finite() {
+                return Err(invalid(
+                    format!("platform_point[{},{}]", i + 1, k + 1),
+                    b,
+                    "must be finite",
+                ));
+            }
+        }
+    }
+    for k in 0..3 {
+        if !model.gravity[k].is_finite() {
+            return Err(invalid(
+                format!("gravity[{}]", k + 1),
+                model.gravity[k],
+                "must be finite",
+            ));
+        }
+    }
+    if !(model.friction_speed.is_finite() && model.friction_speed > 0.0) {
+        return Err(invalid(
+            "friction_speed",
+            model.friction_speed,
+            "must be > 0",
+        ));
+    }
+    Ok(())
+}

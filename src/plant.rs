@@ -1,0 +1,401 @@
+//! The CoGiRo plant: rigid cables, winches with inertia and friction, a
+//! payload that can be attached and released, integrated with error control.
+//!
+//! The state is [x; x_dot] (12). Over one step the motor torques and the
+//! disturbance are held constant (zero-order hold, as an FMI master gives
+//! them). The integration stops exactly at the payload attach and release
+//! instants, where the platform's inertial parameters switch.
+
+use nalgebra::{SVector, Vector6};
+use serde::{Deserialize, Serialize};
+
+use crate::control::{validate_known_model, ControlError};
+use crate::dynamics::{forward_dynamics, DynamicsError};
+use crate::kinematics::{orientation_margin, winch_angles, CableState};
+use crate::ode::{integrate, IntegrationError, Statistics, Tolerance};
+use crate::preset::{CableVector, InertialParameters, RobotParameters};
+
+/// State of the integrator: [x; x_dot].
+pub type PlantState = SVector<f64, 12>;
+
+/// When the payload is on the platform.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PayloadSchedule {
+    /// Whether a payload is attached at all (false: the paper's Case A).
+    pub enabled: bool,
+    /// Attach instant [s]: from then on the platform has chi_PL.
+    pub attach_time: f64,
+    /// Release instant [s]: from then on the platform is back to chi_PNL.
+    pub release_time: f64,
+}
+
+/// Smallest |cos(theta)| the plant accepts before it stops with an error.
+pub const MIN_ORIENTATION_MARGIN: f64 = 0.05;
+
+/// Everything the plant is configured with.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlantConfig {
+    /// True parameters of the robot.
+    pub robot: RobotParameters,
+    /// Payload attach/release schedule.
+    pub payload: PayloadSchedule,
+    /// Initial pose [m, rad].
+    pub pose_start: Vector6<f64>,
+    /// Initial pose rates [m/s, rad/s].
+    pub velocity_start: Vector6<f64>,
+    /// Error tolerances of the integrator.
+    pub tolerance: Tolerance,
+}
+
+/// Why the plant refused a configuration or a step.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PlantError {
+    /// A parameter is out of range.
+    #[error(transparent)]
+    Parameter(#[from] ControlError),
+    /// The orientation is too close to the Euler-angle singularity.
+    #[error("orientation theta = {theta} rad is too close to the Euler-angle singularity (|cos theta| < {MIN_ORIENTATION_MARGIN})")]
+    NearSingularOrientation {
+        /// Pitch angle reached [rad].
+        theta: f64,
+    },
+    /// The dynamics could not be evaluated.
+    #[error(transparent)]
+    Dynamics(#[from] DynamicsError),
+    /// The integrator failed.
+    #[error("integration failed: {0}")]
+    Integration(String),
+    /// An input is not finite.
+    #[error("input {name} = {value} is not finite")]
+    NonFiniteInput {
+        /// Input name as in the FMU interface.
+        name: String,
+        /// Its value.
+        value: f64,
+    },
+}
+
+/// What the plant shows the outside world at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantOutputs {
+    /// x [m, rad].
+    pub pose: Vector6<f64>,
+    /// x_dot [m/s, rad/s].
+    pub velocity: Vector6<f64>,
+    /// x_ddot [m/s^2, rad/s^2].
+    pub acceleration: Vector6<f64>,
+    /// Cable tensions t [N].
+    pub tensions: CableVector,
+    /// Cable lengths L [m].
+    pub cable_lengths: CableVector,
+    /// Cable speeds L_dot [m/s].
+    pub cable_speeds: CableVector,
+    /// Winch angles q = L / r [rad].
+    pub winch_angles: CableVector,
+    /// Winch speeds q_dot [rad/s].
+    pub winch_speeds: CableVector,
+    /// Number of cables whose rigid-cable tension is negative (they would go slack).
+    pub slack_cables: u32,
+}
+
+/// The plant: configuration, time and state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Plant {
+    config: PlantConfig,
+    time: f64,
+    state: PlantState,
+    /// Step the error control proposes next [s].
+    step_hint: f64,
+    stats: Statistics,
+}
+
+fn check_inertial(name: &str, p: &InertialParameters) -> Result<(), ControlError> {
+    for (i, &v) in p.0.iter().enumerate() {
+        if !v.is_finite() {
+            return Err(ControlError::InvalidParameter {
+                name: format!("{name}[{}]", i + 1),
+                value: v,
+                reason: "must be finite",
+            });
+        }
+    }
+    if p.mass() <= 0.0 {
+        return Err(ControlError::InvalidParameter {
+            name: format!("{name}[10]"),
+            value: p.mass(),
+            reason: "the mass M must be > 0",
+        });
+    }
+    // The inertia about the centre of mass, I_p + M [S]x [S]x, must be positive definite.
+    let s = p.first_moment() / p.mass();
+    let sx = s.cross_matrix();
+    let about_com = p.inertia() + sx * sx * p.mass();
+    let min_eig = about_com.symmetric_eigen().eigenvalues.min();
+    if min_eig.is_nan() || min_eig <= 0.0 {
+        return Err(ControlError::InvalidParameter {
+            name: format!("{name}[1..6]"),
+            value: min_eig,
+            reason: "the inertia tensor about the centre of mass is not positive definite (smallest eigenvalue shown)",
+        });
+    }
+    Ok(())
+}
+
+impl Plant {
+    /// Checks the configuration and builds the plant at rest at `pose_start`.
+    pub fn new(config: PlantConfig) -> Result<Self, PlantError> {
+        let robot = &config.robot;
+        validate_known_model(robot)?;
+        check_inertial("chi_p", &robot.platform)?;
+        check_inertial("payload_chi_p", &robot.platform_with_payload)?;
+        let w = &robot.winches;
+        for i in 0..w.ratio.len() {
+            for (name, v, positive) in [
+                ("Ia", w.inertia[i], true),
+                ("Fv", w.viscous[i], false),
+                ("Fc", w.coulomb[i], false),
+            ] {
+                let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
+                if !ok {
+                    return Err(ControlError::InvalidParameter {
+                        name: format!("{name}[{}]", i + 1),
+                        value: v,
+                        reason: if positive {
+                            "must be > 0"
+                        } else {
+                            "must be >= 0"
+                        },
+                    }
+                    .into());
+                }
+            }
+        }
+        let tol = &config.tolerance;
+        for (name, v) in [
+            ("tolerance", tol.relative),
+            ("absolute_tolerance", tol.absolute),
+        ] {
+            if !(v.is_finite() && v > 0.0 && v < 1.0) {
+                return Err(ControlError::InvalidParameter {
+                    name: name.into(),
+                    value: v,
+                    reason: "must be in (0, 1)",
+                }
+                .into());
+            }
+        }
+        let p = &config.payload;
+        for (name, v) in [
+            ("payload_attach_time", p.attach_time),
+            ("payload_release_time", p.release_time),
+        ] {
+            if v.is_nan() {
+                return Err(ControlError::InvalidParameter {
+                    name: name.into(),
+                    value: v,
+                    reason: "must not be NaN",
+                }
+                .into());
+            }
+        }
+        for i in 0..6 {
+            for (name, v) in [
+                ("pose_start", config.pose_start[i]),
+                ("velocity_start", config.velocity_start[i]),
+            ] {
+                if !v.is_finite() {
+                    return Err(ControlError::InvalidParameter {
+                        name: format!("{name}[{}]", i + 1),
+                        value: v,
+                        reason: "must be finite",
+                    }
+                    .into());
+                }
+            }
+        }
+        if orientation_margin(&config.pose_start) < MIN_ORIENTATION_MARGIN {
+            return Err(PlantError::NearSingularOrientation {
+                theta: config.pose_start[4],
+            });
+        }
+        let mut state = PlantState::zeros();
+        state.fixed_rows_mut::<6>(0).copy_from(&config.pose_start);
+        state
+            .fixed_rows_mut::<6>(6)
+            .copy_from(&config.velocity_start);
+        Ok(Self {
+            config,
+            time: 0.0,
+            state,
+            step_hint: 1e-3,
+            stats: Statistics::default(),
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &PlantConfig {
+        &self.config
+    }
+
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Sets the current time [s] (the master's start time).
+    pub fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+
+    /// Pose [m, rad].
+    pub fn pose(&self) -> Vector6<f64> {
+        self.state.fixed_rows::<6>(0).into_owned()
+    }
+
+    /// Pose rates [m/s, rad/s].
+    pub fn velocity(&self) -> Vector6<f64> {
+        self.state.fixed_rows::<6>(6).into_owned()
+    }
+
+    /// Integrator counters since construction.
+    pub fn statistics(&self) -> Statistics {
+        self.stats
+    }
+
+    /// True when the payload is on the platform at time `t`.
+    pub fn payload_attached(&self, t: f64) -> bool {
+        let p = &self.config.payload;
+        p.enabled && t >= p.attach_time && t < p.release_time
+    }
+
+    fn platform_at(&self, t: f64) -> &InertialParameters {
+        if self.payload_attached(t) {
+            &self.config.robot.platform_with_payload
+        } else {
+            &self.config.robot.platform
+        }
+    }
+
+    /// Outputs at the current time for the inputs `torque` [N m] and `disturbance` [N, N m].
+    pub fn outputs(
+        &self,
+        torque: &CableVector,
+        disturbance: &Vector6<f64>,
+    ) -> Result<PlantOutputs, PlantError> {
+        let robot = &self.config.robot;
+        let pose = self.pose();
+        let velocity = self.velocity();
+        let cables = CableState::new(&robot.geometry, &pose);
+        let dynamics = forward_dynamics(
+            robot,
+            self.platform_at(self.time),
+            &cables,
+            &pose,
+            &velocity,
+            torque,
+            disturbance,
+        )?;
+        let cable_speeds = cables.cable_speeds(&velocity);
+        let ratio = &robot.winches.ratio;
+        Ok(PlantOutputs {
+            pose,
+            velocity,
+            acceleration: dynamics.acceleration,
+            tensions: dynamics.tensions,
+            cable_lengths: cables.lengths,
+            cable_speeds,
+            winch_angles: winch_angles(&cables.lengths, ratio),
+            winch_speeds: cable_speeds.component_div(ratio),
+            slack_cables: dynamics.tensions.iter().filter(|&&t| t < 0.0).count() as u32,
+        })
+    }
+
+    /// Advances from the current time by `h` [s] with the inputs held constant.
+    /// On error the plant is left unchanged.
+    pub fn step(
+        &mut self,
+        torque: &CableVector,
+        disturbance: &Vector6<f64>,
+        h: f64,
+    ) -> Result<(), PlantError> {
+        for (i, &v) in torque.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(PlantError::NonFiniteInput {
+                    name: format!("torque[{}]", i + 1),
+                    value: v,
+                });
+            }
+        }
+        for (i, &v) in disturbance.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(PlantError::NonFiniteInput {
+                    name: format!("wrench_disturbance[{}]", i + 1),
+                    value: v,
+                });
+            }
+        }
+        let t_end = self.time + h;
+        let mut t = self.time;
+        let mut state = self.state;
+        let mut step_hint = self.step_hint;
+        let mut stats = self.stats;
+        // Cut the interval at the payload switching instants.
+        let p = self.config.payload;
+        let mut cuts = [t_end; 3];
+        if p.enabled {
+            for (k, s) in [p.attach_time, p.release_time].into_iter().enumerate() {
+                if s > t && s < t_end {
+                    cuts[k] = s;
+                }
+            }
+            cuts.sort_by(f64::total_cmp);
+        }
+        for cut in cuts {
+            if cut <= t {
+                continue;
+            }
+            let platform = *self.platform_at(0.5 * (t + cut));
+            let robot = &self.config.robot;
+            let rhs = |_t: f64, y: &PlantState| -> Result<PlantState, PlantError> {
+                let pose = y.fixed_rows::<6>(0).into_owned();
+                let velocity = y.fixed_rows::<6>(6).into_owned();
+                if orientation_margin(&pose) < MIN_ORIENTATION_MARGIN {
+                    return Err(PlantError::NearSingularOrientation { theta: pose[4] });
+                }
+                let cables = CableState::new(&robot.geometry, &pose);
+                let out = forward_dynamics(
+                    robot,
+                    &platform,
+                    &cables,
+                    &pose,
+                    &velocity,
+                    torque,
+                    disturbance,
+                )?;
+                let mut dy = PlantState::zeros();
+                dy.fixed_rows_mut::<6>(0).copy_from(&velocity);
+                dy.fixed_rows_mut::<6>(6).copy_from(&out.acceleration);
+                Ok(dy)
+            };
+            state = integrate(
+                rhs,
+                t,
+                cut,
+                &state,
+                &self.config.tolerance,
+                &mut step_hint,
+                &mut stats,
+            )
+            .map_err(|e| match e {
+                IntegrationError::RightHandSide { source, .. } => source,
+                other => PlantError::Integration(other.to_string()),
+            })?;
+            t = cut;
+        }
+        self.state = state;
+        self.time = t_end;
+        self.step_hint = step_hint;
+        self.stats = stats;
+        Ok(())
+    }
+}
