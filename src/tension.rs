@@ -10,8 +10,9 @@
 //! t = t_p + N lambda,   t_p = W^+ w,   lambda in R^2,
 //! ```
 //!
-//! with W^+ = W^T (W W^T)^-1 the Moore-Penrose pseudo-inverse (computed from
-//! the 6 x 6 Cholesky factor of W W^T) and N an 8 x 2 basis of ker W. The
+//! with W^+ = W^T (W W^T)^-1 the Moore-Penrose pseudo-inverse and N an 8 x 2
+//! basis of ker W. Both come from a Householder QR of W^T (better conditioned
+//! than the Cholesky factor of W W^T, whose diagonal it shares). The
 //! 16 bounds t_min <= t_p,i + n_i^T lambda <= t_max (n_i^T = row i of N) are
 //! half-planes in the lambda plane; their intersection is the convex
 //! *feasible polygon* of Gouttefarde, Lamaury, Reichert and Bruckmann,
@@ -20,8 +21,9 @@
 //!
 //! # Algorithm ([`distribute`], [`distribute_with_basis`])
 //!
-//! 1. Cholesky of W W^T; t_p = W^T (W W^T)^-1 w; N from the projector
-//!    I - W^+ W ([`null_space_basis`]).
+//! 1. Householder QR of W^T = Q R (8 x 8 orthogonal Q): t_p = W^+ w and an
+//!    orthonormal N (last two columns of Q) from one factorisation
+//!    ([`particular_solution`], [`null_space_basis`]).
 //! 2. A bounding box of the polygon, exact by interval arithmetic: every
 //!    feasible lambda equals P (t - t_p) with P = (N^T N)^-1 N^T and t in the
 //!    tension box, so lambda_k lies between the sums of the smaller and of the
@@ -67,7 +69,7 @@
 //! by a counting global allocator in `tests/tension_alloc.rs`); see
 //! `benches/tension.rs` for the timing.
 
-use nalgebra::{Cholesky, Const, DMatrix, DVector, Matrix2, SMatrix, Vector2, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix2, SMatrix, Vector2, Vector6};
 use thiserror::Error;
 
 use crate::preset::{CableVector, TensionLimits, CABLES, DOF};
@@ -174,24 +176,137 @@ fn all_finite<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> bool {
     m.iter().all(|v| v.is_finite())
 }
 
-/// Cholesky factor of W W^T, or `Singular`.
-fn gram_cholesky(w: &WrenchMatrix) -> Result<Cholesky<f64, Const<DOF>>, TensionError> {
-    let gram = w * w.transpose();
-    let chol = Cholesky::new(gram).ok_or(TensionError::Singular)?;
-    let l = chol.l_dirty();
-    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
-    for i in 0..DOF {
-        let d = l[(i, i)].abs();
-        lo = lo.min(d);
-        hi = hi.max(d);
-    }
-    if hi <= 0.0 || lo < SINGULAR_RATIO * hi {
-        return Err(TensionError::Singular);
-    }
-    Ok(chol)
+/// Householder QR factorisation W^T = Q R: Q = H_0 H_1 ... H_5 (8 x 8,
+/// orthogonal), R (8 x 6) upper triangular. Then W = R^T Q^T, so
+///
+/// * t_p = W^+ w = Q [R_6^-T w; 0; 0] (R_6 the top 6 x 6 block),
+/// * the last two columns of Q are an orthonormal basis of ker W.
+///
+/// W W^T = R_6^T R_6, so |R_kk| are the diagonal of the Cholesky factor of
+/// W W^T, which is what [`SINGULAR_RATIO`] tests. Plain arrays, no heap.
+struct Householder {
+    /// Reflector k: H_k = I - beta_k v_k v_k^T, v_k zero above entry k.
+    v: [[f64; CABLES]; DOF],
+    beta: [f64; DOF],
+    /// r[k][j] = R_kj for j >= k.
+    r: [[f64; DOF]; DOF],
 }
 
-/// The minimum-norm solution t_p = W^+ w = W^T (W W^T)^-1 w of W t = w [N].
+impl Householder {
+    /// Factorises W^T, or `Singular` when W is (numerically) rank-deficient.
+    fn new(w: &WrenchMatrix) -> Result<Self, TensionError> {
+        // a[j] = column j of W^T = row j of W.
+        let mut a = [[0.0; CABLES]; DOF];
+        for (j, col) in a.iter_mut().enumerate() {
+            for (i, x) in col.iter_mut().enumerate() {
+                *x = w[(j, i)];
+            }
+        }
+        let mut v = [[0.0; CABLES]; DOF];
+        let mut beta = [0.0; DOF];
+        let mut r = [[0.0; DOF]; DOF];
+        for k in 0..DOF {
+            let norm = a[k][k..].iter().map(|x| x * x).sum::<f64>().sqrt();
+            // Reflect onto -sign(a_kk) |a_k| e_k to avoid cancellation.
+            let alpha = if a[k][k] >= 0.0 { -norm } else { norm };
+            let mut vk = [0.0; CABLES];
+            vk[k..].copy_from_slice(&a[k][k..]);
+            vk[k] -= alpha;
+            let vv: f64 = vk[k..].iter().map(|x| x * x).sum();
+            let b = if vv > 0.0 { 2.0 / vv } else { 0.0 };
+            r[k][k] = alpha;
+            // All dot products v_k . a_j at once (independent accumulators).
+            let mut dots = [0.0; DOF];
+            for i in k..CABLES {
+                for j in k + 1..DOF {
+                    dots[j] += vk[i] * a[j][i];
+                }
+            }
+            for j in k + 1..DOF {
+                let s = b * dots[j];
+                for i in k..CABLES {
+                    a[j][i] -= s * vk[i];
+                }
+                r[k][j] = a[j][k];
+            }
+            v[k] = vk;
+            beta[k] = b;
+        }
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+        for (k, row) in r.iter().enumerate() {
+            lo = lo.min(row[k].abs());
+            hi = hi.max(row[k].abs());
+        }
+        if hi <= 0.0 || lo < SINGULAR_RATIO * hi {
+            return Err(TensionError::Singular);
+        }
+        Ok(Self { v, beta, r })
+    }
+
+    /// x_c <- Q x_c = H_0 (H_1 (... H_5 x_c)) for every column c (the
+    /// columns are processed together so their dot products overlap).
+    fn apply_q<const K: usize>(&self, x: &mut [[f64; CABLES]; K]) {
+        for k in (0..DOF).rev() {
+            let vk = &self.v[k];
+            let mut dots = [0.0; K];
+            for i in k..CABLES {
+                for c in 0..K {
+                    dots[c] += vk[i] * x[c][i];
+                }
+            }
+            for c in 0..K {
+                let s = self.beta[k] * dots[c];
+                for i in k..CABLES {
+                    x[c][i] -= s * vk[i];
+                }
+            }
+        }
+    }
+
+    /// y with R_6^T y = w (forward substitution), padded with two zeros.
+    fn forward(&self, wrench: &Vector6<f64>) -> [f64; CABLES] {
+        let mut y = [0.0; CABLES];
+        for k in 0..DOF {
+            let mut s = wrench[k];
+            for (row, yj) in self.r.iter().zip(&y[..k]) {
+                s -= row[k] * yj;
+            }
+            y[k] = s / self.r[k][k];
+        }
+        y
+    }
+
+    /// t_p = W^+ w and the basis N = [Q e_7, Q e_8] in one pass over Q.
+    fn particular_and_basis(&self, wrench: &Vector6<f64>) -> (CableVector, NullSpaceBasis) {
+        let mut x = [[0.0; CABLES]; 3];
+        x[0] = self.forward(wrench);
+        x[1][DOF] = 1.0;
+        x[2][DOF + 1] = 1.0;
+        self.apply_q(&mut x);
+        let basis = NullSpaceBasis::from_fn(|i, c| x[c + 1][i]);
+        (CableVector::from(x[0]), basis)
+    }
+
+    /// t_p = W^+ w = Q [y; 0; 0].
+    fn particular(&self, wrench: &Vector6<f64>) -> CableVector {
+        let mut x = [self.forward(wrench)];
+        self.apply_q(&mut x);
+        CableVector::from(x[0])
+    }
+
+    /// Q e_7, Q e_8: orthonormal basis of ker W.
+    fn null_basis(&self) -> NullSpaceBasis {
+        let mut x = [[0.0; CABLES]; REDUNDANCY];
+        for (c, col) in x.iter_mut().enumerate() {
+            col[DOF + c] = 1.0;
+        }
+        self.apply_q(&mut x);
+        NullSpaceBasis::from_fn(|i, c| x[c][i])
+    }
+}
+
+/// The minimum-norm solution t_p = W^+ w = W^T (W W^T)^-1 w of W t = w [N],
+/// computed from a Householder QR of W^T.
 pub fn particular_solution(
     wrench_matrix: &WrenchMatrix,
     wrench: &Vector6<f64>,
@@ -199,47 +314,14 @@ pub fn particular_solution(
     if !all_finite(wrench_matrix) || !all_finite(wrench) {
         return Err(TensionError::NonFinite);
     }
-    let chol = gram_cholesky(wrench_matrix)?;
-    Ok(wrench_matrix.transpose() * chol.solve(wrench))
+    Ok(Householder::new(wrench_matrix)?.particular(wrench))
 }
 
-/// Orthonormal basis of ker W from the projector I - W^+ W.
+/// An orthonormal 8 x 2 basis N of ker W (W N = 0 to about 1e-16 |W|): the
+/// last two columns of Q in the Householder QR W^T = Q R.
 ///
-/// n_1 is the largest column of the projector, normalised; n_2 the largest
-/// column after removing its n_1 component, normalised; both are then
-/// projected once more onto ker W and re-orthonormalised, which makes
-/// |W N| of the order of 1e-16 |W|. The column choice makes the basis
-/// piecewise continuous in W; the tensions do not depend on the basis.
-fn basis_from_cholesky(w: &WrenchMatrix, chol: &Cholesky<f64, Const<DOF>>) -> NullSpaceBasis {
-    let x = chol.solve(w); // (W W^T)^-1 W, 6 x 8
-    let projector = SMatrix::<f64, CABLES, CABLES>::identity() - w.transpose() * x;
-    let mut best = (0, -1.0);
-    for j in 0..CABLES {
-        let n = projector.column(j).norm_squared();
-        if n > best.1 {
-            best = (j, n);
-        }
-    }
-    let n1 = projector.column(best.0).normalize();
-    let mut best = (CableVector::zeros(), -1.0);
-    for j in 0..CABLES {
-        let c = projector.column(j);
-        let r = c - n1 * n1.dot(&c);
-        let n = r.norm_squared();
-        if n > best.1 {
-            best = (r, n);
-        }
-    }
-    let n2 = best.0.normalize();
-    // One more projection onto ker W, then Gram-Schmidt.
-    let refine = |v: CableVector| v - w.transpose() * chol.solve(&(w * v));
-    let n1 = refine(n1).normalize();
-    let n2 = refine(n2);
-    let n2 = (n2 - n1 * n1.dot(&n2)).normalize();
-    NullSpaceBasis::from_columns(&[n1, n2])
-}
-
-/// An orthonormal 8 x 2 basis N of ker W (W N = 0 to about 1e-15 |W|).
+/// The basis is a smooth function of W except where the sign choice of a
+/// reflector flips (a_kk crossing 0); the tensions do not depend on the basis.
 ///
 /// Errors: `NonFinite` for a NaN/infinite W, `Singular` when W is
 /// rank-deficient (then ker W has dimension > 2).
@@ -247,8 +329,7 @@ pub fn null_space_basis(wrench_matrix: &WrenchMatrix) -> Result<NullSpaceBasis, 
     if !all_finite(wrench_matrix) {
         return Err(TensionError::NonFinite);
     }
-    let chol = gram_cholesky(wrench_matrix)?;
-    Ok(basis_from_cholesky(wrench_matrix, &chol))
+    Ok(Householder::new(wrench_matrix)?.null_basis())
 }
 
 /// A convex polygon in the lambda plane with at most [`POLYGON_CAPACITY`]
@@ -291,38 +372,40 @@ impl FeasiblePolygon {
 
     /// Keeps the part where a . lambda <= c (Sutherland-Hodgman step).
     pub fn clip(&mut self, a: &Vector2<f64>, c: f64) {
-        if self.len == 0 {
+        let input = *self;
+        input.clip_into(a, c, self);
+    }
+
+    /// Writes into `out` the part of `self` where a . lambda <= c.
+    fn clip_into(&self, a: &Vector2<f64>, c: f64, out: &mut Self) {
+        out.len = 0;
+        let n = self.len;
+        if n == 0 {
             return;
         }
-        let input = self.vertices;
-        let n = self.len;
-        let mut len = 0;
-        let mut push = |v: Vector2<f64>, vertices: &mut [Vector2<f64>; POLYGON_CAPACITY]| {
+        let mut push = |v: Vector2<f64>| {
             // Exact arithmetic never exceeds 4 + 16 vertices; rounding on
             // nearly collinear vertices could, so extra ones are dropped.
-            if len < POLYGON_CAPACITY {
-                vertices[len] = v;
-                len += 1;
+            if out.len < POLYGON_CAPACITY {
+                out.vertices[out.len] = v;
+                out.len += 1;
             }
         };
-        let mut prev = input[n - 1];
+        let mut prev = self.vertices[n - 1];
         let mut d_prev = a.dot(&prev) - c;
-        for &cur in &input[..n] {
+        for &cur in &self.vertices[..n] {
             let d_cur = a.dot(&cur) - c;
             if d_cur <= 0.0 {
                 if d_prev > 0.0 {
-                    let s = d_prev / (d_prev - d_cur);
-                    push(prev + (cur - prev) * s, &mut self.vertices);
+                    push(prev + (cur - prev) * (d_prev / (d_prev - d_cur)));
                 }
-                push(cur, &mut self.vertices);
+                push(cur);
             } else if d_prev <= 0.0 {
-                let s = d_prev / (d_prev - d_cur);
-                push(prev + (cur - prev) * s, &mut self.vertices);
+                push(prev + (cur - prev) * (d_prev / (d_prev - d_cur)));
             }
             prev = cur;
             d_prev = d_cur;
         }
-        self.len = len;
     }
 
     /// Signed area (positive for counter-clockwise vertices), shoelace formula.
@@ -419,11 +502,13 @@ pub fn feasible_polygon(
     }
     // Enlarge a little so that rounding in the box never cuts the polygon.
     let pad = (hi - lo) * 1e-3 + Vector2::repeat(f64::MIN_POSITIVE);
+    // Double buffer: clip `polygon` into `scratch` and back, no copies.
     let mut polygon = FeasiblePolygon::from_box(lo - pad, hi + pad);
+    let mut scratch = polygon;
     for i in 0..CABLES {
         let n = Vector2::new(null_basis[(i, 0)], null_basis[(i, 1)]);
-        polygon.clip(&n, limits.max + tolerance - particular[i]);
-        polygon.clip(&(-n), particular[i] - limits.min + tolerance);
+        polygon.clip_into(&n, limits.max + tolerance - particular[i], &mut scratch);
+        scratch.clip_into(&(-n), particular[i] - limits.min + tolerance, &mut polygon);
         if polygon.is_empty() {
             break;
         }
@@ -569,11 +654,10 @@ pub fn distribute(
     if !limits_valid(limits) || !all_finite(wrench_matrix) || !all_finite(wrench) {
         return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
     }
-    let Ok(chol) = gram_cholesky(wrench_matrix) else {
+    let Ok(qr) = Householder::new(wrench_matrix) else {
         return fallback(wrench_matrix, wrench, limits, TensionStatus::Singular);
     };
-    let tp = wrench_matrix.transpose() * chol.solve(wrench);
-    let basis = basis_from_cholesky(wrench_matrix, &chol);
+    let (tp, basis) = qr.particular_and_basis(wrench);
     solve(wrench_matrix, wrench, &tp, &basis, limits)
 }
 
@@ -590,7 +674,7 @@ pub fn distribute_with_basis(
     if !limits_valid(limits) || !all_finite(wrench_matrix) || !all_finite(wrench) {
         return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
     }
-    let Ok(chol) = gram_cholesky(wrench_matrix) else {
+    let Ok(qr) = Householder::new(wrench_matrix) else {
         return fallback(wrench_matrix, wrench, limits, TensionStatus::Singular);
     };
     if !all_finite(null_basis) {
@@ -605,7 +689,7 @@ pub fn distribute_with_basis(
     {
         return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
     }
-    let tp = wrench_matrix.transpose() * chol.solve(wrench);
+    let tp = qr.particular(wrench);
     solve(wrench_matrix, wrench, &tp, null_basis, limits)
 }
 
