@@ -328,3 +328,21 @@ pub fn validate_known_model(model: &RobotParameters) -> Result<(), ControlError>
     }
     Ok(())
 }
+
+/// Motor torques that hold the platform `platform` at rest at `pose` [N m],
+/// with the tensions of the feasible-polygon centroid (friction is zero at rest).
+pub fn holding_torques(
+    model: &RobotParameters,
+    platform: &crate::preset::InertialParameters,
+    pose: &Vector6<f64>,
+) -> (CableVector, crate::tension::TensionSolution) {
+    let cables = CableState::new(&model.geometry, pose);
+    let zero = Vector6::zeros();
+    let weight =
+        crate::dynamics::platform_force(platform, &cables, pose, &zero, &zero, &model.gravity);
+    let solution = distribute(&cables.wrench_matrix(), &weight, &model.tension_limits);
+    (
+        model.winches.ratio.component_mul(&solution.tensions),
+        solution,
+    )
+}

@@ -64,10 +64,14 @@ impl FrameMotion {
         let angles = pose.fixed_rows::<3>(3).into_owned();
         let rates = velocity.fixed_rows::<3>(3).into_owned();
         let omega = cables.euler_rate * rates;
-        let alpha = cables.euler_rate * acceleration.fixed_rows::<3>(3)
-            + euler_rate_bias(&angles, &rates);
+        let alpha =
+            cables.euler_rate * acceleration.fixed_rows::<3>(3) + euler_rate_bias(&angles, &rates);
         let accel_minus_g = acceleration.fixed_rows::<3>(0) - gravity;
-        Self { omega, alpha, accel_minus_g }
+        Self {
+            omega,
+            alpha,
+            accel_minus_g,
+        }
     }
 }
 
@@ -106,7 +110,8 @@ pub fn platform_regressor(
     let mut phi = PlatformRegressor::zeros();
     phi.fixed_view_mut::<3, 3>(0, 6).copy_from(&moment_block);
     phi.fixed_view_mut::<3, 1>(0, 9).copy_from(&m.accel_minus_g);
-    phi.fixed_view_mut::<3, 6>(3, 0).copy_from(&(tt * inertia_block));
+    phi.fixed_view_mut::<3, 6>(3, 0)
+        .copy_from(&(tt * inertia_block));
     phi.fixed_view_mut::<3, 3>(3, 6)
         .copy_from(&(tt * (-m.accel_minus_g.cross_matrix() * r)));
     phi
@@ -125,9 +130,8 @@ pub fn platform_force(
     let r = &cables.rotation;
     let ms = r * params.first_moment();
     let inertia = r * params.inertia() * r.transpose();
-    let f = m.accel_minus_g * params.mass()
-        + m.alpha.cross(&ms)
-        + m.omega.cross(&m.omega.cross(&ms));
+    let f =
+        m.accel_minus_g * params.mass() + m.alpha.cross(&ms) + m.omega.cross(&m.omega.cross(&ms));
     let n = inertia * m.alpha + m.omega.cross(&(inertia * m.omega)) + ms.cross(&m.accel_minus_g);
     let n = cables.euler_rate.transpose() * n;
     Vector6::new(f[0], f[1], f[2], n[0], n[1], n[2])
@@ -141,10 +145,13 @@ pub fn platform_mass_matrix(params: &InertialParameters, cables: &CableState) ->
     let ms_x = (r * params.first_moment()).cross_matrix();
     let inertia = r * params.inertia() * r.transpose();
     let mut a = Matrix6::zeros();
-    a.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * params.mass()));
+    a.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(Matrix3::identity() * params.mass()));
     a.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-ms_x * t));
-    a.fixed_view_mut::<3, 3>(3, 0).copy_from(&(t.transpose() * ms_x));
-    a.fixed_view_mut::<3, 3>(3, 3).copy_from(&(t.transpose() * inertia * t));
+    a.fixed_view_mut::<3, 3>(3, 0)
+        .copy_from(&(t.transpose() * ms_x));
+    a.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&(t.transpose() * inertia * t));
     a
 }
 
@@ -170,7 +177,11 @@ impl WinchMotion {
         let speed = cable_speed.component_div(&winches.ratio);
         let acceleration = cable_acceleration.component_div(&winches.ratio);
         let friction_sign = speed.map(|v| smooth_sign(v, friction_speed));
-        Self { speed, acceleration, friction_sign }
+        Self {
+            speed,
+            acceleration,
+            friction_sign,
+        }
     }
 
     /// Phi_a chi_a = I_a q_ddot + F_v q_dot + F_c sigma(q_dot) [N m], per winch:
@@ -205,13 +216,14 @@ pub fn regressor(
         &(cables.jacobian * acceleration + jdot_xdot),
     );
     let mut phi = Regressor::zeros();
-    phi.fixed_view_mut::<6, PLATFORM_PARAMETERS>(0, 0).copy_from(&platform_regressor(
-        cables,
-        pose,
-        velocity,
-        acceleration,
-        &robot.gravity,
-    ));
+    phi.fixed_view_mut::<6, PLATFORM_PARAMETERS>(0, 0)
+        .copy_from(&platform_regressor(
+            cables,
+            pose,
+            velocity,
+            acceleration,
+            &robot.gravity,
+        ));
     for i in 0..CABLES {
         let column = cables.jacobian.row(i).transpose() / robot.winches.ratio[i];
         let base = PLATFORM_PARAMETERS;
@@ -223,9 +235,13 @@ pub fn regressor(
 }
 
 /// Stacks chi = [chi_p; I_a; F_v; F_c] (34 parameters) from the two halves.
-pub fn parameter_vector(platform: &InertialParameters, winches: &WinchParameters) -> ParameterVector {
+pub fn parameter_vector(
+    platform: &InertialParameters,
+    winches: &WinchParameters,
+) -> ParameterVector {
     let mut chi = ParameterVector::zeros();
-    chi.fixed_rows_mut::<PLATFORM_PARAMETERS>(0).copy_from(&platform.0);
+    chi.fixed_rows_mut::<PLATFORM_PARAMETERS>(0)
+        .copy_from(&platform.0);
     chi.fixed_rows_mut::<CABLES>(10).copy_from(&winches.inertia);
     chi.fixed_rows_mut::<CABLES>(18).copy_from(&winches.viscous);
     chi.fixed_rows_mut::<CABLES>(26).copy_from(&winches.coulomb);
@@ -285,20 +301,31 @@ impl OperationalSpaceModel {
         // J^T R^-1 I_a R^-1 J: each cable row weighted by I_a / r^2.
         let mut weighted = cables.jacobian;
         for i in 0..CABLES {
-            weighted.row_mut(i).scale_mut(winches.inertia[i] / (ratio[i] * ratio[i]));
+            weighted
+                .row_mut(i)
+                .scale_mut(winches.inertia[i] / (ratio[i] * ratio[i]));
         }
         let scaled = cables.jacobian.transpose() * weighted;
         let inertia = platform_mass_matrix(platform, cables) + scaled;
         let gravity_force = platform_force(platform, cables, pose, &zero, &zero, gravity);
         let coriolis = platform_force(platform, cables, pose, velocity, &zero, &Vector3::zeros())
-            + project_torque(cables, ratio, &winches.inertia.component_mul(&motion.acceleration));
+            + project_torque(
+                cables,
+                ratio,
+                &winches.inertia.component_mul(&motion.acceleration),
+            );
         let friction = project_torque(
             cables,
             ratio,
             &(winches.viscous.component_mul(&motion.speed)
                 + winches.coulomb.component_mul(&motion.friction_sign)),
         );
-        Self { inertia, coriolis, gravity: gravity_force, friction }
+        Self {
+            inertia,
+            coriolis,
+            gravity: gravity_force,
+            friction,
+        }
     }
 
     /// C_eq x_dot + Q_eq + F_eq: everything but the inertial term.
@@ -364,5 +391,8 @@ pub fn forward_dynamics(
         &cable_acceleration,
     );
     let tensions = (torque + motion.winch_torque(winches)).component_div(&winches.ratio);
-    Ok(ForwardDynamics { acceleration, tensions })
+    Ok(ForwardDynamics {
+        acceleration,
+        tensions,
+    })
 }

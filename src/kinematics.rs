@@ -62,7 +62,10 @@ pub fn orientation_margin(pose: &Vector6<f64>) -> f64 {
 
 /// Splits a 6-vector into its translational and rotational halves.
 pub fn split(v: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
-    (v.fixed_rows::<3>(0).into_owned(), v.fixed_rows::<3>(3).into_owned())
+    (
+        v.fixed_rows::<3>(0).into_owned(),
+        v.fixed_rows::<3>(3).into_owned(),
+    )
 }
 
 /// Everything the cables look like at one pose.
@@ -99,13 +102,24 @@ impl CableState {
             let unit = cable / length;
             // L_dot_i = u . p_dot + (R b_i x u) . omega, omega = T phi_dot.
             let angular = euler_rate.transpose() * lever.cross(&unit);
-            jacobian.fixed_view_mut::<1, 3>(i, 0).copy_from(&unit.transpose());
-            jacobian.fixed_view_mut::<1, 3>(i, 3).copy_from(&angular.transpose());
+            jacobian
+                .fixed_view_mut::<1, 3>(i, 0)
+                .copy_from(&unit.transpose());
+            jacobian
+                .fixed_view_mut::<1, 3>(i, 3)
+                .copy_from(&angular.transpose());
             lever_arms[i] = lever;
             unit_vectors[i] = unit;
             lengths[i] = length;
         }
-        Self { rotation, euler_rate, lever_arms, unit_vectors, lengths, jacobian }
+        Self {
+            rotation,
+            euler_rate,
+            lever_arms,
+            unit_vectors,
+            lengths,
+            jacobian,
+        }
     }
 
     /// Angular velocity omega in R_b [rad/s] from the pose rates x_dot.

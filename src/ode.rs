@@ -110,7 +110,11 @@ where
     if span <= 0.0 {
         return Ok(y);
     }
-    let mut h = if step.is_finite() && *step > 0.0 { step.min(span) } else { span };
+    let mut h = if step.is_finite() && *step > 0.0 {
+        step.min(span)
+    } else {
+        span
+    };
     let mut k1 = rhs(t, &y)?;
     loop {
         let remaining = t1 - t;
@@ -119,7 +123,10 @@ where
         let h_try = if last { remaining } else { h };
         let k2 = rhs(t + C2 * h_try, &(y + k1 * (A21 * h_try)))?;
         let k3 = rhs(t + C3 * h_try, &(y + (k1 * A31 + k2 * A32) * h_try))?;
-        let k4 = rhs(t + C4 * h_try, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h_try))?;
+        let k4 = rhs(
+            t + C4 * h_try,
+            &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h_try),
+        )?;
         let k5 = rhs(
             t + C5 * h_try,
             &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h_try),
@@ -146,7 +153,11 @@ where
             t = t_new;
             y = y_new;
             k1 = k7; // first same as last
-            let factor = if norm == 0.0 { 5.0 } else { (0.9 * norm.powf(-0.2)).clamp(0.2, 5.0) };
+            let factor = if norm == 0.0 {
+                5.0
+            } else {
+                (0.9 * norm.powf(-0.2)).clamp(0.2, 5.0)
+            };
             let proposal = h_try * factor;
             if last {
                 if !y.iter().all(|v| v.is_finite()) {

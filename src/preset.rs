@@ -178,7 +178,9 @@ pub fn cogiro_platform() -> InertialParameters {
 
 /// Table 2, second row: the platform with its payload (chi_PL).
 pub fn cogiro_platform_with_payload() -> InertialParameters {
-    InertialParameters::from_table2(132.0, 135.0, 45.0, 0.0, -3.0, -2.0, -28.0, -7.50, 0.0, 200.0)
+    InertialParameters::from_table2(
+        132.0, 135.0, 45.0, 0.0, -3.0, -2.0, -28.0, -7.50, 0.0, 200.0,
+    )
 }
 
 /// Table 3, the same for each of the 8 winches.
@@ -201,7 +203,10 @@ pub fn cogiro_robot() -> RobotParameters {
         platform: cogiro_platform(),
         platform_with_payload: cogiro_platform_with_payload(),
         winches: cogiro_winches(),
-        tension_limits: TensionLimits { min: 0.0, max: 5000.0 },
+        tension_limits: TensionLimits {
+            min: 0.0,
+            max: 5000.0,
+        },
         gravity: Vector3::new(0.0, 0.0, -9.81),
         friction_speed: DEFAULT_FRICTION_SPEED,
     }
@@ -236,7 +241,14 @@ pub fn cogiro_paper_gains() -> ControllerGains {
 /// Table 4 (angles converted from degrees) and Table 5.
 pub fn cogiro_trajectory() -> TrajectorySpec {
     let p = |x, y, z, phi_deg: f64, theta_deg: f64, psi_deg: f64| {
-        Vector6::new(x, y, z, phi_deg.to_radians(), theta_deg.to_radians(), psi_deg.to_radians())
+        Vector6::new(
+            x,
+            y,
+            z,
+            phi_deg.to_radians(),
+            theta_deg.to_radians(),
+            psi_deg.to_radians(),
+        )
     };
     TrajectorySpec {
         poses: vec![

@@ -13,7 +13,14 @@ use nalgebra::{Matrix3, SVector, Vector3, Vector6};
 use proptest::prelude::*;
 
 fn workspace_pose() -> impl Strategy<Value = Vector6<f64>> {
-    (-3.5..3.5f64, -2.5..2.5f64, 1.2..2.5f64, -0.3..0.3f64, -0.3..0.3f64, -0.9..0.9f64)
+    (
+        -3.5..3.5f64,
+        -2.5..2.5f64,
+        1.2..2.5f64,
+        -0.3..0.3f64,
+        -0.3..0.3f64,
+        -0.9..0.9f64,
+    )
         .prop_map(|(x, y, z, a, b, c)| Vector6::new(x, y, z, a, b, c))
 }
 
@@ -37,7 +44,9 @@ fn newton_euler_about_com(
     // nothing of the Euler-rate map of the library is reused.
     let h = 1e-5;
     let rot_at = |s: f64| {
-        let a = angles + velocity.fixed_rows::<3>(3) * s + acceleration.fixed_rows::<3>(3) * (0.5 * s * s);
+        let a = angles
+            + velocity.fixed_rows::<3>(3) * s
+            + acceleration.fixed_rows::<3>(3) * (0.5 * s * s);
         rotation(&a)
     };
     let omega_at = |s: f64| {
@@ -131,12 +140,28 @@ fn static_torques_are_ratio_times_tension() {
     let robot = cogiro_robot();
     let pose = Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0);
     let cables = CableState::new(&robot.geometry, &pose);
-    let weight = platform_force(&robot.platform, &cables, &pose, &Vector6::zeros(), &Vector6::zeros(), &robot.gravity);
+    let weight = platform_force(
+        &robot.platform,
+        &cables,
+        &pose,
+        &Vector6::zeros(),
+        &Vector6::zeros(),
+        &robot.gravity,
+    );
     // Tensions holding the platform: minimum-norm solution of -J^T t = weight.
     let w = cables.wrench_matrix();
     let t = w.transpose() * (w * w.transpose()).try_inverse().unwrap() * weight;
     let torque = robot.winches.ratio.component_mul(&t);
-    let out = forward_dynamics(&robot, &robot.platform, &cables, &pose, &Vector6::zeros(), &torque, &Vector6::zeros()).unwrap();
+    let out = forward_dynamics(
+        &robot,
+        &robot.platform,
+        &cables,
+        &pose,
+        &Vector6::zeros(),
+        &torque,
+        &Vector6::zeros(),
+    )
+    .unwrap();
     assert!(out.acceleration.norm() < 1e-9, "{}", out.acceleration);
     assert!((out.tensions - t).norm() < 1e-9 * t.norm());
     // Weight is carried upwards: the z-component of the cable force is +M g.
@@ -149,8 +174,26 @@ fn more_torque_winds_the_cables_in() {
     let robot = cogiro_robot();
     let pose = Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0);
     let cables = CableState::new(&robot.geometry, &pose);
-    let base = forward_dynamics(&robot, &robot.platform, &cables, &pose, &Vector6::zeros(), &CableVector::repeat(20.0), &Vector6::zeros()).unwrap();
-    let more = forward_dynamics(&robot, &robot.platform, &cables, &pose, &Vector6::zeros(), &CableVector::repeat(25.0), &Vector6::zeros()).unwrap();
+    let base = forward_dynamics(
+        &robot,
+        &robot.platform,
+        &cables,
+        &pose,
+        &Vector6::zeros(),
+        &CableVector::repeat(20.0),
+        &Vector6::zeros(),
+    )
+    .unwrap();
+    let more = forward_dynamics(
+        &robot,
+        &robot.platform,
+        &cables,
+        &pose,
+        &Vector6::zeros(),
+        &CableVector::repeat(25.0),
+        &Vector6::zeros(),
+    )
+    .unwrap();
     assert!(more.acceleration[2] > base.acceleration[2] + 1e-3);
     // And the cables shorten faster: J x_ddot decreases.
     assert!((cables.jacobian * (more.acceleration - base.acceleration)).max() < 0.0);
@@ -185,10 +228,15 @@ fn free_platform_conserves_energy() {
         Ok(d)
     };
     let mut y = SVector::<f64, 12>::zeros();
-    y.fixed_rows_mut::<6>(0).copy_from(&Vector6::new(0.5, -0.3, 2.0, 0.1, -0.2, 0.3));
-    y.fixed_rows_mut::<6>(6).copy_from(&Vector6::new(0.3, 0.2, 1.0, 0.4, -0.3, 0.6));
+    y.fixed_rows_mut::<6>(0)
+        .copy_from(&Vector6::new(0.5, -0.3, 2.0, 0.1, -0.2, 0.3));
+    y.fixed_rows_mut::<6>(6)
+        .copy_from(&Vector6::new(0.3, 0.2, 1.0, 0.4, -0.3, 0.6));
     let e0 = energy(&y);
-    let tol = Tolerance { relative: 1e-13, absolute: 1e-13 };
+    let tol = Tolerance {
+        relative: 1e-13,
+        absolute: 1e-13,
+    };
     let (mut h, mut stats) = (1e-3, Statistics::default());
     let mut worst: f64 = 0.0;
     for k in 0..200 {

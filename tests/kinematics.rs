@@ -22,7 +22,14 @@ fn length_second_derivative(pose: &Vector6<f64>, velocity: &Vector6<f64>, h: f64
 }
 
 fn workspace_pose() -> impl Strategy<Value = Vector6<f64>> {
-    (-3.5..3.5f64, -2.5..2.5f64, 1.2..2.5f64, -0.3..0.3f64, -0.3..0.3f64, -0.9..0.9f64)
+    (
+        -3.5..3.5f64,
+        -2.5..2.5f64,
+        1.2..2.5f64,
+        -0.3..0.3f64,
+        -0.3..0.3f64,
+        -0.9..0.9f64,
+    )
         .prop_map(|(x, y, z, a, b, c)| Vector6::new(x, y, z, a, b, c))
 }
 
@@ -102,7 +109,10 @@ fn euler_rates_give_the_angular_velocity() {
 fn cables_at_rest_pose_go_up_to_the_frame() {
     // At x0 every cable rises from the platform to the base exit point at z = 6 m,
     // so u_i (base -> platform) points down.
-    let cables = CableState::new(&cogiro_geometry(), &Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0));
+    let cables = CableState::new(
+        &cogiro_geometry(),
+        &Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0),
+    );
     for u in cables.unit_vectors {
         assert!(u.z < -0.3, "{u}");
     }

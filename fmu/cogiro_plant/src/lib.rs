@@ -1,1 +1,473 @@
-//! cogiro_plant FMU (placeholder).
+//! The CoGiRo plant FMU: 8 rigid cables, winches with inertia and friction,
+//! a 6-DOF platform and a payload that can be attached and released.
+//!
+//! This crate only declares the variables and steps [`cogiro::plant::Plant`];
+//! the FMI functions come from `fmi2-export`.
+#![deny(unsafe_code)]
+
+use std::sync::OnceLock;
+
+use cogiro::control::holding_torques;
+use cogiro::ode::Tolerance;
+use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, PlantError, PlantOutputs};
+use cogiro::preset::{cogiro_robot, cogiro_trajectory, InertialParameters, CABLES};
+use cogiro::trajectory::Trajectory;
+use cogiro_fmu_common::{
+    add_dof_array, add_geometry, add_parameter_array, model_info, read_cable_vector, read_geometry,
+    read_vector6, GeometryVrs, PoseQuantity,
+};
+use fmi2_export::{
+    Causality, CoSimModel, DefaultExperiment, Logger, ModelError, ModelInfo, StepOutcome, Values,
+    Var, Variability, VariableTable, VrRange,
+};
+use nalgebra::{SVector, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
+
+/// The model identifier: the binary is `binaries/linux64/cogiro_plant.so`.
+pub const MODEL_IDENTIFIER: &str = "cogiro_plant";
+
+/// Default relative tolerance of the plant's integrator.
+pub const DEFAULT_TOLERANCE: f64 = 1e-8;
+/// Default absolute tolerance of the plant's integrator [m, rad, m/s, rad/s].
+pub const DEFAULT_ABSOLUTE_TOLERANCE: f64 = 1e-10;
+
+/// Value references of the plant's variables.
+#[derive(Clone, Copy, Debug)]
+pub struct Vrs {
+    pub torque: VrRange,
+    pub wrench_disturbance: VrRange,
+    pub chi_p: VrRange,
+    pub payload_chi_p: VrRange,
+    pub payload_enabled: u32,
+    pub payload_attach_time: u32,
+    pub payload_release_time: u32,
+    pub ia: VrRange,
+    pub fv: VrRange,
+    pub fc: VrRange,
+    pub geometry: GeometryVrs,
+    pub gravity: u32,
+    pub friction_speed: u32,
+    pub tolerance: u32,
+    pub absolute_tolerance: u32,
+    pub pose_start: VrRange,
+    pub velocity_start: VrRange,
+    pub pose: VrRange,
+    pub velocity: VrRange,
+    pub acceleration: VrRange,
+    pub tension: VrRange,
+    pub cable_length: VrRange,
+    pub cable_speed: VrRange,
+    pub winch_angle: VrRange,
+    pub winch_speed: VrRange,
+    pub slack_cables: u32,
+    pub payload_attached: u32,
+}
+
+/// The default payload schedule: attach at x3, release at x6 (the paper's Case B).
+pub fn default_payload_times() -> (f64, f64) {
+    let trajectory = Trajectory::new(&cogiro_trajectory()).expect("the preset trajectory is valid");
+    (trajectory.arrival_time(3), trajectory.arrival_time(6))
+}
+
+/// The variable table and its value references, built once from the preset.
+pub fn layout() -> &'static (VariableTable, Vrs) {
+    static LAYOUT: OnceLock<(VariableTable, Vrs)> = OnceLock::new();
+    LAYOUT.get_or_init(build_layout)
+}
+
+fn build_layout() -> (VariableTable, Vrs) {
+    use Causality::*;
+    use Variability::*;
+    let robot = cogiro_robot();
+    let pose_start = cogiro_trajectory().poses[0];
+    let (attach, release) = default_payload_times();
+    // Inputs start at the torques that hold the platform at rest at x0, so
+    // that the plant alone stays put.
+    let (holding, _) = holding_torques(&robot, &robot.platform, &pose_start);
+    let mut t = VariableTable::new();
+    let torque = t.add_real_array(
+        Var::real("torque", Input, Continuous)
+            .unit("N.m")
+            .description("Motor torque, positive when winding the cable in (at rest without friction torque = r tension)"),
+        holding.as_slice(),
+    );
+    let wrench_disturbance = add_dof_array(
+        &mut t,
+        "wrench_disturbance",
+        Input,
+        Continuous,
+        PoseQuantity::Wrench,
+        Some(&Vector6::zeros()),
+        "External wrench F_d on the platform: force in the base frame, moment about the platform origin",
+        |v| v,
+    );
+    let chi_p = add_parameter_array(
+        &mut t,
+        "chi_p",
+        Parameter,
+        Fixed,
+        Some(robot.platform.0.as_slice()),
+        10,
+        true,
+        "True platform inertial parameters without payload, eq. (13) order (Table 2, chi_PNL)",
+        |v| v,
+    );
+    let payload_chi_p = add_parameter_array(
+        &mut t, "payload_chi_p", Parameter, Fixed, Some(robot.platform_with_payload.0.as_slice()), 10, true,
+        "Platform with its payload, replacing chi_p while the payload is attached (Table 2, chi_PL)", |v| v,
+    );
+    let payload_enabled = t.add(
+        Var::boolean("payload_enabled", Parameter, Fixed)
+            .start(true)
+            .description("Attach the payload at payload_attach_time and release it at payload_release_time (Case B); false for Case A"),
+    );
+    let payload_attach_time = t.add(
+        Var::real("payload_attach_time", Parameter, Fixed)
+            .start(attach)
+            .unit("s")
+            .description("Instant the payload is attached (default: the trajectory reaches x3)"),
+    );
+    let payload_release_time = t.add(
+        Var::real("payload_release_time", Parameter, Fixed)
+            .start(release)
+            .unit("s")
+            .description("Instant the payload is released (default: the trajectory reaches x6)"),
+    );
+    let winch =
+        |t: &mut VariableTable, name: &str, unit: &'static str, values: &[f64], what: &str| {
+            t.add_real_array(
+                Var::real(name, Parameter, Fixed)
+                    .unit(unit)
+                    .min(0.0)
+                    .description(what),
+                values,
+            )
+        };
+    let ia = winch(
+        &mut t,
+        "Ia",
+        "kg.m2",
+        robot.winches.inertia.as_slice(),
+        "Winch inertia (Table 3)",
+    );
+    let fv = winch(
+        &mut t,
+        "Fv",
+        "N.m.s/rad",
+        robot.winches.viscous.as_slice(),
+        "Winch viscous friction (Table 3)",
+    );
+    let fc = winch(
+        &mut t,
+        "Fc",
+        "N.m",
+        robot.winches.coulomb.as_slice(),
+        "Winch Coulomb friction torque (Table 3)",
+    );
+    let geometry = add_geometry(&mut t, &robot.geometry, &robot.winches.ratio);
+    let gravity = t.add(
+        Var::real("g", Parameter, Fixed)
+            .start(-robot.gravity.z)
+            .unit("m/s2")
+            .description("Gravity acceleration, acting along -z"),
+    );
+    let friction_speed = t.add(
+        Var::real("friction_speed", Parameter, Fixed)
+            .start(robot.friction_speed)
+            .unit("rad/s")
+            .min(0.0)
+            .description("Coulomb friction regularisation: sign(q_dot) is replaced by tanh(q_dot / friction_speed)"),
+    );
+    let tolerance = t.add(
+        Var::real("tolerance", Parameter, Fixed)
+            .start(DEFAULT_TOLERANCE)
+            .min(0.0)
+            .description("Relative error tolerance of the plant's Dormand-Prince 5(4) integrator"),
+    );
+    let absolute_tolerance = t.add(
+        Var::real("absolute_tolerance", Parameter, Fixed)
+            .start(DEFAULT_ABSOLUTE_TOLERANCE)
+            .min(0.0)
+            .description("Absolute error tolerance of the integrator, on pose [m, rad] and rates [m/s, rad/s]"),
+    );
+    let pose_start = add_dof_array(
+        &mut t,
+        "pose_start",
+        Parameter,
+        Fixed,
+        PoseQuantity::Pose,
+        Some(&pose_start),
+        "Initial pose",
+        |v| v,
+    );
+    let velocity_start = add_dof_array(
+        &mut t,
+        "velocity_start",
+        Parameter,
+        Fixed,
+        PoseQuantity::Rate,
+        Some(&Vector6::zeros()),
+        "Initial pose rate",
+        |v| v,
+    );
+    let inputs: Vec<u32> = torque.iter().chain(wrench_disturbance.iter()).collect();
+    let state_output = |v: Var| v.no_feedthrough();
+    let pose = add_dof_array(
+        &mut t,
+        "pose",
+        Output,
+        Continuous,
+        PoseQuantity::Pose,
+        None,
+        "Platform pose",
+        state_output,
+    );
+    let velocity = add_dof_array(
+        &mut t,
+        "velocity",
+        Output,
+        Continuous,
+        PoseQuantity::Rate,
+        None,
+        "Pose rate (Euler-angle rates, not the angular velocity)",
+        state_output,
+    );
+    let acceleration = add_dof_array(
+        &mut t,
+        "acceleration",
+        Output,
+        Continuous,
+        PoseQuantity::Acceleration,
+        None,
+        "Pose acceleration",
+        |v| v.depends_on(inputs.iter().copied()),
+    );
+    let tension = t.add_array(
+        Var::real("tension", Output, Continuous)
+            .unit("N")
+            .depends_on(inputs.iter().copied())
+            .description("Cable tension (negative: the rigid-cable model would need the cable to push; see slack_cables)"),
+        CABLES,
+    );
+    let cable = |t: &mut VariableTable, name: &str, unit: &'static str, what: &str| {
+        t.add_array(
+            Var::real(name, Output, Continuous)
+                .unit(unit)
+                .no_feedthrough()
+                .description(what),
+            CABLES,
+        )
+    };
+    let cable_length = cable(
+        &mut t,
+        "cable_length",
+        "m",
+        "Cable length from exit point to platform",
+    );
+    let cable_speed = cable(
+        &mut t,
+        "cable_speed",
+        "m/s",
+        "Cable length rate (positive when paying out)",
+    );
+    let winch_angle = cable(
+        &mut t,
+        "winch_angle",
+        "rad",
+        "Winch angle q = cable_length / r",
+    );
+    let winch_speed = cable(&mut t, "winch_speed", "rad/s", "Winch speed");
+    let slack_cables = t.add(
+        Var::integer("slack_cables", Output, Discrete)
+            .depends_on(inputs.iter().copied())
+            .description("Number of cables whose tension is negative (they would go slack)"),
+    );
+    let payload_attached = t.add(
+        Var::boolean("payload_attached", Output, Discrete)
+            .no_feedthrough()
+            .description("Whether the payload is on the platform"),
+    );
+    let vrs = Vrs {
+        torque,
+        wrench_disturbance,
+        chi_p,
+        payload_chi_p,
+        payload_enabled,
+        payload_attach_time,
+        payload_release_time,
+        ia,
+        fv,
+        fc,
+        geometry,
+        gravity,
+        friction_speed,
+        tolerance,
+        absolute_tolerance,
+        pose_start,
+        velocity_start,
+        pose,
+        velocity,
+        acceleration,
+        tension,
+        cable_length,
+        cable_speed,
+        winch_angle,
+        winch_speed,
+        slack_cables,
+        payload_attached,
+    };
+    (t, vrs)
+}
+
+fn vrs() -> &'static Vrs {
+    &layout().1
+}
+
+/// The plant FMU's model: the core plant plus what the interface needs.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PlantFmu {
+    plant: Plant,
+    /// Whether a slack cable was reported already (warn once per episode).
+    slack_reported: bool,
+}
+
+fn model_error(e: PlantError) -> ModelError {
+    ModelError::new(e.to_string())
+}
+
+/// Builds the core plant configuration from the FMU's parameter values.
+pub fn config_from_values(values: &Values) -> Result<PlantConfig, ModelError> {
+    let r = vrs();
+    let mut robot = cogiro_robot();
+    robot.platform =
+        InertialParameters(SVector::from_column_slice(values.reals(r.chi_p.start, 10)));
+    robot.platform_with_payload = InertialParameters(SVector::from_column_slice(
+        values.reals(r.payload_chi_p.start, 10),
+    ));
+    robot.winches.inertia = read_cable_vector(values, r.ia);
+    robot.winches.viscous = read_cable_vector(values, r.fv);
+    robot.winches.coulomb = read_cable_vector(values, r.fc);
+    let (geometry, ratio) = read_geometry(values, &r.geometry);
+    robot.geometry = geometry;
+    robot.winches.ratio = ratio;
+    robot.gravity = Vector3::new(0.0, 0.0, -values.real(r.gravity));
+    robot.friction_speed = values.real(r.friction_speed);
+    Ok(PlantConfig {
+        robot,
+        payload: PayloadSchedule {
+            enabled: values.boolean(r.payload_enabled),
+            attach_time: values.real(r.payload_attach_time),
+            release_time: values.real(r.payload_release_time),
+        },
+        pose_start: read_vector6(values, r.pose_start),
+        velocity_start: read_vector6(values, r.velocity_start),
+        tolerance: Tolerance {
+            relative: values.real(r.tolerance),
+            absolute: values.real(r.absolute_tolerance),
+        },
+    })
+}
+
+fn inputs(values: &Values) -> (cogiro::preset::CableVector, Vector6<f64>) {
+    let r = vrs();
+    (
+        read_cable_vector(values, r.torque),
+        read_vector6(values, r.wrench_disturbance),
+    )
+}
+
+impl PlantFmu {
+    fn write(values: &mut Values, o: &PlantOutputs, attached: bool) {
+        let r = vrs();
+        values.set_reals(r.pose.start, o.pose.as_slice());
+        values.set_reals(r.velocity.start, o.velocity.as_slice());
+        values.set_reals(r.acceleration.start, o.acceleration.as_slice());
+        values.set_reals(r.tension.start, o.tensions.as_slice());
+        values.set_reals(r.cable_length.start, o.cable_lengths.as_slice());
+        values.set_reals(r.cable_speed.start, o.cable_speeds.as_slice());
+        values.set_reals(r.winch_angle.start, o.winch_angles.as_slice());
+        values.set_reals(r.winch_speed.start, o.winch_speeds.as_slice());
+        values.set_integer(r.slack_cables, o.slack_cables as i32);
+        values.set_boolean(r.payload_attached, attached);
+    }
+}
+
+impl CoSimModel for PlantFmu {
+    fn info() -> ModelInfo {
+        let trajectory =
+            Trajectory::new(&cogiro_trajectory()).expect("the preset trajectory is valid");
+        model_info(
+            MODEL_IDENTIFIER,
+            "CoGiRo cable-driven parallel robot (plant)",
+            "CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)",
+            &layout().0,
+            DefaultExperiment { start_time: 0.0, stop_time: trajectory.duration() + 2.0, step_size: 1e-3, tolerance: Some(DEFAULT_TOLERANCE) },
+        )
+    }
+
+    fn variables() -> VariableTable {
+        layout().0.clone()
+    }
+
+    fn initialize(values: &Values, start_time: f64) -> Result<Self, ModelError> {
+        let mut plant = Plant::new(config_from_values(values)?).map_err(model_error)?;
+        plant.set_time(start_time);
+        Ok(Self {
+            plant,
+            slack_reported: false,
+        })
+    }
+
+    fn calculate_outputs(
+        &mut self,
+        values: &mut Values,
+        log: &mut Logger,
+    ) -> Result<(), ModelError> {
+        let (torque, disturbance) = inputs(values);
+        let attached = self.plant.payload_attached(self.plant.time());
+        let finite = torque
+            .iter()
+            .chain(disturbance.iter())
+            .all(|v| v.is_finite());
+        if !finite {
+            // Keep the last valid outputs; the next doStep refuses the input.
+            log.warning("an input is not finite: outputs keep their last valid values");
+            return Ok(());
+        }
+        let out = self
+            .plant
+            .outputs(&torque, &disturbance)
+            .map_err(model_error)?;
+        if out.slack_cables > 0 && !self.slack_reported {
+            log.warning(&format!(
+                "t = {}: {} cable(s) would go slack (negative rigid-cable tension {:.1} N)",
+                self.plant.time(),
+                out.slack_cables,
+                out.tensions.min()
+            ));
+            self.slack_reported = true;
+        } else if out.slack_cables == 0 {
+            self.slack_reported = false;
+        }
+        Self::write(values, &out, attached);
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        _t: f64,
+        h: f64,
+        _log: &mut Logger,
+    ) -> Result<StepOutcome, ModelError> {
+        let (torque, disturbance) = inputs(values);
+        match self.plant.step(&torque, &disturbance, h) {
+            Ok(()) => Ok(StepOutcome::Ok),
+            Err(e @ PlantError::NonFiniteInput { .. }) => Ok(StepOutcome::Discard(e.to_string())),
+            Err(e @ PlantError::Integration(_)) => Ok(StepOutcome::Discard(e.to_string())),
+            Err(e) => Err(model_error(e)),
+        }
+    }
+}
+
+fmi2_export::export_fmu!(PlantFmu);
