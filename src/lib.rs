@@ -6,6 +6,7 @@
 //! convention and every deviation from the printed paper.
 #![forbid(unsafe_code)]
 
+pub mod closed_loop;
 pub mod control;
 pub mod dynamics;
 pub mod kinematics;
