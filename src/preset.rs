@@ -265,6 +265,8 @@ pub fn cogiro_trajectory() -> TrajectorySpec {
             p(0.000, 0.000, 2.296, 0.0, 0.0, 0.0),
             p(0.000, 0.000, 1.296, 0.0, 0.0, 0.0),
         ],
+        // Table 5 prints 1.5708 rad/s, not pi/2: keep the printed value.
+        #[allow(clippy::approx_constant)]
         max_velocity: Vector6::new(1.0, 1.0, 1.0, 1.5708, 1.5708, 1.5708),
         max_acceleration: Vector6::new(0.1, 0.1, 0.1, 0.1571, 0.1571, 0.1571),
     }

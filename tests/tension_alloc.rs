@@ -119,3 +119,27 @@ fn counter_sees_allocations() {
     assert!(allocations() > before);
     drop(v);
 }
+
+#[test]
+fn controller_update_does_not_allocate() {
+    use cogiro::control::{AdaptiveNtsm, ControllerConfig};
+    use cogiro::dynamics::parameter_vector;
+    use cogiro::preset::{cogiro_paper_gains, cogiro_robot};
+    let robot = cogiro_robot();
+    let config = ControllerConfig {
+        model: robot.clone(),
+        gains: cogiro_paper_gains(),
+        chi_hat_start: parameter_vector(&robot.platform, &robot.winches) * 0.8,
+        trajectory: cogiro_trajectory(),
+    };
+    let mut controller = AdaptiveNtsm::new(config).unwrap();
+    let poses = cogiro_trajectory().poses;
+    let before = allocations();
+    for k in 0..1000 {
+        let t = k as f64 * 0.1;
+        let pose = poses[k % poses.len()] + Vector6::repeat(1e-3);
+        let out = controller.compute(t, &pose, &Vector6::repeat(0.01));
+        controller.advance(&out, 1e-3);
+    }
+    assert_eq!(allocations() - before, 0, "a full controller update allocated");
+}

@@ -1,0 +1,98 @@
+//! Timing of the core's hot paths: kinematics + Jacobian, the 6 x 34
+//! regressor, one full controller update (kinematics, regressor,
+//! adaptation, tension distribution, torques), and one 1 ms plant step.
+//!
+//! `cargo bench -p cogiro --bench core`
+
+use std::hint::black_box;
+
+use cogiro::control::{AdaptiveNtsm, ControllerConfig};
+use cogiro::dynamics::{forward_dynamics, parameter_vector, regressor};
+use cogiro::kinematics::CableState;
+use cogiro::ode::Tolerance;
+use cogiro::plant::{PayloadSchedule, Plant, PlantConfig};
+use cogiro::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory};
+use criterion::{criterion_group, criterion_main, Criterion};
+use nalgebra::Vector6;
+
+fn bench(c: &mut Criterion) {
+    let robot = cogiro_robot();
+    let pose = Vector6::new(-1.2, 0.8, 1.9, 0.01, -0.02, -0.4);
+    let velocity = Vector6::new(0.3, -0.2, 0.1, 0.01, 0.02, 0.05);
+    let acceleration = Vector6::new(0.05, 0.02, -0.03, 0.0, 0.01, 0.02);
+
+    c.bench_function("kinematics_and_jacobian", |b| {
+        b.iter(|| CableState::new(black_box(&robot.geometry), black_box(&pose)))
+    });
+    let cables = CableState::new(&robot.geometry, &pose);
+    c.bench_function("regressor_6x34", |b| {
+        b.iter(|| {
+            regressor(
+                black_box(&robot),
+                &cables,
+                black_box(&pose),
+                &velocity,
+                &acceleration,
+            )
+        })
+    });
+    let torque = robot.winches.ratio * 300.0;
+    c.bench_function("forward_dynamics", |b| {
+        b.iter(|| {
+            forward_dynamics(
+                &robot,
+                &robot.platform,
+                &cables,
+                black_box(&pose),
+                &velocity,
+                &torque,
+                &Vector6::zeros(),
+            )
+        })
+    });
+
+    let config = ControllerConfig {
+        model: robot.clone(),
+        gains: cogiro_paper_gains(),
+        chi_hat_start: parameter_vector(&robot.platform, &robot.winches) * 0.8,
+        trajectory: cogiro_trajectory(),
+    };
+    let mut controller = AdaptiveNtsm::new(config).unwrap();
+    let mut t = 20.0;
+    c.bench_function("controller_update", |b| {
+        b.iter(|| {
+            let out = controller.compute(black_box(t), black_box(&pose), black_box(&velocity));
+            controller.advance(&out, 1e-3);
+            t += 1e-6;
+            out.torque
+        })
+    });
+
+    let x0 = cogiro_trajectory().poses[0];
+    let mut plant = Plant::new(PlantConfig {
+        robot: robot.clone(),
+        payload: PayloadSchedule {
+            enabled: false,
+            attach_time: 0.0,
+            release_time: 0.0,
+        },
+        pose_start: x0,
+        velocity_start: Vector6::zeros(),
+        tolerance: Tolerance {
+            relative: 1e-8,
+            absolute: 1e-10,
+        },
+    })
+    .unwrap();
+    let (holding, _) = cogiro::control::holding_torques(&robot, &robot.platform, &x0);
+    c.bench_function("plant_step_1ms_at_rest", |b| {
+        b.iter(|| {
+            plant
+                .step(black_box(&holding), &Vector6::zeros(), 1e-3)
+                .unwrap()
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
