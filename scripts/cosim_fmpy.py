@@ -1,0 +1,496 @@
+#!/usr/bin/env python3
+"""Closed-loop co-simulation of CoGiRo in Python with fmpy's ``FMU2Slave``.
+
+The master joins ``cogiro_plant.fmu`` and ``cogiro_controller.fmu`` exactly as
+the Rust master (``cosim run``, master/README.md) does, so that both give the
+same numbers:
+
+* initialization: ``fmi2SetupExperiment(t0, stop)`` (no tolerance), start
+  values, ``fmi2EnterInitializationMode``, one exchange,
+  ``fmi2ExitInitializationMode``, one more exchange, record the row at t0;
+* at every communication point t_k: read the plant's ``pose``/``velocity``
+  (no direct feedthrough: the state at t_k) -> set the controller's inputs ->
+  read the controller's ``torque`` (direct feedthrough, computed at t_k) ->
+  set the plant's ``torque`` -> record -> ``fmi2DoStep(t_k, h)`` on both FMUs,
+  both from the same t_k (plant first, then controller);
+* times are ``t0 + k h`` (no drift); the number of steps is
+  ``round((stop - t0)/h)`` when that is an integer to 1e-9, otherwise the last
+  step is shortened to land on ``stop``; each step size is ``t_{k+1} - t_k``.
+
+Usage as a module::
+
+    from cosim_fmpy import run_closed_loop
+    res = run_closed_loop("build/fmus/cogiro_plant.fmu",
+                          "build/fmus/cogiro_controller.fmu",
+                          case="b", preset="tuned", step=1e-3, stop=20)
+    res.time, res["plant.pose[1]"], res.columns, res.data
+
+As a CLI::
+
+    python scripts/cosim_fmpy.py case-b --preset tuned --stop 20 --csv out.csv
+"""
+
+from __future__ import annotations
+
+import argparse
+import ctypes
+import math
+import os
+import re
+import shutil
+import sys
+import tempfile
+import time as _time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave, fmi2Real, fmi2Integer, fmi2Boolean, fmi2ValueReference
+
+ROOT = Path(__file__).resolve().parent.parent
+FMU_DIR = ROOT / "build" / "fmus"
+PLANT_FMU = FMU_DIR / "cogiro_plant.fmu"
+CONTROLLER_FMU = FMU_DIR / "cogiro_controller.fmu"
+PRESETS = ROOT / "presets"
+
+__all__ = [
+    "ClosedLoop",
+    "Result",
+    "run_closed_loop",
+    "load_preset",
+    "read_csv",
+    "write_csv",
+    "PLANT_FMU",
+    "CONTROLLER_FMU",
+]
+
+
+# --------------------------------------------------------------------------
+# presets and start values
+
+_INDEXED = re.compile(r"^(?P<base>[A-Za-z_][A-Za-z0-9_]*)\[(?P<idx>[0-9, ]+)\]$")
+
+
+def _parse_value(text: str):
+    t = text.strip()
+    low = t.lower()
+    if low in ("true", "false"):
+        return low == "true"
+    if t.startswith("[") and t.endswith("]"):
+        return [_parse_value(x) for x in t[1:-1].split(",") if x.strip()]
+    return float(t)
+
+
+def load_preset(preset) -> dict:
+    """Read a preset (``name = value`` per line, ``#`` comments) into a dict.
+
+    ``preset`` is a path, or a name of a file in ``presets/`` (``"tuned"``,
+    ``"paper"``), or already a dict (returned as is), or None (empty dict).
+    Values: numbers, ``true``/``false``, or ``[a, b, ...]`` lists (element-wise).
+    """
+    if preset is None:
+        return {}
+    if isinstance(preset, dict):
+        return dict(preset)
+    p = Path(preset)
+    if not p.exists():
+        p = PRESETS / f"{preset}.txt"
+    out = {}
+    for lineno, line in enumerate(p.read_text().splitlines(), 1):
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        if "=" not in line:
+            raise ValueError(f"{p}:{lineno}: expected 'name = value'")
+        name, value = line.split("=", 1)
+        out[name.strip()] = _parse_value(value)
+    return out
+
+
+class _Vars:
+    """Name -> ScalarVariable lookup with array expansion."""
+
+    def __init__(self, md):
+        self.md = md
+        self.by_name = {v.name: v for v in md.modelVariables}
+        self.elements = {}
+        for v in md.modelVariables:
+            m = _INDEXED.match(v.name)
+            if m:
+                self.elements.setdefault(m.group("base"), []).append(v)
+
+    def expand(self, name: str):
+        if name in self.by_name:
+            return [self.by_name[name]]
+        if name in self.elements:
+            return list(self.elements[name])  # model description order = index order
+        raise KeyError(f"{self.md.modelName}: no variable '{name}'")
+
+    def vr(self, name: str) -> int:
+        return self.by_name[name].valueReference
+
+    def vrs(self, name: str):
+        return [v.valueReference for v in self.expand(name)]
+
+
+def _set_values(fmu: FMU2Slave, variables: _Vars, values: dict):
+    """Apply start values (scalars broadcast to every element of an array)."""
+    for name, value in values.items():
+        svs = variables.expand(name)
+        vals = value if isinstance(value, (list, tuple, np.ndarray)) else [value] * len(svs)
+        if len(vals) != len(svs):
+            raise ValueError(f"{name}: {len(vals)} values for {len(svs)} elements")
+        for sv, x in zip(svs, vals):
+            if sv.type == "Real":
+                fmu.setReal([sv.valueReference], [float(x)])
+            elif sv.type == "Integer":
+                fmu.setInteger([sv.valueReference], [int(x)])
+            elif sv.type == "Boolean":
+                fmu.setBoolean([sv.valueReference], [bool(x)])
+            else:
+                raise TypeError(f"{name}: unsupported type {sv.type}")
+
+
+# --------------------------------------------------------------------------
+# results
+
+
+@dataclass
+class Result:
+    """Recorded series: ``data[:, 0]`` is time, ``columns`` the CSV header."""
+
+    columns: list
+    data: np.ndarray
+    wall_time: float = 0.0
+    info: dict = field(default_factory=dict)
+
+    @property
+    def time(self) -> np.ndarray:
+        return self.data[:, 0]
+
+    def __getitem__(self, name):
+        """One column by name, or an (n, k) array for an array name such as
+        ``plant.pose`` (every ``plant.pose[i]`` in index order)."""
+        if name in self._index:
+            return self.data[:, self._index[name]]
+        cols = [i for c, i in self._index.items() if c.startswith(name + "[")]
+        if not cols:
+            raise KeyError(name)
+        return self.data[:, cols]
+
+    @property
+    def _index(self):
+        idx = self.__dict__.get("_idx")
+        if idx is None:
+            idx = {c: i for i, c in enumerate(self.columns)}
+            self.__dict__["_idx"] = idx
+        return idx
+
+    def save_csv(self, path):
+        write_csv(path, self.columns, self.data)
+
+
+def write_csv(path, columns, data):
+    """CSV with shortest round-trip floats (``repr``), as the Rust master writes."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w") as f:
+        f.write(",".join(f'"{c}"' if "," in c else c for c in columns) + "\n")
+        for row in data:
+            f.write(",".join(repr(float(x)) for x in row) + "\n")
+
+
+def read_csv(path) -> Result:
+    """Read a CSV written by either master (header ``time,inst.var,...``)."""
+    import csv
+
+    with open(path, newline="") as f:
+        header = next(csv.reader(f))
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return Result(columns=header, data=data)
+
+
+# --------------------------------------------------------------------------
+# the master
+
+
+def _carray(ctype, values):
+    return (ctype * len(values))(*values)
+
+
+class _Member:
+    """One FMU: extracted, instantiated once, reused across runs (fmi2Reset)."""
+
+    def __init__(self, name: str, path, unzip_dir=None):
+        self.name = name
+        self.path = str(path)
+        self.md = read_model_description(self.path)
+        self.unzipdir = extract(self.path, unzipdir=unzip_dir)
+        self.vars = _Vars(self.md)
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.unzipdir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self.fmu.instantiate(visible=False, loggingOn=False)
+        self.fresh = True
+        outs = [v for v in self.md.modelVariables if v.causality == "output"]
+        self.outputs = outs
+        self.out_real = [v for v in outs if v.type == "Real"]
+        self.out_int = [v for v in outs if v.type == "Integer"]
+        self.out_bool = [v for v in outs if v.type == "Boolean"]
+        self.n_real, self.n_int, self.n_bool = len(self.out_real), len(self.out_int), len(self.out_bool)
+        self.vr_real = _carray(fmi2ValueReference, [v.valueReference for v in self.out_real])
+        self.vr_int = _carray(fmi2ValueReference, [v.valueReference for v in self.out_int])
+        self.vr_bool = _carray(fmi2ValueReference, [v.valueReference for v in self.out_bool])
+        self.buf_real = (fmi2Real * max(1, self.n_real))()
+        self.buf_int = (fmi2Integer * max(1, self.n_int))()
+        self.buf_bool = (fmi2Boolean * max(1, self.n_bool))()
+        # column order = model description order of the outputs (as the Rust master)
+        pos = {id(v): i for i, v in enumerate(outs)}
+        self.order_real = [pos[id(v)] for v in self.out_real]
+        self.order_int = [pos[id(v)] for v in self.out_int]
+        self.order_bool = [pos[id(v)] for v in self.out_bool]
+        self.columns = [f"{name}.{v.name}" for v in outs]
+
+    def default_stop(self):
+        de = self.md.defaultExperiment
+        return float(de.stopTime) if de is not None and de.stopTime is not None else None
+
+    def read_outputs(self, row: np.ndarray, offset: int):
+        f = self.fmu
+        if self.n_real:
+            f.fmi2GetReal(f.component, self.vr_real, self.n_real, self.buf_real)
+            row[[offset + i for i in self.order_real]] = self.buf_real
+        if self.n_int:
+            f.fmi2GetInteger(f.component, self.vr_int, self.n_int, self.buf_int)
+            for k, i in enumerate(self.order_int):
+                row[offset + i] = self.buf_int[k]
+        if self.n_bool:
+            f.fmi2GetBoolean(f.component, self.vr_bool, self.n_bool, self.buf_bool)
+            for k, i in enumerate(self.order_bool):
+                row[offset + i] = 1.0 if self.buf_bool[k] else 0.0
+
+    def close(self):
+        try:
+            self.fmu.freeInstance()
+        finally:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+
+class _Link:
+    """A batch of Real connections src.outputs -> dst.inputs (one get, one set)."""
+
+    def __init__(self, src: _Member, dst: _Member, pairs):
+        self.src, self.dst = src, dst
+        svr = [vr for a, _ in pairs for vr in src.vars.vrs(a)]
+        dvr = [vr for _, b in pairs for vr in dst.vars.vrs(b)]
+        assert len(svr) == len(dvr)
+        self.n = len(svr)
+        self.svr = _carray(fmi2ValueReference, svr)
+        self.dvr = _carray(fmi2ValueReference, dvr)
+        self.buf = (fmi2Real * self.n)()
+
+    def transfer(self):
+        s, d = self.src.fmu, self.dst.fmu
+        s.fmi2GetReal(s.component, self.svr, self.n, self.buf)
+        d.fmi2SetReal(d.component, self.dvr, self.n, self.buf)
+
+
+CASES = {"a": {"payload_enabled": False}, "b": {}}
+
+
+def _case_starts(case) -> dict:
+    c = str(case).lower().replace("case-", "").replace("case_", "")
+    if c not in CASES:
+        raise ValueError(f"case must be 'a' or 'b', got {case!r}")
+    return dict(CASES[c])
+
+
+def _n_steps(t0, stop, h):
+    ratio = (stop - t0) / h
+    if abs(ratio - round(ratio)) <= 1e-9 * max(ratio, 1.0):
+        return int(round(ratio))
+    return int(math.ceil(ratio))
+
+
+class ClosedLoop:
+    """The plant and the controller, instantiated once; ``run`` can be called
+    many times (``fmi2Reset`` between runs), e.g. once per Monte Carlo sample."""
+
+    def __init__(self, plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FMU):
+        self.plant = _Member("plant", plant_fmu)
+        self.controller = _Member("controller", controller_fmu)
+        self.members = [self.plant, self.controller]
+        # level 0: no direct feedthrough (state at t_k); level 1: feedthrough
+        self.levels = [
+            _Link(self.plant, self.controller, [("pose", "pose"), ("velocity", "velocity")]),
+            _Link(self.controller, self.plant, [("torque", "torque")]),
+        ]
+        self.columns = ["time"] + self.plant.columns + self.controller.columns
+
+    def default_stop(self):
+        return self.plant.default_stop() or 1.0
+
+    def close(self):
+        for m in self.members:
+            m.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _exchange(self):
+        for link in self.levels:
+            link.transfer()
+
+    def _record(self, row, t):
+        row[0] = t
+        off = 1
+        for m in self.members:
+            m.read_outputs(row, off)
+            off += len(m.outputs)
+
+    def run(
+        self,
+        case="b",
+        preset="tuned",
+        step=1e-3,
+        stop=None,
+        start=0.0,
+        plant_params=None,
+        controller_params=None,
+        record_every=1,
+        progress=False,
+        observer=None,
+    ) -> Result:
+        """One closed-loop run; returns a :class:`Result` with every output.
+
+        ``plant_params``/``controller_params``: extra start values (dicts),
+        applied after the case and the preset. ``observer(k, t, loop)`` is
+        called after initialization (k = 0) and after every step.
+        """
+        stop = self.default_stop() if stop is None else float(stop)
+        h = float(step)
+        if not (h > 0 and math.isfinite(h)):
+            raise ValueError(f"step must be > 0, got {step}")
+        for m in self.members:
+            if not m.fresh:
+                m.fmu.reset()
+            m.fresh = False
+        p, c = self.plant, self.controller
+        starts = {
+            "plant": {**_case_starts(case), **(plant_params or {})},
+            "controller": {**load_preset(preset), **(controller_params or {})},
+        }
+        wall0 = _time.perf_counter()
+        for m in self.members:
+            m.fmu.setupExperiment(tolerance=None, startTime=start, stopTime=stop)
+            _set_values(m.fmu, m.vars, starts[m.name])
+            m.fmu.enterInitializationMode()
+        self._exchange()
+        for m in self.members:
+            m.fmu.exitInitializationMode()
+        self._exchange()
+
+        total = _n_steps(start, stop, h)
+        n_rows = total // record_every + 2
+        data = np.empty((n_rows, len(self.columns)))
+        self._record(data[0], start)
+        nrec = 1
+        if observer:
+            observer(0, start, self)
+        bar = None
+        if progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=total, unit="step", mininterval=0.5, leave=False)
+        pf, cf = p.fmu, c.fmu
+        p_step, c_step = pf.fmi2DoStep, cf.fmi2DoStep
+        pc, cc = pf.component, cf.component
+        t = start
+        exchange, record = self._exchange, self._record
+        for k in range(total):
+            t_next = stop if k + 1 == total else start + (k + 1) * h
+            hk = t_next - t
+            st = p_step(pc, t, hk, 1)
+            if st > 1:
+                raise RuntimeError(f"plant: fmi2DoStep returned status {st} at t = {t}")
+            st = c_step(cc, t, hk, 1)
+            if st > 1:
+                raise RuntimeError(f"controller: fmi2DoStep returned status {st} at t = {t}")
+            t = t_next
+            exchange()
+            if (k + 1) % record_every == 0 or k + 1 == total:
+                record(data[nrec], t)
+                nrec += 1
+            if observer:
+                observer(k + 1, t, self)
+            if bar is not None and (k & 63) == 63:
+                bar.update(64)
+        if bar is not None:
+            bar.close()
+        for m in self.members:
+            m.fmu.terminate()
+        wall = _time.perf_counter() - wall0
+        sim = t - start
+        return Result(
+            columns=list(self.columns),
+            data=data[:nrec].copy(),
+            wall_time=wall,
+            info={"case": case, "preset": preset, "step": h, "stop": stop,
+                  "steps": total, "real_time_factor": sim / wall if wall > 0 else math.inf},
+        )
+
+
+def run_closed_loop(plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FMU, case="b",
+                    preset="tuned", step=1e-3, stop=None, **kw) -> Result:
+    """Load both FMUs, run one closed loop (Case ``"a"`` or ``"b"``, preset
+    ``"tuned"``/``"paper"``/path/dict/None), free them, return a :class:`Result`.
+
+    ``stop=None`` is the FMUs' DefaultExperiment stopTime (trajectory_duration + 2).
+    """
+    with ClosedLoop(plant_fmu, controller_fmu) as loop:
+        return loop.run(case=case, preset=preset, step=step, stop=stop, **kw)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("case", choices=["case-a", "case-b"], help="case-a: no payload; case-b: payload picked and placed")
+    ap.add_argument("--preset", default="tuned", help="controller gain preset: tuned, paper or a file (default tuned)")
+    ap.add_argument("--plant", default=str(PLANT_FMU))
+    ap.add_argument("--controller", default=str(CONTROLLER_FMU))
+    ap.add_argument("--step", type=float, default=1e-3, help="communication step [s] (default 1e-3)")
+    ap.add_argument("--stop", type=float, default=None, help="stop time [s] (default: DefaultExperiment stopTime)")
+    ap.add_argument("--csv", default=None, help="write every output to this CSV")
+    ap.add_argument("--record-every", type=int, default=1)
+    ap.add_argument("--set", action="append", default=[], metavar="INSTANCE.VAR=VALUE",
+                    help="extra start value, e.g. plant.wrench_disturbance[3]=-5")
+    ap.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    a = ap.parse_args(argv)
+    params = {"plant": {}, "controller": {}}
+    for s in a.set:
+        target, value = s.split("=", 1)
+        inst, var = target.split(".", 1)
+        params[inst][var] = _parse_value(value)
+    res = run_closed_loop(a.plant, a.controller, case=a.case, preset=a.preset, step=a.step,
+                          stop=a.stop, plant_params=params["plant"],
+                          controller_params=params["controller"],
+                          record_every=a.record_every, progress=not a.quiet and sys.stderr.isatty())
+    if a.csv:
+        res.save_csv(a.csv)
+        print(f"wrote {a.csv}", file=sys.stderr)
+    sim = res.time[-1] - res.time[0]
+    print(f"simulated {sim:g} s in {res.wall_time:.3f} s wall "
+          f"({res.info['real_time_factor']:.2f}x real time), {res.info['steps']} steps, "
+          f"{len(res.data)} rows x {len(res.columns)} columns", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
