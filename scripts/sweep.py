@@ -1,0 +1,297 @@
+#!/usr/bin/env python3
+"""Monte Carlo sweep of the CoGiRo closed loop on Dask.
+
+Each sample perturbs the *plant* (the controller keeps its nominal model and
+adapts): the platform's inertial parameters ``chi_p`` and the winch parameters
+``Ia``, ``Fv``, ``Fc`` are multiplied element-wise by ``1 + u U(-1, 1)``
+(``--uncertainty u``, default 0.2), and the payload mass is one of
+``--payload`` (kg; the payload's inertial contribution ``payload_chi_p - chi_p``
+of the FMU, a 121 kg payload, is scaled by mass/121). Case B schedule: the
+payload is attached at ``--attach-time`` and released at ``--release-time``
+(defaults: the FMU's, the trajectory's x3 and x6; a short sweep sets an early
+attach time so that the payload is felt).
+
+Workers keep one plant and one controller instance each (instantiated once per
+worker, ``fmi2Reset`` between runs). The FMUs travel as bytes (scattered to the
+workers once), so a remote cluster needs no shared file system; it only needs
+the same Python packages (``scripts/requirements.txt``); this module and
+cosim_fmpy.py are uploaded to it.
+
+Usage::
+
+    python scripts/sweep.py --samples 40 --payload 0 60 121 180 --out results/sweep
+    python scripts/sweep.py --scheduler tcp://host:8786 ...   # an existing cluster
+    python scripts/sweep.py --serial ...                      # no Dask, one process
+
+Writes ``runs.csv`` (one line per sample), ``summary.csv`` (per payload mass)
+and ``worst_error_vs_payload.png`` into ``--out``; prints the summary table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import math
+import os
+import sys
+import tempfile
+import time as _time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import cosim_fmpy  # noqa: E402
+from cosim_fmpy import PLANT_FMU, CONTROLLER_FMU, ClosedLoop, ROOT  # noqa: E402
+
+# nominal plant values (the FMU's start values, Tables 2 and 3 of the paper)
+CHI_P = [62.0, -0.32, -0.02, 60.0, 4.5, 22.0, 0.0, -7.5, 0.0, 79.0]
+PAYLOAD_CHI_P = [132.0, 0.0, -3.0, 135.0, -2.0, 45.0, -28.0, -7.5, 0.0, 200.0]
+PAYLOAD_NOMINAL_MASS = PAYLOAD_CHI_P[9] - CHI_P[9]  # 121 kg
+WINCH = {"Ia": 0.0311, "Fv": 0.02, "Fc": 3.0}
+
+METRICS = ["max_pos_error_mm", "rms_pos_error_mm", "max_ori_error_deg",
+           "max_tension_N", "min_tension_N", "saturated_steps", "final_mass_estimate_kg"]
+
+
+def make_samples(n, payload_masses, uncertainty=0.2, seed=1, attach_time=None,
+                 release_time=None):
+    """``n`` samples per payload mass; each sample is a dict of plant start values."""
+    rng = np.random.default_rng(seed)
+    samples = []
+    for m in payload_masses:
+        for _ in range(n):
+            f = lambda k: 1.0 + uncertainty * rng.uniform(-1.0, 1.0, k)  # noqa: E731
+            chi = np.array(CHI_P) * f(10)
+            delta = (np.array(PAYLOAD_CHI_P) - np.array(CHI_P)) * (m / PAYLOAD_NOMINAL_MASS)
+            params = {"chi_p": chi.tolist(), "payload_chi_p": (chi + delta).tolist()}
+            for name, nominal in WINCH.items():
+                params[name] = (nominal * f(8)).tolist()
+            if attach_time is not None:
+                params["payload_attach_time"] = float(attach_time)
+            if release_time is not None:
+                params["payload_release_time"] = float(release_time)
+            samples.append({"id": len(samples), "payload_mass": float(m), "plant": params})
+    return samples
+
+
+# one ClosedLoop per process (a Dask worker with one thread, or the serial run)
+_LOOPS: dict = {}
+
+
+def _materialize(blob: bytes, name: str) -> str:
+    digest = hashlib.sha256(blob).hexdigest()[:16]
+    d = Path(tempfile.gettempdir()) / f"cogiro-sweep-{os.getpid()}"
+    d.mkdir(exist_ok=True)
+    p = d / f"{name}-{digest}.fmu"
+    if not p.exists():
+        p.write_bytes(blob)
+    return str(p)
+
+
+def _loop_for(plant, controller):
+    """The process's ClosedLoop for these FMUs (paths, or bytes), created once."""
+    if isinstance(plant, bytes):
+        plant = _materialize(plant, "cogiro_plant")
+    if isinstance(controller, bytes):
+        controller = _materialize(controller, "cogiro_controller")
+    key = (str(plant), str(controller))
+    loop = _LOOPS.get(key)
+    if loop is None:
+        loop = ClosedLoop(plant, controller)
+        loop.runs = 0
+        _LOOPS[key] = loop
+    return loop
+
+
+def metrics(res) -> dict:
+    e = res["controller.tracking_error"]
+    pos = np.linalg.norm(e[:, :3], axis=1) * 1e3
+    ori = np.degrees(np.linalg.norm(e[:, 3:6], axis=1))
+    tens = res["plant.tension"]
+    return {
+        "max_pos_error_mm": float(np.max(pos)),
+        "rms_pos_error_mm": float(np.sqrt(np.mean(pos ** 2))),
+        "max_ori_error_deg": float(np.max(ori)),
+        "max_tension_N": float(np.max(tens)),
+        "min_tension_N": float(np.min(tens)),
+        "saturated_steps": int(np.sum(res["controller.tension_status"] != 0)),
+        "final_mass_estimate_kg": float(res["controller.chi_hat[10]"][-1]),
+    }
+
+
+def run_sample(sample, plant, controller, case="b", preset="tuned", step=1e-3, stop=None):
+    """Run one sample on the process's (reused) instances; returns a flat dict."""
+    loop = _loop_for(plant, controller)
+    loop.runs += 1
+    out = {"id": sample["id"], "payload_mass": sample["payload_mass"], "pid": os.getpid(),
+           "instance_runs": loop.runs, "ok": True, "error": ""}
+    try:
+        res = loop.run(case=case, preset=preset, step=step, stop=stop,
+                       plant_params=sample["plant"])
+        out.update(metrics(res))
+        out["wall_s"] = res.wall_time
+    except Exception as exc:  # a failed run is a result too (e.g. a slack cable)
+        out.update({k: math.nan for k in METRICS})
+        out.update(ok=False, error=str(exc)[:200], wall_s=math.nan)
+    return out
+
+
+def run_sweep(samples, client=None, plant=PLANT_FMU, controller=CONTROLLER_FMU, progress=True,
+              **run_kw):
+    """All samples, serially in this process (client=None) or on a Dask client.
+    Returns the list of result dicts sorted by sample id."""
+    results = []
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(samples), unit="run", desc="sweep")
+    if client is None:
+        for s in samples:
+            results.append(run_sample(s, str(plant), str(controller), **run_kw))
+            if bar:
+                bar.update(1)
+    else:
+        from distributed import as_completed
+
+        pf, cf = client.scatter([Path(plant).read_bytes(), Path(controller).read_bytes()],
+                                broadcast=True)
+        futs = [client.submit(run_sample, s, pf, cf, pure=False, key=f"cogiro-run-{s['id']}",
+                              **run_kw) for s in samples]
+        for fut in as_completed(futs):
+            results.append(fut.result())
+            if bar:
+                bar.update(1)
+    if bar:
+        bar.close()
+    return sorted(results, key=lambda r: r["id"])
+
+
+def local_client(n_workers=2):
+    """A small local cluster: processes, one thread each (one FMU pair per worker)."""
+    from distributed import Client, LocalCluster
+
+    cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                           dashboard_address=None, silence_logs=40)
+    return Client(cluster)
+
+
+def connect(scheduler=None, n_workers=2):
+    from distributed import Client
+
+    if scheduler:
+        client = Client(scheduler)
+        here = Path(__file__).resolve().parent
+        client.upload_file(str(here / "cosim_fmpy.py"))
+        client.upload_file(str(here / "sweep.py"))
+        return client
+    return local_client(n_workers)
+
+
+def summarize(results):
+    """Per payload mass: runs, failures, mean and worst of each error metric."""
+    rows = []
+    for m in sorted({r["payload_mass"] for r in results}):
+        rs = [r for r in results if r["payload_mass"] == m]
+        ok = [r for r in rs if r["ok"]]
+        pe = np.array([r["max_pos_error_mm"] for r in ok]) if ok else np.array([math.nan])
+        oe = np.array([r["max_ori_error_deg"] for r in ok]) if ok else np.array([math.nan])
+        rows.append({
+            "payload_mass": m, "runs": len(rs), "failed": len(rs) - len(ok),
+            "mean_max_pos_error_mm": float(np.mean(pe)), "worst_pos_error_mm": float(np.max(pe)),
+            "worst_ori_error_deg": float(np.max(oe)),
+            "worst_max_tension_N": float(max((r["max_tension_N"] for r in ok), default=math.nan)),
+            "worst_min_tension_N": float(min((r["min_tension_N"] for r in ok), default=math.nan)),
+        })
+    return rows
+
+
+def format_table(rows) -> str:
+    cols = list(rows[0].keys())
+    head = " ".join(f"{c:>22}" for c in cols)
+    lines = [head, "-" * len(head)]
+    for r in rows:
+        lines.append(" ".join(f"{r[c]:>22.4g}" if isinstance(r[c], float) else f"{r[c]:>22}"
+                              for c in cols))
+    return "\n".join(lines)
+
+
+def write_rows(path, rows):
+    import csv
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def plot_worst_case(results, rows, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ok = [r for r in results if r["ok"]]
+    ax.scatter([r["payload_mass"] for r in ok], [r["max_pos_error_mm"] for r in ok], s=12,
+               alpha=0.5, label="each run (max over time)")
+    ax.plot([r["payload_mass"] for r in rows], [r["worst_pos_error_mm"] for r in rows], "o-",
+            color="C3", label="worst case")
+    ax.set_xlabel("payload mass [kg]")
+    ax.set_ylabel("max position error [mm]")
+    ax.set_title("Monte Carlo: worst-case position error vs payload")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description="Monte Carlo sweep of the CoGiRo closed loop on Dask")
+    ap.add_argument("--samples", type=int, default=10, help="samples per payload mass (default 10)")
+    ap.add_argument("--payload", type=float, nargs="+", default=[0, 60, 121, 180],
+                    help="payload masses [kg] (default 0 60 121 180)")
+    ap.add_argument("--uncertainty", type=float, default=0.2, help="relative uncertainty (default 0.2)")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--case", default="b", choices=["a", "b"])
+    ap.add_argument("--preset", default="tuned")
+    ap.add_argument("--step", type=float, default=1e-3)
+    ap.add_argument("--stop", type=float, default=None, help="stop time (default: whole trajectory)")
+    ap.add_argument("--attach-time", type=float, default=None)
+    ap.add_argument("--release-time", type=float, default=None)
+    ap.add_argument("--scheduler", default=None, help="address of a Dask scheduler (default: local cluster)")
+    ap.add_argument("--workers", type=int, default=2, help="local cluster size (default 2)")
+    ap.add_argument("--serial", action="store_true", help="run in this process, no Dask")
+    ap.add_argument("--plant", default=str(PLANT_FMU))
+    ap.add_argument("--controller", default=str(CONTROLLER_FMU))
+    ap.add_argument("--out", default=str(ROOT / "results" / "sweep"))
+    a = ap.parse_args(argv)
+    if __name__ == "__main__":  # run the importable module's functions, so that the
+        import sweep as mod     # workers import them (and keep their instances)
+        return mod.main(argv)
+    samples = make_samples(a.samples, a.payload, a.uncertainty, a.seed, a.attach_time, a.release_time)
+    kw = dict(case=a.case, preset=a.preset, step=a.step, stop=a.stop)
+    t0 = _time.perf_counter()
+    if a.serial:
+        results = run_sweep(samples, None, a.plant, a.controller, **kw)
+    else:
+        with connect(a.scheduler, a.workers) as client:
+            results = run_sweep(samples, client, a.plant, a.controller, **kw)
+    wall = _time.perf_counter() - t0
+    rows = summarize(results)
+    out = Path(a.out)
+    write_rows(out / "runs.csv", results)
+    write_rows(out / "summary.csv", rows)
+    plot_worst_case(results, rows, out / "worst_error_vs_payload.png")
+    print(format_table(rows))
+    print(f"{len(results)} runs in {wall:.1f} s wall; wrote {out}/runs.csv, summary.csv, "
+          "worst_error_vs_payload.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
