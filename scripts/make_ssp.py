@@ -1,0 +1,199 @@
+#!/usr/bin/env python3
+"""The coupled CoGiRo loop as an SSP 1.0 package (``.ssp``).
+
+Contents of ``build/ssp/cogiro.ssp`` (a zip)::
+
+    SystemStructure.ssd            system "CoGiRo": components plant and controller,
+                                   their connectors, the 20 connections
+                                   plant.pose/velocity -> controller.pose/velocity,
+                                   controller.torque -> plant.torque
+    resources/cogiro_plant.fmu
+    resources/cogiro_controller.fmu
+    resources/controller_<preset>.ssv   the controller's gain preset (bound to the
+                                   controller with a ParameterBinding)
+
+Usage::
+
+    python scripts/make_ssp.py [--preset tuned] [--out build/ssp/cogiro.ssp] [--check]
+
+``--check`` reads it back with fmpy's SSP reader (schema validation included)
+and runs fmpy's ``simulate_ssp`` for a short time. Note that fmpy's SSP master is
+basic: Jacobi coupling (each FMU gets the other's outputs of the previous
+point, the controller's first step sees the connectors' initial 0.0), fixed
+step, parameter bindings not applied by itself (we pass the .ssv as its
+``parameter_set``). Its results are therefore *not* those of
+scripts/cosim_fmpy.py or the Rust master; the SSP file is the portable
+description of the system for SSP tools.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import zipfile
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from cosim_fmpy import ROOT, PLANT_FMU, CONTROLLER_FMU, load_preset, _Vars  # noqa: E402
+
+SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
+SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
+SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+CONNECTIONS = [("plant", "pose", "controller", "pose"),
+               ("plant", "velocity", "controller", "velocity"),
+               ("controller", "torque", "plant", "torque")]
+
+
+def _connectors(md):
+    """Every input and output of an FMU as SSD connectors (with their types)."""
+    lines = []
+    for v in md.modelVariables:
+        if v.causality not in ("input", "output"):
+            continue
+        unit = f" unit={quoteattr(v.unit)}" if v.type == "Real" and getattr(v, "unit", None) else ""
+        lines.append(f'          <ssd:Connector name={quoteattr(v.name)} kind="{v.causality}">'
+                     f"<ssc:{v.type}{unit}/></ssd:Connector>")
+    return "\n".join(lines)
+
+
+def _units(*mds):
+    seen, lines = set(), []
+    for md in mds:
+        for u in md.unitDefinitions:
+            if u.name in seen:
+                continue
+            seen.add(u.name)
+            bu = u.baseUnit
+            attrs = ""
+            if bu is not None:
+                for k in ("kg", "m", "s", "A", "K", "mol", "cd", "rad"):
+                    val = getattr(bu, k, 0)
+                    if val:
+                        attrs += f' {k}="{val}"'
+                if getattr(bu, "factor", 1.0) != 1.0:
+                    attrs += f' factor="{bu.factor!r}"'
+                if getattr(bu, "offset", 0.0) != 0.0:
+                    attrs += f' offset="{bu.offset!r}"'
+            lines.append(f"    <ssc:Unit name={quoteattr(u.name)}><ssc:BaseUnit{attrs}/></ssc:Unit>")
+    return "\n".join(lines)
+
+
+def ssv_text(preset, controller_md, name):
+    """A ParameterSet of the preset, element-wise names (``K1[1]``), typed."""
+    v = _Vars(controller_md)
+    params = []
+    for key, value in load_preset(preset).items():
+        svs = v.expand(key)
+        vals = value if isinstance(value, list) else [value] * len(svs)
+        for sv, x in zip(svs, vals):
+            if sv.type == "Real":
+                params.append(f'    <ssv:Parameter name={quoteattr(sv.name)}><ssv:Real value="{float(x)!r}"/></ssv:Parameter>')
+            elif sv.type == "Integer":
+                params.append(f'    <ssv:Parameter name={quoteattr(sv.name)}><ssv:Integer value="{int(x)}"/></ssv:Parameter>')
+            else:
+                params.append(f'    <ssv:Parameter name={quoteattr(sv.name)}><ssv:Boolean value="{str(bool(x)).lower()}"/></ssv:Parameter>')
+    return (f'<?xml version="1.0" encoding="UTF-8"?>\n'
+            f'<ssv:ParameterSet xmlns:ssv="{SSV}" xmlns:ssc="{SSC}" version="1.0" name="{name}">\n'
+            f"  <ssv:Parameters>\n" + "\n".join(params) + "\n  </ssv:Parameters>\n</ssv:ParameterSet>\n")
+
+
+def ssd_text(plant_md, controller_md, ssv_resource, stop, step):
+    conns = []
+    mds = {"plant": plant_md, "controller": controller_md}
+    for a, va, b, vb in CONNECTIONS:
+        na = _Vars(mds[a]).expand(va)
+        nb = _Vars(mds[b]).expand(vb)
+        for x, y in zip(na, nb):
+            conns.append(f'      <ssd:Connection startElement="{a}" startConnector="{x.name}" '
+                         f'endElement="{b}" endConnector="{y.name}"/>')
+    binding = ""
+    if ssv_resource:
+        binding = (f'\n        <ssd:ParameterBindings>\n'
+                   f'          <ssd:ParameterBinding type="application/x-ssp-parameter-set" '
+                   f'source="{ssv_resource}"/>\n        </ssd:ParameterBindings>')
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="{SSC}" xmlns:ssd="{SSD}" xmlns:ssv="{SSV}"
+    version="1.0" name="CoGiRo" generationTool="scripts/make_ssp.py"
+    description="CoGiRo cable-driven parallel robot: plant FMU and adaptive NTSM controller FMU in closed loop">
+  <ssd:System name="CoGiRo" description="The controller reads the platform pose and velocity, the plant receives the motor torques">
+    <ssd:Elements>
+      <ssd:Component name="plant" type="application/x-fmu-sharedlibrary" source="resources/cogiro_plant.fmu">
+        <ssd:Connectors>
+{_connectors(plant_md)}
+        </ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="controller" type="application/x-fmu-sharedlibrary" source="resources/cogiro_controller.fmu">
+        <ssd:Connectors>
+{_connectors(controller_md)}
+        </ssd:Connectors>{binding}
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+{chr(10).join(conns)}
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:Units>
+{_units(plant_md, controller_md)}
+  </ssd:Units>
+  <ssd:DefaultExperiment startTime="0.0" stopTime="{stop!r}">
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+"""
+
+
+def build_ssp(out=ROOT / "build" / "ssp" / "cogiro.ssp", preset="tuned", plant=PLANT_FMU,
+              controller=CONTROLLER_FMU):
+    from fmpy import read_model_description
+
+    pmd, cmd = read_model_description(str(plant)), read_model_description(str(controller))
+    stop = float(pmd.defaultExperiment.stopTime)
+    ssv = f"resources/controller_{Path(str(preset)).stem}.ssv" if preset else None
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", ssd_text(pmd, cmd, ssv, stop, 1e-3))
+        z.write(plant, "resources/cogiro_plant.fmu")
+        z.write(controller, "resources/cogiro_controller.fmu")
+        if ssv:
+            z.writestr(ssv, ssv_text(preset, cmd, Path(str(preset)).stem))
+    return out
+
+
+def check_ssp(path, stop=0.05, step=1e-3):
+    """Read with fmpy (schema-validated), then simulate_ssp briefly.
+    Returns (ssd, result array)."""
+    from fmpy.ssp.ssd import read_ssd, read_ssv, ParameterSet
+    from fmpy.ssp.simulation import simulate_ssp
+
+    ssd = read_ssd(str(path), validate=True)
+    params = ParameterSet(name="prefixed")
+    for comp in ssd.system.elements:
+        for b in comp.parameterBindings:
+            for ps in b.parameterValues:
+                for p in ps.parameters:
+                    p.name = f"{comp.name}.{p.name}"  # fmpy matches '<component>.<variable>'
+                    params.parameters.append(p)
+    result = simulate_ssp(str(path), stop_time=stop, step_size=step, parameter_set=params)
+    return ssd, result
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description="Write the CoGiRo loop as an SSP file")
+    ap.add_argument("--preset", default="tuned", help="controller preset in the .ssv (default tuned; 'none' for none)")
+    ap.add_argument("--out", default=str(ROOT / "build" / "ssp" / "cogiro.ssp"))
+    ap.add_argument("--check", action="store_true", help="read back and simulate briefly with fmpy.ssp")
+    a = ap.parse_args(argv)
+    preset = None if a.preset == "none" else a.preset
+    p = build_ssp(a.out, preset)
+    print("wrote", p)
+    if a.check:
+        ssd, res = check_ssp(p)
+        comps = [e.name for e in ssd.system.elements]
+        print(f"fmpy.ssp: components {comps}, {len(ssd.system.connections)} connections, "
+              f"simulate_ssp: {len(res)} rows, columns {len(res.dtype.names)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
