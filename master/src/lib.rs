@@ -29,7 +29,9 @@ pub mod error;
 pub mod model;
 pub mod preset;
 pub mod recorder;
+pub mod scenario;
 pub mod schedule;
+pub mod summary;
 pub mod system;
 pub mod value;
 
@@ -41,6 +43,8 @@ pub use error::{Error, Result};
 pub use model::{Causality, VariableInfo};
 pub use preset::{parse_assignment, Preset, PresetEntry};
 pub use recorder::{format_f64, ColumnStats, Recorder};
+pub use scenario::{Case, GainPreset, RunResult, Scenario};
 pub use schedule::{schedule, Feedthrough, Link};
+pub use summary::{LoadChange, RunInfo, Summary};
 pub use system::{FmuOptions, StepInfo, System};
 pub use value::{Value, VarKind};

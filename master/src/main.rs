@@ -7,8 +7,9 @@ use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use clap::{Parser, Subcommand};
+use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
 use cogiro_cosim::{
-    cogiro_connections, load_connections, parse_assignment, Error, Preset, System, VarRef,
+    cogiro_connections, load_connections, parse_assignment, Error, Preset, StepInfo, System, VarRef,
 };
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -27,6 +28,12 @@ struct Cli {
 enum Cmd {
     /// Run a co-simulation.
     Run(Box<RunArgs>),
+    /// The paper's Case A: 20 % parametric uncertainty, no payload.
+    #[command(name = "case-a")]
+    CaseA(ScenarioArgs),
+    /// The paper's Case B: payload attached at x3, released at x6, estimates 20 % off.
+    #[command(name = "case-b")]
+    CaseB(ScenarioArgs),
     /// List the variables of an FMU.
     Info {
         /// The .fmu file.
@@ -89,6 +96,40 @@ struct RunArgs {
     quiet: bool,
 }
 
+#[derive(clap::Args)]
+struct ScenarioArgs {
+    /// Controller gains: `paper` (Table 6), `tuned`, or a preset file.
+    #[arg(long, default_value = "tuned")]
+    preset: String,
+    /// Communication step [s].
+    #[arg(long, default_value_t = 1e-3)]
+    step: f64,
+    /// Stop time [s] (default: the controller's trajectory_duration + 2 s).
+    #[arg(long)]
+    stop: Option<f64>,
+    /// Folder of the results: <case>-<preset>.csv, -summary.txt, -summary.json.
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+    /// Write every N-th communication point to the CSV (the summary always uses all).
+    #[arg(long, default_value_t = 10, value_name = "N")]
+    csv_every: usize,
+    /// Plant FMU.
+    #[arg(long, default_value = "build/fmus/cogiro_plant.fmu")]
+    plant: PathBuf,
+    /// Controller FMU.
+    #[arg(long, default_value = "build/fmus/cogiro_controller.fmu")]
+    controller: PathBuf,
+    /// Extra start value, as INSTANCE.VAR=VALUE (repeatable; applied after the preset).
+    #[arg(long = "set", value_name = "INSTANCE.VAR=VALUE")]
+    sets: Vec<String>,
+    /// Instantiate the FMUs with loggingOn = false.
+    #[arg(long)]
+    no_fmu_logging: bool,
+    /// No progress bar.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
 /// The active progress bar, so that log lines are printed around it.
 static BAR: Mutex<Option<ProgressBar>> = Mutex::new(None);
 
@@ -131,6 +172,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let res = match cli.cmd {
         Cmd::Run(args) => run(&args),
+        Cmd::CaseA(args) => scenario(Case::A, &args),
+        Cmd::CaseB(args) => scenario(Case::B, &args),
         Cmd::Info { fmu } => info(&fmu),
     };
     match res {
@@ -150,6 +193,81 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// A progress bar (stderr) that appears once a run has taken more than a
+/// second, only when stdout and stderr are terminals and not `quiet`.
+struct Progress {
+    pb: ProgressBar,
+    show: bool,
+    shown: bool,
+    wall: Instant,
+}
+
+impl Progress {
+    fn new(quiet: bool) -> Progress {
+        let show = !quiet && std::io::stdout().is_terminal() && std::io::stderr().is_terminal();
+        let pb = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
+        pb.set_style(
+            ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:40}] t = {msg} s ({percent}%, eta {eta})",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        if let Ok(mut b) = BAR.lock() {
+            *b = Some(pb.clone());
+        }
+        Progress {
+            pb,
+            show,
+            shown: false,
+            wall: Instant::now(),
+        }
+    }
+
+    fn update(&mut self, p: &StepInfo) {
+        if p.step == 0 {
+            self.pb.set_length(p.total_steps as u64);
+        }
+        if p.step % 64 == 0 || p.step == p.total_steps {
+            if self.show && !self.shown && self.wall.elapsed() > Duration::from_secs(1) {
+                self.pb.set_draw_target(ProgressDrawTarget::stderr());
+                self.shown = true;
+            }
+            self.pb.set_position(p.step as u64);
+            self.pb.set_message(format!("{:.3}", p.time));
+        }
+    }
+
+    fn finish(&self) {
+        self.pb.finish_and_clear();
+        if let Ok(mut b) = BAR.lock() {
+            *b = None;
+        }
+    }
+}
+
+fn scenario(case: Case, a: &ScenarioArgs) -> Result<(), Error> {
+    let mut s = Scenario::new(case, GainPreset::parse(&a.preset));
+    s.step = a.step;
+    s.stop = a.stop;
+    s.plant_fmu = scenario::workspace_path(&a.plant.to_string_lossy());
+    s.controller_fmu = scenario::workspace_path(&a.controller.to_string_lossy());
+    s.fmu_logging = !a.no_fmu_logging;
+    for set in &a.sets {
+        s.sets.push(parse_assignment(set)?);
+    }
+    let mut progress = Progress::new(a.quiet);
+    let res = scenario::run_with(&s, |p| progress.update(p));
+    progress.finish();
+    let res = res?;
+    let files = res.save(&a.out, a.csv_every)?;
+    for f in &files {
+        eprintln!("wrote {}", f.display());
+    }
+    print!("{}", res.summary);
+    Ok(())
 }
 
 fn split_pair<'a>(arg: &'a str, what: &str) -> Result<(&'a str, &'a str), Error> {
@@ -260,38 +378,13 @@ fn run(a: &RunArgs) -> Result<(), Error> {
         log::debug!("exchange level {i}: {}", list.join(", "));
     }
 
-    let show_bar = !a.quiet && std::io::stdout().is_terminal() && std::io::stderr().is_terminal();
-    let pb = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
-    pb.set_style(
-        ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:40}] t = {msg} s ({percent}%, eta {eta})",
-        )
-        .expect("valid template")
-        .progress_chars("=> "),
-    );
-    if let Ok(mut b) = BAR.lock() {
-        *b = Some(pb.clone());
-    }
+    let mut progress = Progress::new(a.quiet);
     let wall = Instant::now();
-    let mut shown = false;
     sys.run(stop, a.step, |_, p| {
-        if p.step == 0 {
-            pb.set_length(p.total_steps as u64);
-        }
-        if p.step % 64 == 0 || p.step == p.total_steps {
-            if show_bar && !shown && wall.elapsed() > Duration::from_secs(1) {
-                pb.set_draw_target(ProgressDrawTarget::stderr());
-                shown = true;
-            }
-            pb.set_position(p.step as u64);
-            pb.set_message(format!("{:.3}", p.time));
-        }
+        progress.update(&p);
         Ok(())
     })?;
-    pb.finish_and_clear();
-    if let Ok(mut b) = BAR.lock() {
-        *b = None;
-    }
+    progress.finish();
     sys.terminate()?;
     let elapsed = wall.elapsed().as_secs_f64();
     let rec = sys.recorder();

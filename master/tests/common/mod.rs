@@ -76,3 +76,67 @@ pub fn cogiro_fmus() -> Option<(PathBuf, PathBuf)> {
         None
     }
 }
+
+/// Newest modification time of the files under `dir` (recursively).
+fn newest_mtime(dir: &Path) -> Option<std::time::SystemTime> {
+    let mut newest = None;
+    for entry in std::fs::read_dir(dir).ok()?.flatten() {
+        let path = entry.path();
+        let t = if path.is_dir() {
+            newest_mtime(&path)
+        } else {
+            entry.metadata().ok().and_then(|m| m.modified().ok())
+        };
+        if let Some(t) = t {
+            newest = Some(newest.map_or(t, |n: std::time::SystemTime| n.max(t)));
+        }
+    }
+    newest
+}
+
+/// The real CoGiRo FMUs under `<workspace>/build/fmus`, required: panics with
+/// the command to build them when they are missing or older than their sources
+/// (`src/`, `fmu/*/src/`, `Cargo.lock`); `scripts/setup.sh` (run by
+/// `scripts/test.sh`) builds them. `COGIRO_ALLOW_STALE_FMUS=1` accepts stale ones.
+pub fn require_cogiro_fmus() -> (PathBuf, PathBuf) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let plant = root.join("build/fmus/cogiro_plant.fmu");
+    let controller = root.join("build/fmus/cogiro_controller.fmu");
+    let build = "cargo run -q --release -p fmu-packager -- --out build/fmus cogiro_plant cogiro_controller (or scripts/setup.sh)";
+    for f in [&plant, &controller] {
+        assert!(
+            f.exists(),
+            "{} is missing: these tests run the FMUs, build them first with: {build}",
+            f.display()
+        );
+    }
+    let sources = [
+        "src",
+        "fmu/cogiro_plant/src",
+        "fmu/cogiro_controller/src",
+        "fmu/cogiro_fmu_common/src",
+        "fmu/fmi2-export/src",
+    ];
+    let newest_source = sources
+        .iter()
+        .filter_map(|d| newest_mtime(&root.join(d)))
+        .max();
+    let allow_stale = std::env::var_os("COGIRO_ALLOW_STALE_FMUS").is_some_and(|v| v == "1");
+    for f in [&plant, &controller] {
+        let built = std::fs::metadata(f).and_then(|m| m.modified()).ok();
+        if let (Some(src), Some(built)) = (newest_source, built) {
+            if src > built {
+                let msg = format!(
+                    "{} is older than its sources: rebuild it with: {build}",
+                    f.display()
+                );
+                assert!(
+                    allow_stale,
+                    "{msg} (COGIRO_ALLOW_STALE_FMUS=1 to test it anyway)"
+                );
+                eprintln!("WARNING: {msg}");
+            }
+        }
+    }
+    (plant, controller)
+}

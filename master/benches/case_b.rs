@@ -1,0 +1,56 @@
+//! Benchmark (not a test): the whole Case B (trajectory + 2 s at 1 ms, tuned
+//! gains) through the master and both FMUs, in this process on one core.
+//! Prints the wall time of each run and the real-time factor
+//! (simulated time / wall time; the target of issue #4 is >= 500).
+//!
+//! `cargo bench -p cogiro-cosim --bench case_b [-- RUNS]` (default 3 runs);
+//! needs `build/fmus/*.fmu`. The wall time covers loading the FMUs (unzip,
+//! dlopen), initialization, the run and the summary.
+
+use std::time::Instant;
+
+use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
+
+fn main() {
+    let runs: usize = std::env::args()
+        .skip(1)
+        .find_map(|a| a.parse().ok())
+        .unwrap_or(3);
+    let s = Scenario {
+        fmu_logging: false,
+        ..Scenario::new(Case::B, GainPreset::Tuned)
+    };
+    for f in [&s.plant_fmu, &s.controller_fmu] {
+        if !f.exists() {
+            eprintln!(
+                "{} is missing: cargo run --release -p fmu-packager -- --out build/fmus cogiro_plant cogiro_controller",
+                f.display()
+            );
+            std::process::exit(1);
+        }
+    }
+    let mut walls = Vec::new();
+    let mut sim = 0.0;
+    for k in 0..runs {
+        let start = Instant::now();
+        let res = scenario::run(&s).expect("Case B runs");
+        let wall = start.elapsed().as_secs_f64();
+        sim = res.summary.stop - res.summary.start;
+        println!(
+            "case_b run {}: {sim:.3} s simulated ({} points) in {wall:.3} s wall: {:.1}x real time (stepping alone {:.1}x)",
+            k + 1,
+            res.summary.points,
+            sim / wall,
+            res.summary.real_time_factor
+        );
+        walls.push(wall);
+    }
+    walls.sort_by(f64::total_cmp);
+    let best = walls[0];
+    let median = walls[walls.len() / 2];
+    println!(
+        "case_b: best {best:.3} s ({:.1}x real time), median {median:.3} s ({:.1}x); target >= 500x",
+        sim / best,
+        sim / median
+    );
+}

@@ -1,0 +1,321 @@
+//! The paper's two scenarios on the CoGiRo FMUs.
+//!
+//! - **Case A** (`case-a`): 20 % parametric uncertainty (the controller's
+//!   estimate starts at its default 0.8 x the true no-load parameters), no
+//!   payload (`plant.payload_enabled = false`).
+//! - **Case B** (`case-b`): the same start estimate; the payload is attached at
+//!   x3 and released at x6 (`plant.payload_enabled = true`, attach and release
+//!   times = the plant's defaults, the trajectory's arrival times at x3 and x6).
+//!
+//! The gain preset is applied to the controller by variable name, the stop time
+//! defaults to the controller's `trajectory_duration` + 2 s, and every
+//! communication point of [`RECORDED`] is recorded for the summary.
+//!
+//! ```no_run
+//! use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
+//! let result = scenario::run(&Scenario::new(Case::B, GainPreset::Tuned))?;
+//! println!("{}", result.summary);
+//! result.save("results", 10)?;
+//! # Ok::<(), cogiro_cosim::Error>(())
+//! ```
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use crate::connections::{cogiro_connections, VarRef};
+use crate::error::{Error, Result};
+use crate::preset::Preset;
+use crate::recorder::Recorder;
+use crate::summary::{RunInfo, Summary};
+use crate::system::{FmuOptions, StepInfo, System};
+use crate::value::Value;
+
+/// The variables recorded at every communication point (arrays expanded), in
+/// this order after `time`: what the summary and the paper's figures need.
+pub const RECORDED: &[&str] = &[
+    "plant.pose",
+    "plant.velocity",
+    "plant.tension",
+    "plant.slack_cables",
+    "plant.payload_attached",
+    "controller.torque",
+    "controller.tension_command",
+    "controller.pose_desired",
+    "controller.velocity_desired",
+    "controller.tracking_error",
+    "controller.sliding_variable",
+    "controller.chi_hat",
+    "controller.tension_status",
+    "controller.wrench_residual",
+];
+
+/// Which of the paper's scenarios.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Case {
+    /// 20 % parametric uncertainty, no payload.
+    A,
+    /// Payload attached at x3 and released at x6, estimates started 20 % off.
+    B,
+}
+
+impl Case {
+    /// `case-a` or `case-b`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Case::A => "case-a",
+            Case::B => "case-b",
+        }
+    }
+
+    /// Whether the plant carries the payload schedule.
+    pub fn payload(self) -> bool {
+        self == Case::B
+    }
+}
+
+impl fmt::Display for Case {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Case {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Case> {
+        match s {
+            "case-a" | "a" | "A" => Ok(Case::A),
+            "case-b" | "b" | "B" => Ok(Case::B),
+            _ => Err(Error::InvalidArgument(format!(
+                "unknown case '{s}' (case-a or case-b)"
+            ))),
+        }
+    }
+}
+
+/// Controller gains: `presets/paper.txt`, `presets/tuned.txt` or any preset file.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum GainPreset {
+    Paper,
+    Tuned,
+    File(PathBuf),
+}
+
+impl GainPreset {
+    /// `paper`, `tuned`, or else a file path.
+    pub fn parse(s: &str) -> GainPreset {
+        match s {
+            "paper" => GainPreset::Paper,
+            "tuned" => GainPreset::Tuned,
+            _ => GainPreset::File(PathBuf::from(s)),
+        }
+    }
+
+    /// Label used in file names and the summary: `paper`, `tuned` or the file stem.
+    pub fn label(&self) -> String {
+        match self {
+            GainPreset::Paper => "paper".into(),
+            GainPreset::Tuned => "tuned".into(),
+            GainPreset::File(p) => p
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "preset".into()),
+        }
+    }
+
+    /// The preset file (`presets/<name>.txt`, see [`workspace_path`]).
+    pub fn path(&self) -> PathBuf {
+        match self {
+            GainPreset::Paper => workspace_path("presets/paper.txt"),
+            GainPreset::Tuned => workspace_path("presets/tuned.txt"),
+            GainPreset::File(p) => p.clone(),
+        }
+    }
+}
+
+/// The workspace this crate was built in (where `presets/` and `build/fmus/` live).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// A workspace-relative path: relative to the current directory if it exists
+/// there, else under [`workspace_root`] if it exists there, else as given.
+pub fn workspace_path(rel: &str) -> PathBuf {
+    let here = PathBuf::from(rel);
+    if here.exists() {
+        return here;
+    }
+    let there = workspace_root().join(rel);
+    if there.exists() {
+        there
+    } else {
+        here
+    }
+}
+
+/// One scenario run: case, gains, step, stop time and the two FMUs.
+#[derive(Clone, Debug)]
+pub struct Scenario {
+    pub case: Case,
+    pub preset: GainPreset,
+    /// Communication step [s] (default 1e-3).
+    pub step: f64,
+    /// Stop time [s]; `None` = controller's `trajectory_duration` + 2 s.
+    pub stop: Option<f64>,
+    /// Plant FMU (default `build/fmus/cogiro_plant.fmu`).
+    pub plant_fmu: PathBuf,
+    /// Controller FMU (default `build/fmus/cogiro_controller.fmu`).
+    pub controller_fmu: PathBuf,
+    /// `loggingOn` of both FMUs (messages go to the `log` crate).
+    pub fmu_logging: bool,
+    /// Extra start values `instance.var = value`, applied after the preset.
+    pub sets: Vec<(VarRef, String)>,
+}
+
+impl Scenario {
+    /// The defaults: 1 ms step, stop at the end of the trajectory + 2 s, the
+    /// FMUs under `build/fmus/`.
+    pub fn new(case: Case, preset: GainPreset) -> Scenario {
+        Scenario {
+            case,
+            preset,
+            step: 1e-3,
+            stop: None,
+            plant_fmu: workspace_path("build/fmus/cogiro_plant.fmu"),
+            controller_fmu: workspace_path("build/fmus/cogiro_controller.fmu"),
+            fmu_logging: true,
+            sets: Vec::new(),
+        }
+    }
+
+    /// `<case>-<preset>`, the stem of the result files.
+    pub fn stem(&self) -> String {
+        format!("{}-{}", self.case.name(), self.preset.label())
+    }
+}
+
+/// The outcome of [`run`].
+#[derive(Debug)]
+pub struct RunResult {
+    /// Every communication point of the [`RECORDED`] variables.
+    pub recorder: Recorder,
+    /// Parameters read back from the FMUs, wall time.
+    pub info: RunInfo,
+    /// The figures of merit.
+    pub summary: Summary,
+    /// Controller's `arrival_time[1..12]` [s] (arrival at x0 .. x11).
+    pub arrival_times: Vec<f64>,
+}
+
+impl RunResult {
+    /// Write `<dir>/<case>-<preset>.csv` (every `csv_every`-th point, first and
+    /// last always), `<stem>-summary.txt` and `<stem>-summary.json`. Returns the
+    /// three paths.
+    pub fn save(&self, dir: impl AsRef<Path>, csv_every: usize) -> Result<[PathBuf; 3]> {
+        let dir = dir.as_ref();
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        let stem = format!("{}-{}", self.info.case, self.info.preset);
+        let csv = dir.join(format!("{stem}.csv"));
+        let every = csv_every.max(1);
+        if every == 1 {
+            self.recorder.save_csv(&csv)?;
+        } else {
+            let mut thin = Recorder::new(self.recorder.columns()[1..].iter().cloned());
+            let n = self.recorder.len();
+            for (k, row) in self.recorder.rows().enumerate() {
+                if k % every == 0 || k + 1 == n {
+                    thin.push_row(row);
+                }
+            }
+            thin.save_csv(&csv)?;
+        }
+        let txt = dir.join(format!("{stem}-summary.txt"));
+        std::fs::write(&txt, self.summary.to_string()).map_err(|e| Error::io(&txt, e))?;
+        let json = dir.join(format!("{stem}-summary.json"));
+        std::fs::write(&json, self.summary.to_json() + "\n").map_err(|e| Error::io(&json, e))?;
+        Ok([csv, txt, json])
+    }
+}
+
+fn real(v: Value) -> f64 {
+    match v {
+        Value::Real(x) => x,
+        Value::Integer(i) => f64::from(i),
+        Value::Boolean(b) => f64::from(u8::from(b)),
+    }
+}
+
+/// Build the system of a scenario (FMUs loaded, CoGiRo connections, case and
+/// preset applied, [`RECORDED`] selected), not yet initialized.
+pub fn build(s: &Scenario) -> Result<System> {
+    let opts = FmuOptions {
+        logging_on: s.fmu_logging,
+        visible: false,
+    };
+    let mut sys = System::new();
+    sys.add_fmu_with("plant", &s.plant_fmu, opts)?;
+    sys.add_fmu_with("controller", &s.controller_fmu, opts)?;
+    sys.add_connections(&cogiro_connections())?;
+    sys.set_start("plant", "payload_enabled", s.case.payload())?;
+    sys.apply_preset("controller", &Preset::load(s.preset.path())?)?;
+    for (target, value) in &s.sets {
+        sys.set_start_text(&target.instance, &target.var, value)?;
+    }
+    let rec: Vec<VarRef> = RECORDED
+        .iter()
+        .map(|r| VarRef::parse(r).expect("valid recorded name"))
+        .collect();
+    sys.record(&rec)?;
+    Ok(sys)
+}
+
+/// Run a scenario to its stop time and summarize it.
+pub fn run(s: &Scenario) -> Result<RunResult> {
+    run_with(s, |_| {})
+}
+
+/// [`run`] with a progress observer, called after initialization and after
+/// every communication step.
+pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<RunResult> {
+    let mut sys = build(s)?;
+    let wall = Instant::now();
+    sys.setup_experiment(0.0, None)?;
+    sys.initialize()?;
+    let duration = real(sys.get("controller", "trajectory_duration")?);
+    let stop = s.stop.unwrap_or(duration + 2.0);
+    sys.run(stop, s.step, |_, p| {
+        progress(&p);
+        Ok(())
+    })?;
+    let wall_time = wall.elapsed().as_secs_f64();
+    let mut arrival_times = Vec::new();
+    for i in 1..=12 {
+        arrival_times.push(real(sys.get("controller", &format!("arrival_time[{i}]"))?));
+    }
+    let info = RunInfo {
+        case: s.case.name().to_owned(),
+        preset: s.preset.label(),
+        step: s.step,
+        start: 0.0,
+        stop,
+        t_min: real(sys.get("controller", "t_min")?),
+        t_max: real(sys.get("controller", "t_max")?),
+        payload_enabled: real(sys.get("plant", "payload_enabled")?) != 0.0,
+        payload_attach_time: real(sys.get("plant", "payload_attach_time")?),
+        payload_release_time: real(sys.get("plant", "payload_release_time")?),
+        trajectory_duration: duration,
+        wall_time,
+    };
+    sys.terminate()?;
+    let recorder = sys.take_recorder();
+    let summary = Summary::from_recorder(&recorder, &info)?;
+    Ok(RunResult {
+        recorder,
+        info,
+        summary,
+        arrival_times,
+    })
+}

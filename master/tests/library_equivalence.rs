@@ -1,0 +1,159 @@
+//! The co-simulation through the two FMUs reproduces the core library's own
+//! closed loop (`cogiro::closed_loop::ClosedLoop`, same step, same exchange)
+//! to 1e-9 m at every communication point: the FMI layer adds nothing but
+//! transport. Full Case B with the tuned gains, 20 s of Case A with the
+//! paper's gains. Needs `build/fmus/*.fmu`.
+
+mod common;
+
+use cogiro::closed_loop::ClosedLoop;
+use cogiro::control::ControllerConfig;
+use cogiro::dynamics::parameter_vector;
+use cogiro::ode::Tolerance;
+use cogiro::plant::{PayloadSchedule, PlantConfig};
+use cogiro::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ControllerGains};
+use cogiro::trajectory::Trajectory;
+use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
+use cogiro_cosim::{Preset, System};
+use nalgebra::Vector6;
+
+/// The preset file's controller gains, on top of Table 6.
+fn gains_from_preset(preset: &Preset) -> ControllerGains {
+    let mut g = cogiro_paper_gains();
+    for e in &preset.entries {
+        let v: f64 = e
+            .value
+            .parse()
+            .unwrap_or_else(|_| panic!("{}:{}: not a number: {}", preset.source, e.line, e.value));
+        let index = |prefix: &str| -> Option<usize> {
+            let rest = e.name.strip_prefix(prefix)?.strip_prefix('[')?;
+            Some(rest.strip_suffix(']')?.parse::<usize>().ok()? - 1)
+        };
+        match e.name.as_str() {
+            "beta" => g.beta = v,
+            "gamma" => g.gamma = v,
+            "rho" => g.rho = v,
+            _ => {
+                if let Some(i) = index("K1") {
+                    g.k1[i] = v;
+                } else if let Some(i) = index("K2") {
+                    g.k2[i] = v;
+                } else if let Some(i) = index("Lambda") {
+                    g.lambda[i] = v;
+                } else {
+                    panic!("{}:{}: unexpected '{}'", preset.source, e.line, e.name);
+                }
+            }
+        }
+    }
+    g
+}
+
+/// Start value of a plant parameter as declared in its modelDescription.
+fn plant_start(sys: &System, name: &str) -> f64 {
+    let v = sys
+        .variables("plant")
+        .unwrap()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("plant has no {name}"));
+    v.start.as_deref().unwrap().parse().unwrap()
+}
+
+/// Run `case` with `preset` through the FMUs and through `ClosedLoop`; return
+/// the largest |pose difference| (position and angles) over all points.
+fn compare(case: Case, preset: GainPreset, stop: Option<f64>) -> (f64, f64, usize) {
+    let (plant_fmu, controller_fmu) = common::require_cogiro_fmus();
+    let mut s = Scenario::new(case, preset.clone());
+    s.plant_fmu = plant_fmu;
+    s.controller_fmu = controller_fmu;
+    s.fmu_logging = false;
+    s.stop = stop;
+    let sys = scenario::build(&s).unwrap();
+    let tolerance = Tolerance {
+        relative: plant_start(&sys, "tolerance"),
+        absolute: plant_start(&sys, "absolute_tolerance"),
+    };
+    drop(sys);
+    let res = scenario::run(&s).unwrap();
+
+    let robot = cogiro_robot();
+    let spec = cogiro_trajectory();
+    let trajectory = Trajectory::new(&spec).unwrap();
+    let payload = PayloadSchedule {
+        enabled: case == Case::B,
+        attach_time: trajectory.arrival_time(3),
+        release_time: trajectory.arrival_time(6),
+    };
+    assert_eq!(payload.attach_time, res.info.payload_attach_time);
+    assert_eq!(payload.release_time, res.info.payload_release_time);
+    let plant = PlantConfig {
+        robot: robot.clone(),
+        payload,
+        pose_start: spec.poses[0],
+        velocity_start: Vector6::zeros(),
+        tolerance,
+    };
+    let controller = ControllerConfig {
+        model: robot.clone(),
+        gains: gains_from_preset(&Preset::load(preset.path()).unwrap()),
+        chi_hat_start: parameter_vector(&robot.platform, &robot.winches) * 0.8,
+        trajectory: spec,
+    };
+    let mut cl = ClosedLoop::new(plant, controller, 0.0).unwrap();
+
+    let rec = &res.recorder;
+    let pose_cols: Vec<usize> = (1..=6)
+        .map(|i| rec.column_index(&format!("plant.pose[{i}]")).unwrap())
+        .collect();
+    let torque_cols: Vec<usize> = (1..=8)
+        .map(|i| {
+            rec.column_index(&format!("controller.torque[{i}]"))
+                .unwrap()
+        })
+        .collect();
+    let h = s.step;
+    let n = rec.len();
+    let (mut max_pos, mut max_ang, mut max_torque, mut exact) = (0.0f64, 0.0f64, 0.0f64, 0);
+    for (k, row) in rec.rows().enumerate() {
+        let sample = cl.sample(h).unwrap();
+        let d = Vector6::from_fn(|i, _| (row[pose_cols[i]] - sample.plant.pose[i]).abs());
+        max_pos = max_pos.max(d.fixed_rows::<3>(0).amax());
+        max_ang = max_ang.max(d.fixed_rows::<3>(3).amax());
+        exact += usize::from(d.amax() == 0.0);
+        if k + 1 < n {
+            // The master's last step is shortened to land on the stop time.
+            let hk = rec.row(k + 1).unwrap()[0] - row[0];
+            let hk = if k + 2 == n { hk } else { h };
+            // Torques are compared where the controller's clock agrees (not
+            // after the shortened last step).
+            for (i, &c) in torque_cols.iter().enumerate() {
+                max_torque = max_torque.max((row[c] - sample.control.torque[i]).abs());
+            }
+            cl.advance(&sample, hk).unwrap();
+        }
+    }
+    println!(
+        "{} {}: {n} points, max |pose diff| position {max_pos:e} m, angles {max_ang:e} rad, \
+         max |torque diff| {max_torque:e} N m, {exact} points bit-identical",
+        case,
+        preset.label()
+    );
+    (max_pos, max_ang, n)
+}
+
+#[test]
+fn case_b_tuned_equals_library() {
+    let (pos, ang, n) = compare(Case::B, GainPreset::Tuned, None);
+    assert!(n > 100_000);
+    assert!(pos <= 1e-9, "position differs by {pos} m");
+    assert!(ang <= 1e-9, "angles differ by {ang} rad");
+}
+
+#[test]
+fn case_a_paper_20s_equals_library() {
+    let (pos, ang, n) = compare(Case::A, GainPreset::Paper, Some(20.0));
+    assert_eq!(n, 20_001);
+    assert!(pos <= 1e-9, "position differs by {pos} m");
+    assert!(ang <= 1e-9, "angles differ by {ang} rad");
+}

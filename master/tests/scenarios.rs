@@ -1,0 +1,121 @@
+//! The paper's Case A and Case B, full length (trajectory + 2 s) at 1 ms,
+//! through the master and both FMUs, with the `tuned` preset (acceptance
+//! thresholds of issue #4) and the `paper` preset (bounded and finite only; its
+//! figures are printed as they come out). Needs `build/fmus/*.fmu` (see
+//! `common::require_cogiro_fmus`). The results are written to
+//! `target/tmp/scenarios/` for inspection.
+
+mod common;
+
+use cogiro_cosim::scenario::{self, Case, GainPreset, RunResult, Scenario};
+
+fn run(case: Case, preset: GainPreset) -> RunResult {
+    let (plant, controller) = common::require_cogiro_fmus();
+    let mut s = Scenario::new(case, preset);
+    s.plant_fmu = plant;
+    s.controller_fmu = controller;
+    s.fmu_logging = false;
+    let res = scenario::run(&s).unwrap_or_else(|e| panic!("{} failed: {e}", s.stem()));
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("scenarios");
+    res.save(&out, 10).unwrap();
+    println!("{}", res.summary);
+    println!("{}", res.summary.to_json());
+    res
+}
+
+/// Common to every run: the whole trajectory + 2 s was simulated, at every
+/// 1 ms point, and nothing is NaN or infinite.
+fn check_complete(res: &RunResult) {
+    let s = &res.summary;
+    let stop = res.info.trajectory_duration + 2.0;
+    assert!(
+        (s.stop - stop).abs() < 1e-9,
+        "stopped at {} not {stop}",
+        s.stop
+    );
+    assert_eq!(s.points, (stop / 1e-3).ceil() as usize + 1);
+    assert_eq!(s.non_finite_values, 0, "{s}");
+    assert!(
+        res.info.trajectory_duration > 100.0,
+        "{}",
+        res.info.trajectory_duration
+    );
+}
+
+fn check_tuned_tensions(res: &RunResult) {
+    let s = &res.summary;
+    assert!(
+        s.tension_min >= 0.0 && s.tension_max <= 5000.0,
+        "plant tensions [{}, {}] N leave [0, 5000] N",
+        s.tension_min,
+        s.tension_max
+    );
+    assert_eq!(s.slack_steps, 0, "slack cables");
+    assert_eq!(s.saturation_steps, 0, "tension-distribution saturations");
+}
+
+#[test]
+fn case_a_tuned() {
+    let res = run(Case::A, GainPreset::Tuned);
+    check_complete(&res);
+    let s = &res.summary;
+    assert!(!res.info.payload_enabled);
+    assert!(s.load_changes.is_empty());
+    assert!(s.max_position_error_mm <= 1.0, "{s}");
+    assert!(s.max_orientation_error_deg <= 0.05, "{s}");
+    check_tuned_tensions(&res);
+}
+
+#[test]
+fn case_b_tuned() {
+    let res = run(Case::B, GainPreset::Tuned);
+    check_complete(&res);
+    let s = &res.summary;
+    assert!(res.info.payload_enabled);
+    // Attach at x3, release at x6 (arrival_time[i] is the arrival at x_(i-1)).
+    assert_eq!(res.info.payload_attach_time, res.arrival_times[3]);
+    assert_eq!(res.info.payload_release_time, res.arrival_times[6]);
+    assert!(s.max_position_error_mm <= 5.0, "{s}");
+    check_tuned_tensions(&res);
+    assert_eq!(s.load_changes.len(), 2, "{s}");
+    for c in &s.load_changes {
+        let r = c
+            .recovery_time
+            .unwrap_or_else(|| panic!("not back below 1 mm after the {}: {s}", c.kind));
+        assert!(r <= 2.0, "{s}");
+        assert!(c.window_end - c.time >= 2.0 - 1e-9, "{s}");
+    }
+    // The payload flag of the plant follows the schedule.
+    let attached = res.recorder.column("plant.payload_attached").unwrap();
+    let time = res.recorder.time();
+    for (t, a) in time.iter().zip(&attached) {
+        let expect = *t >= res.info.payload_attach_time && *t < res.info.payload_release_time;
+        assert_eq!(*a != 0.0, expect, "payload_attached at t = {t}");
+    }
+}
+
+/// The paper's gains: the run must stay bounded and finite; the figures
+/// (errors, slack cables, saturations the FMUs flag) are reported, not asserted.
+fn check_paper(res: &RunResult) {
+    check_complete(res);
+    let s = &res.summary;
+    assert!(
+        s.max_position_error_mm < 1000.0,
+        "diverged: max position error {} mm",
+        s.max_position_error_mm
+    );
+    assert!(s.max_orientation_error_deg < 90.0, "{s}");
+    assert!(s.tension_min.is_finite() && s.tension_max.is_finite());
+}
+
+#[test]
+fn case_a_paper() {
+    let res = run(Case::A, GainPreset::Paper);
+    check_paper(&res);
+}
+
+#[test]
+fn case_b_paper() {
+    let res = run(Case::B, GainPreset::Paper);
+    check_paper(&res);
+}
