@@ -298,15 +298,7 @@ impl OperationalSpaceModel {
             &jdot_xdot,
         );
         let ratio = &winches.ratio;
-        // J^T R^-1 I_a R^-1 J: each cable row weighted by I_a / r^2.
-        let mut weighted = cables.jacobian;
-        for i in 0..CABLES {
-            weighted
-                .row_mut(i)
-                .scale_mut(winches.inertia[i] / (ratio[i] * ratio[i]));
-        }
-        let scaled = cables.jacobian.transpose() * weighted;
-        let inertia = platform_mass_matrix(platform, cables) + scaled;
+        let inertia = equivalent_inertia(platform, winches, cables);
         let gravity_force = platform_force(platform, cables, pose, &zero, &zero, gravity);
         let coriolis = platform_force(platform, cables, pose, velocity, &zero, &Vector3::zeros())
             + project_torque(
@@ -351,6 +343,67 @@ pub enum DynamicsError {
     InertiaNotPositiveDefinite,
 }
 
+/// J^T R^-1 I_a R^-1 J + A: the equivalent inertia A_eq of eq. (26), corrected.
+fn equivalent_inertia(
+    platform: &InertialParameters,
+    winches: &WinchParameters,
+    cables: &CableState,
+) -> Matrix6<f64> {
+    let ratio = &winches.ratio;
+    let mut weighted = cables.jacobian;
+    for i in 0..CABLES {
+        weighted
+            .row_mut(i)
+            .scale_mut(winches.inertia[i] / (ratio[i] * ratio[i]));
+    }
+    platform_mass_matrix(platform, cables) + cables.jacobian.transpose() * weighted
+}
+
+/// Platform acceleration x_ddot of the rigid-cable robot for motor torques
+/// `torque` [N m] and a disturbance wrench `disturbance` = [f; n] in R_b
+/// (n about the platform origin) [N, N m]; also returns J_dot x_dot, which
+/// the cable tensions need. The integrator's right-hand side: one
+/// Newton-Euler pass for C_eq x_dot + Q_eq, one J_dot x_dot, one Cholesky.
+#[allow(clippy::too_many_arguments)]
+pub fn forward_acceleration(
+    robot: &RobotParameters,
+    platform: &InertialParameters,
+    cables: &CableState,
+    pose: &Vector6<f64>,
+    velocity: &Vector6<f64>,
+    torque: &CableVector,
+    disturbance: &Vector6<f64>,
+) -> Result<(Vector6<f64>, CableVector), DynamicsError> {
+    let winches = &robot.winches;
+    let angles = pose.fixed_rows::<3>(3).into_owned();
+    let jdot_xdot = cables.jacobian_rate_times_velocity(&angles, velocity);
+    let at_rest_acceleration = WinchMotion::new(
+        winches,
+        robot.friction_speed,
+        &cables.cable_speeds(velocity),
+        &jdot_xdot,
+    );
+    // Everything but the inertial term, and the motor torques, in one projection:
+    // J^T R^-1 (Gamma + Phi_a(q, q_dot, q_ddot = R^-1 J_dot x_dot) chi_a).
+    let winch_side = torque + at_rest_acceleration.winch_torque(winches);
+    let platform_bias = platform_force(
+        platform,
+        cables,
+        pose,
+        velocity,
+        &Vector6::zeros(),
+        &robot.gravity,
+    );
+    let rhs = generalised_force(cables, disturbance)
+        - platform_bias
+        - project_torque(cables, &winches.ratio, &winch_side);
+    let acceleration = equivalent_inertia(platform, winches, cables)
+        .cholesky()
+        .ok_or(DynamicsError::InertiaNotPositiveDefinite)?
+        .solve(&rhs);
+    Ok((acceleration, jdot_xdot))
+}
+
 /// Forward dynamics of the rigid-cable robot: platform acceleration and cable
 /// tensions for motor torques `torque` [N m] and a disturbance wrench
 /// `disturbance` = [f; n] in R_b (n about the platform origin) [N, N m].
@@ -364,31 +417,14 @@ pub fn forward_dynamics(
     torque: &CableVector,
     disturbance: &Vector6<f64>,
 ) -> Result<ForwardDynamics, DynamicsError> {
+    let (acceleration, jdot_xdot) =
+        forward_acceleration(robot, platform, cables, pose, velocity, torque, disturbance)?;
     let winches = &robot.winches;
-    let model = OperationalSpaceModel::new(
-        platform,
-        winches,
-        &robot.gravity,
-        robot.friction_speed,
-        cables,
-        pose,
-        velocity,
-    );
-    let external = -project_torque(cables, &winches.ratio, torque);
-    let rhs = external + generalised_force(cables, disturbance) - model.bias();
-    let acceleration = model
-        .inertia
-        .cholesky()
-        .ok_or(DynamicsError::InertiaNotPositiveDefinite)?
-        .solve(&rhs);
-    let angles = pose.fixed_rows::<3>(3).into_owned();
-    let cable_acceleration =
-        cables.jacobian * acceleration + cables.jacobian_rate_times_velocity(&angles, velocity);
     let motion = WinchMotion::new(
         winches,
         robot.friction_speed,
         &cables.cable_speeds(velocity),
-        &cable_acceleration,
+        &(cables.jacobian * acceleration + jdot_xdot),
     );
     let tensions = (torque + motion.winch_torque(winches)).component_div(&winches.ratio);
     Ok(ForwardDynamics {

@@ -10,7 +10,7 @@ use nalgebra::{SVector, Vector6};
 use serde::{Deserialize, Serialize};
 
 use crate::control::{validate_known_model, ControlError};
-use crate::dynamics::{forward_dynamics, DynamicsError};
+use crate::dynamics::{forward_acceleration, forward_dynamics, DynamicsError};
 use crate::kinematics::{orientation_margin, winch_angles, CableState};
 use crate::ode::{integrate, IntegrationError, Statistics, Tolerance};
 use crate::preset::{CableVector, InertialParameters, RobotParameters};
@@ -363,7 +363,7 @@ impl Plant {
                     return Err(PlantError::NearSingularOrientation { theta: pose[4] });
                 }
                 let cables = CableState::new(&robot.geometry, &pose);
-                let out = forward_dynamics(
+                let (acceleration, _) = forward_acceleration(
                     robot,
                     &platform,
                     &cables,
@@ -374,7 +374,7 @@ impl Plant {
                 )?;
                 let mut dy = PlantState::zeros();
                 dy.fixed_rows_mut::<6>(0).copy_from(&velocity);
-                dy.fixed_rows_mut::<6>(6).copy_from(&out.acceleration);
+                dy.fixed_rows_mut::<6>(6).copy_from(&acceleration);
                 Ok(dy)
             };
             state = integrate(
