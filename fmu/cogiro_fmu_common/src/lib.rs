@@ -88,6 +88,7 @@ pub const DOF_NAMES: [&str; 6] = ["x", "y", "z", "phi", "theta", "psi"];
 
 /// Adds `name[1..6]` over the pose DOFs with per-element units (m or rad, ...).
 /// `configure` finishes each element (causality-specific settings).
+#[allow(clippy::too_many_arguments)] // a declaration: every argument is one attribute of the variables
 pub fn add_dof_array(
     table: &mut VariableTable,
     name: &str,
