@@ -150,16 +150,8 @@ impl AdaptiveNtsm {
             return Err(invalid("t_max", limits.max, "must be finite and > t_min"));
         }
         validate_known_model(&config.model)?;
+        validate_trajectory(&config.trajectory, &config.model)?;
         let trajectory = Trajectory::new(&config.trajectory)?;
-        for (k, pose) in trajectory.poses().iter().enumerate() {
-            if orientation_margin(pose) < 0.1 {
-                return Err(invalid(
-                    format!("trajectory pose {k} theta"),
-                    pose[4],
-                    "too close to the Euler-angle singularity |theta| = 90 deg",
-                ));
-            }
-        }
         let chi_hat = config.chi_hat_start;
         Ok(Self {
             config,
@@ -282,6 +274,69 @@ impl AdaptiveNtsm {
     pub fn advance(&mut self, output: &ControlOutput, h: f64) {
         self.chi_hat += output.chi_hat_rate * h;
     }
+}
+
+/// Checks the trajectory specification with the names of the FMU interface
+/// (`trajectory_pose[k,j]`, `max_velocity[j]`, `max_acceleration[j]`, 1-based):
+/// finite limits > 0, finite poses away from the Euler-angle singularity,
+/// and every pose inside the workspace, i.e. every cable attach point inside
+/// the frame: x and y within the extent of the cable exit points, z between
+/// the floor (z = 0) and the highest exit point (a suspended robot cannot
+/// hold its platform outside its frame).
+pub fn validate_trajectory(
+    spec: &TrajectorySpec,
+    model: &RobotParameters,
+) -> Result<(), ControlError> {
+    for j in 0..6 {
+        let v = spec.max_velocity[j];
+        if !(v.is_finite() && v > 0.0) {
+            return Err(invalid(format!("max_velocity[{}]", j + 1), v, "must be finite and > 0"));
+        }
+        let a = spec.max_acceleration[j];
+        if !(a.is_finite() && a > 0.0) {
+            return Err(invalid(
+                format!("max_acceleration[{}]", j + 1),
+                a,
+                "must be finite and > 0",
+            ));
+        }
+    }
+    // The frame: x and y within the extent of the exit points, z between
+    // the floor (z = 0 of the base frame) and the highest exit point.
+    let base = &model.geometry.base_points;
+    let mut lower = base.iter().fold(base[0], |m, p| m.inf(p));
+    let upper = base.iter().fold(base[0], |m, p| m.sup(p));
+    lower[2] = lower[2].min(0.0);
+    for (k, pose) in spec.poses.iter().enumerate() {
+        let name = |j: usize| format!("trajectory_pose[{},{}]", k + 1, j + 1);
+        for j in 0..6 {
+            if !pose[j].is_finite() {
+                return Err(invalid(name(j), pose[j], "must be finite"));
+            }
+        }
+        if orientation_margin(pose) < 0.1 {
+            return Err(invalid(
+                name(4),
+                pose[4],
+                "too close to the Euler-angle singularity |theta| = 90 deg",
+            ));
+        }
+        let (position, angles) = crate::kinematics::split(pose);
+        let rotation = crate::kinematics::rotation(&angles);
+        for b in &model.geometry.platform_points {
+            let point = position + rotation * b;
+            for j in 0..3 {
+                if !(point[j] >= lower[j] && point[j] <= upper[j]) {
+                    return Err(invalid(
+                        name(j),
+                        pose[j],
+                        "outside the workspace: a cable attach point leaves the frame (x, y within the exit points, 0 <= z <= their height)",
+                    ));
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Checks the parts of a robot model that both plant and controller rely on.
