@@ -410,7 +410,13 @@ impl CoSimModel for PlantFmu {
     }
 
     fn initialize(values: &Values, start_time: f64) -> Result<Self, ModelError> {
-        let mut plant = Plant::new(config_from_values(values)?).map_err(model_error)?;
+        let mut plant = Plant::new(config_from_values(values)?).map_err(|e| match e {
+            // Name the parameter: the core error only knows the angle.
+            PlantError::NearSingularOrientation { theta } => {
+                ModelError::bad_value("pose_start[5]", theta, &e.to_string())
+            }
+            e => model_error(e),
+        })?;
         plant.set_time(start_time);
         Ok(Self {
             plant,
