@@ -1,0 +1,228 @@
+//! Issue #3, FMU acceptance through the importer: instantiation, wrong GUID,
+//! FMU state round trip, reset = fresh instance, statics through both FMUs,
+//! plant step-size independence.
+
+use fmi::fmi2::binding;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::{FmiImport, FmiStatus};
+use fmu_robustness::*;
+
+use crate::common::*;
+
+#[test]
+fn instantiation_through_the_importer() {
+    for fmu in [plant(), controller()] {
+        let md = fmu.import.model_description();
+        assert_eq!(md.fmi_version, "2.0");
+        let cs = md.co_simulation.as_ref().expect("CoSimulation element");
+        assert_eq!(cs.model_identifier, fmu.id);
+        let mut inst = fmu.instantiate("acceptance");
+        assert_eq!(Common::get_version(&inst), "2.0");
+        assert_eq!(inst.get_types_platform(), "default");
+        initialize(&mut inst, &Vec::new(), 0.0);
+        inst.do_step(0.0, 1e-3, true).expect("first step");
+        inst.terminate().expect("terminate");
+    }
+}
+
+#[test]
+fn wrong_guid_is_refused() {
+    for fmu in [plant(), controller()] {
+        // Through the importer: the same unpacked archive with a
+        // modelDescription.xml whose GUID differs.
+        let dir = tempfile::tempdir().unwrap();
+        copy_dir(fmu.import.archive_path(), dir.path());
+        let xml_path = dir.path().join("modelDescription.xml");
+        let xml = std::fs::read_to_string(&xml_path).unwrap();
+        let bad = xml.replace(&fmu.guid, "{00000000-0000-0000-0000-000000000000}");
+        assert_ne!(xml, bad);
+        std::fs::write(&xml_path, &bad).unwrap();
+        let import = fmi::fmi2::import::Fmi2Import::new(dir, &bad).unwrap();
+        let err = import.instantiate_cs("wrong_guid", false, false);
+        assert!(err.is_err(), "{}: a wrong GUID was accepted", fmu.id);
+        // Raw: NULL plus a message naming both GUIDs.
+        let b = fmu.binding();
+        for guid in ["{00000000-0000-0000-0000-000000000000}", "", "garbage"] {
+            let r = raw_instantiate(
+                &fmu,
+                &b,
+                &InstantiateArgs {
+                    name: Some("wrong_guid"),
+                    fmu_type: binding::fmi2Type_fmi2CoSimulation,
+                    guid,
+                    logging_on: false,
+                },
+            );
+            let log = r.err().expect("wrong GUID accepted");
+            assert!(
+                log.iter().any(|r| r.message.contains("GUID") && r.message.contains(guid)),
+                "{log:?}"
+            );
+        }
+        // Model exchange and a NULL instance name are refused too.
+        for (name, ty) in [
+            (Some("me"), binding::fmi2Type_fmi2ModelExchange),
+            (None, binding::fmi2Type_fmi2CoSimulation),
+        ] {
+            let r = raw_instantiate(
+                &fmu,
+                &b,
+                &InstantiateArgs {
+                    name,
+                    fmu_type: ty,
+                    guid: &fmu.guid,
+                    logging_on: false,
+                },
+            );
+            assert!(r.is_err());
+        }
+    }
+}
+
+fn copy_dir(from: &std::path::Path, to: &std::path::Path) {
+    for e in std::fs::read_dir(from).unwrap().flatten() {
+        let target = to.join(e.file_name());
+        if e.path().is_dir() {
+            std::fs::create_dir_all(&target).unwrap();
+            copy_dir(&e.path(), &target);
+        } else {
+            std::fs::copy(e.path(), &target).unwrap();
+        }
+    }
+}
+
+#[test]
+fn fmu_state_get_set_serialize_round_trip_bit_for_bit() {
+    let (p, c) = (plant(), controller());
+    let mut lp = ClosedLoop::new(&p, &c, &Vec::new(), &Vec::new(), "state");
+    lp.run(0.01, 20);
+    let sp = lp.plant.get_fmu_state().unwrap();
+    let sc = lp.ctrl.get_fmu_state().unwrap();
+    let bytes_p = lp.plant.serialize_fmu_state(&sp).unwrap();
+    let bytes_c = lp.ctrl.serialize_fmu_state(&sc).unwrap();
+    let t_saved = lp.time;
+    let reference = lp.run(0.01, 30);
+
+    // Restore in place.
+    lp.plant.set_fmu_state(&sp).ok().expect("set plant state");
+    lp.ctrl.set_fmu_state(&sc).ok().expect("set controller state");
+    lp.time = t_saved;
+    let again = lp.run(0.01, 30);
+    assert!(same_bits(&reference, &again), "set FMU state does not reproduce the run");
+
+    // Deserialize into fresh instances (instantiated state).
+    let mut fresh = ClosedLoop {
+        plant: p.instantiate("fresh_plant"),
+        ctrl: c.instantiate("fresh_controller"),
+        vrs: LoopVrs::new(&p, &c),
+        time: t_saved,
+    };
+    let dp = fresh.plant.deserialize_fmu_state(&bytes_p).unwrap();
+    let dc = fresh.ctrl.deserialize_fmu_state(&bytes_c).unwrap();
+    assert_eq!(fresh.plant.serialize_fmu_state(&dp).unwrap(), bytes_p, "serialize(deserialize(b)) != b");
+    assert_eq!(fresh.ctrl.serialize_fmu_state(&dc).unwrap(), bytes_c);
+    fresh.plant.set_fmu_state(&dp).ok().expect("set plant state");
+    fresh.ctrl.set_fmu_state(&dc).ok().expect("set controller state");
+    let restored = fresh.run(0.01, 30);
+    assert!(same_bits(&reference, &restored), "deserialized FMU state does not reproduce the run");
+}
+
+#[test]
+fn reset_gives_the_results_of_a_fresh_instance() {
+    let (p, c) = (plant(), controller());
+    let fresh = closed_loop(&p, &c, &Vec::new(), &Vec::new(), 0.01, 40);
+    let mut lp = ClosedLoop::new(&p, &c, &Vec::new(), &Vec::new(), "reset");
+    lp.run(0.01, 25);
+    // Reset from stepComplete (and once more from initialization mode).
+    lp.plant.reset().unwrap();
+    lp.ctrl.reset().unwrap();
+    lp.plant.setup_experiment(None, 0.0, None).unwrap();
+    lp.plant.enter_initialization_mode().unwrap();
+    lp.plant.reset().unwrap();
+    initialize(&mut lp.plant, &Vec::new(), 0.0);
+    initialize(&mut lp.ctrl, &Vec::new(), 0.0);
+    lp.time = 0.0;
+    let after = lp.run(0.01, 40);
+    assert!(same_bits(&fresh, &after), "reset + re-initialization differs from a fresh instance");
+}
+
+/// The controller's first torques with exact parameter estimates and the
+/// platform at rest at x0, held constant, keep the plant at x0 (1 s).
+#[test]
+fn statics_through_both_fmus() {
+    let (p, c) = (plant(), controller());
+    let mut ctrl = c.instantiate("statics_controller");
+    initialize(&mut ctrl, &exact_estimates(&c), 0.0);
+    let x0: Vec<f64> = (1..=6).map(|i| c.start(&format!("pose[{i}]"))).collect();
+    ctrl.set_real(&c.array("pose", 6), &x0).unwrap();
+    ctrl.set_real(&c.array("velocity", 6), &[0.0; 6]).unwrap();
+    let mut torque = vec![0.0; 8];
+    ctrl.get_real(&c.array("torque", 8), &mut torque).unwrap();
+    let mut status = [0];
+    ctrl.get_integer(&[c.vr("tension_status")], &mut status).unwrap();
+    assert_eq!(status[0], 0, "the static wrench at x0 must be feasible");
+
+    let mut plant = p.instantiate("statics_plant");
+    initialize(&mut plant, &Vec::new(), 0.0);
+    plant.set_real(&p.array("torque", 8), &torque).unwrap();
+    let h = 1e-3;
+    let mut worst = 0.0f64;
+    for k in 0..1000 {
+        plant.do_step(k as f64 * h, h, true).unwrap();
+        let mut pose = vec![0.0; 6];
+        plant.get_real(&p.array("pose", 6), &mut pose).unwrap();
+        let d = (0..3).map(|i| (pose[i] - x0[i]).powi(2)).sum::<f64>().sqrt();
+        worst = worst.max(d);
+    }
+    eprintln!("statics: largest position drift over 1 s = {worst:.3e} m");
+    assert!(worst < 1e-6, "the plant drifts {worst:.3e} m from x0");
+}
+
+/// The plant alone, driven by a recorded torque sequence (the controller's
+/// torques of the first 2.5 s of Case B at 10 ms, piecewise constant), ends
+/// at the same pose whether stepped at 10 ms, 1 ms or 0.25 ms.
+#[test]
+fn plant_step_size_independence() {
+    let (p, c) = (plant(), controller());
+    let h = 0.01;
+    let n = 250;
+    let trace = closed_loop(&p, &c, &Vec::new(), &Vec::new(), h, n);
+    let torques: Vec<Vec<f64>> = trace[..n].iter().map(|s| s.torque.clone()).collect();
+    let run = |sub: usize| -> Vec<f64> {
+        let mut plant = p.instantiate("step_size");
+        initialize(&mut plant, &Vec::new(), 0.0);
+        let dt = h / sub as f64;
+        let mut t = 0.0;
+        for (k, tq) in torques.iter().enumerate() {
+            plant.set_real(&p.array("torque", 8), tq).unwrap();
+            for j in 0..sub {
+                // The master's time: k h + j dt, computed without drift.
+                t = k as f64 * h + j as f64 * dt;
+                plant.do_step(t, dt, true).unwrap();
+            }
+        }
+        let _ = t;
+        let mut pose = vec![0.0; 6];
+        plant.get_real(&p.array("pose", 6), &mut pose).unwrap();
+        pose
+    };
+    let p10 = run(1);
+    let p1 = run(10);
+    let p025 = run(40);
+    let dist = |a: &[f64], b: &[f64]| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt();
+    let ang = |a: &[f64], b: &[f64]| (3..6).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
+    eprintln!(
+        "step-size independence after {} s: |10ms-1ms| = {:.3e} m, |0.25ms-1ms| = {:.3e} m, |10ms-0.25ms| = {:.3e} m; angles {:.3e} / {:.3e} / {:.3e} rad; moved {:.3} m from x0",
+        n as f64 * h,
+        dist(&p10, &p1),
+        dist(&p025, &p1),
+        dist(&p10, &p025),
+        ang(&p10, &p1),
+        ang(&p025, &p1),
+        ang(&p10, &p025),
+        dist(&p1, &trace[0].pose),
+    );
+    assert!(dist(&p10, &p1) < 1e-6, "10 ms vs 1 ms: {:.3e} m", dist(&p10, &p1));
+    assert!(dist(&p025, &p1) < 1e-6, "0.25 ms vs 1 ms: {:.3e} m", dist(&p025, &p1));
+    assert!(dist(&p10, &p025) < 1e-6);
+}
