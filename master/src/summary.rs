@@ -232,7 +232,7 @@ impl Summary {
             }
             let last_bad = idx
                 .iter()
-                .rposition(|&k| !(pos_err[k] < RECOVERY_THRESHOLD));
+                .rposition(|&k| pos_err[k] >= RECOVERY_THRESHOLD || pos_err[k].is_nan());
             let recovery_time = match last_bad {
                 None => Some(0.0),
                 Some(p) if p + 1 < idx.len() => Some(time[idx[p + 1]] - tc),

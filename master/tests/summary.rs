@@ -20,7 +20,7 @@ fn recorder(n: usize, err: impl Fn(f64) -> f64, tension: impl Fn(f64) -> f64) ->
         let mut row = vec![t, err(t), 0.0, 0.0, 0.0, 0.0, 0.001];
         row.extend([tension(t); 8]);
         row.push(if (1.0..1.25).contains(&t) { 1.0 } else { 0.0 });
-        row.push(if t >= 2.95 && t < 3.05 { 1.0 } else { 0.0 });
+        row.push(if (2.95..3.05).contains(&t) { 1.0 } else { 0.0 });
         rec.push_row(&row);
     }
     rec

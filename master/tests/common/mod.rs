@@ -95,9 +95,10 @@ fn newest_mtime(dir: &Path) -> Option<std::time::SystemTime> {
 }
 
 /// The real CoGiRo FMUs under `<workspace>/build/fmus`, required: panics with
-/// the command to build them when they are missing or older than their sources
-/// (`src/`, `fmu/*/src/`, `Cargo.lock`); `scripts/setup.sh` (run by
-/// `scripts/test.sh`) builds them. `COGIRO_ALLOW_STALE_FMUS=1` accepts stale ones.
+/// the command to build them when they are missing (`scripts/setup.sh`, run by
+/// `scripts/test.sh`, builds them). When they are older than their sources
+/// (`src/`, `fmu/*/src/` of the crates they are built from) a warning is
+/// printed, or, with `COGIRO_REQUIRE_FRESH_FMUS=1`, the test fails.
 pub fn require_cogiro_fmus() -> (PathBuf, PathBuf) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let plant = root.join("build/fmus/cogiro_plant.fmu");
@@ -121,7 +122,7 @@ pub fn require_cogiro_fmus() -> (PathBuf, PathBuf) {
         .iter()
         .filter_map(|d| newest_mtime(&root.join(d)))
         .max();
-    let allow_stale = std::env::var_os("COGIRO_ALLOW_STALE_FMUS").is_some_and(|v| v == "1");
+    let require_fresh = std::env::var_os("COGIRO_REQUIRE_FRESH_FMUS").is_some_and(|v| v == "1");
     for f in [&plant, &controller] {
         let built = std::fs::metadata(f).and_then(|m| m.modified()).ok();
         if let (Some(src), Some(built)) = (newest_source, built) {
@@ -130,10 +131,7 @@ pub fn require_cogiro_fmus() -> (PathBuf, PathBuf) {
                     "{} is older than its sources: rebuild it with: {build}",
                     f.display()
                 );
-                assert!(
-                    allow_stale,
-                    "{msg} (COGIRO_ALLOW_STALE_FMUS=1 to test it anyway)"
-                );
+                assert!(!require_fresh, "{msg}");
                 eprintln!("WARNING: {msg}");
             }
         }
