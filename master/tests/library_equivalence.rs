@@ -3,6 +3,14 @@
 //! to 1e-9 m at every communication point: the FMI layer adds nothing but
 //! transport. Full Case B with the tuned gains, 20 s of Case A with the
 //! paper's gains. Needs `build/fmus/*.fmu`.
+//!
+//! Observed: bit-identical (difference 0) at every point, provided the
+//! reference advances by the same step the master passes to `fmi2DoStep`,
+//! `t_(k+1) - t_k` with `t_k = k h`. With `h` itself instead (which differs in
+//! the last bit at some steps) the two drift apart to 1.1e-6 m (Case A, paper
+//! gains, 20 s) and 1.8e-7 m (Case B, tuned): the terminal sliding mode loop
+//! amplifies round-off, so only an exact replica of the exchange can be
+//! compared at 1e-9 m.
 
 mod common;
 
@@ -122,9 +130,10 @@ fn compare(case: Case, preset: GainPreset, stop: Option<f64>) -> (f64, f64, usiz
         max_ang = max_ang.max(d.fixed_rows::<3>(3).amax());
         exact += usize::from(d.amax() == 0.0);
         if k + 1 < n {
-            // The master's last step is shortened to land on the stop time.
+            // The step the master passed to fmi2DoStep: t_(k+1) - t_k with
+            // t_k = t0 + k h (not h itself: the difference differs from h in
+            // the last bits, and the last step is shortened to land on stop).
             let hk = rec.row(k + 1).unwrap()[0] - row[0];
-            let hk = if k + 2 == n { hk } else { h };
             // Torques are compared where the controller's clock agrees (not
             // after the shortened last step).
             for (i, &c) in torque_cols.iter().enumerate() {
