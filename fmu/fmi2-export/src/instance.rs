@@ -308,11 +308,14 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
-        let status = self.get(Call::GetReal, VarType::Real, vrs, out, Values::real);
+        // Read into a scratch buffer and copy only when every value is
+        // finite: a NaN must never reach the importer's buffer.
+        let mut scratch = vec![0.0; out.len()];
+        let status = self.get(Call::GetReal, VarType::Real, vrs, &mut scratch, Values::real);
         if status != OK {
             return status;
         }
-        for (&vr, x) in vrs.iter().zip(out.iter()) {
+        for (&vr, x) in vrs.iter().zip(scratch.iter()) {
             if !x.is_finite() {
                 let name = self.table.get(vr).map_or("?", |v| v.name.as_str());
                 return self.fail(&format!(
@@ -320,6 +323,7 @@ impl<M: CoSimModel> Instance<M> {
                 ));
             }
         }
+        out.copy_from_slice(&scratch);
         OK
     }
 
