@@ -301,12 +301,6 @@ pub fn validate_trajectory(
             ));
         }
     }
-    // The frame: x and y within the extent of the exit points, z between
-    // the floor (z = 0 of the base frame) and the highest exit point.
-    let base = &model.geometry.base_points;
-    let mut lower = base.iter().fold(base[0], |m, p| m.inf(p));
-    let upper = base.iter().fold(base[0], |m, p| m.sup(p));
-    lower[2] = lower[2].min(0.0);
     for (k, pose) in spec.poses.iter().enumerate() {
         let name = |j: usize| format!("trajectory_pose[{},{}]", k + 1, j + 1);
         for j in 0..6 {
@@ -321,22 +315,37 @@ pub fn validate_trajectory(
                 "too close to the Euler-angle singularity |theta| = 90 deg",
             ));
         }
-        let (position, angles) = crate::kinematics::split(pose);
-        let rotation = crate::kinematics::rotation(&angles);
-        for b in &model.geometry.platform_points {
-            let point = position + rotation * b;
-            for j in 0..3 {
-                if !(point[j] >= lower[j] && point[j] <= upper[j]) {
-                    return Err(invalid(
-                        name(j),
-                        pose[j],
-                        "outside the workspace: a cable attach point leaves the frame (x, y within the exit points, 0 <= z <= their height)",
-                    ));
-                }
-            }
+        if let Some(j) = outside_workspace(&model.geometry, pose) {
+            return Err(invalid(
+                name(j),
+                pose[j],
+                "outside the workspace: a cable attach point leaves the frame (x, y within the exit points, 0 <= z <= their height)",
+            ));
         }
     }
     Ok(())
+}
+
+/// The workspace test of a pose: `Some(j)` (0..3, the position coordinate
+/// at fault) when a cable attach point is outside the frame, i.e. x or y
+/// beyond the extent of the cable exit points, z below the floor (z = 0 of
+/// the base frame) or above the highest exit point, or not finite.
+pub fn outside_workspace(geometry: &crate::preset::Geometry, pose: &Vector6<f64>) -> Option<usize> {
+    let base = &geometry.base_points;
+    let mut lower = base.iter().fold(base[0], |m, p| m.inf(p));
+    let upper = base.iter().fold(base[0], |m, p| m.sup(p));
+    lower[2] = lower[2].min(0.0);
+    let (position, angles) = crate::kinematics::split(pose);
+    let rotation = crate::kinematics::rotation(&angles);
+    for b in &geometry.platform_points {
+        let point = position + rotation * b;
+        for j in 0..3 {
+            if !(point[j] >= lower[j] && point[j] <= upper[j]) {
+                return Some(j);
+            }
+        }
+    }
+    None
 }
 
 /// Checks the parts of a robot model that both plant and controller rely on.

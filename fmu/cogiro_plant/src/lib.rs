@@ -7,7 +7,7 @@
 
 use std::sync::OnceLock;
 
-use cogiro::control::holding_torques;
+use cogiro::control::{holding_torques, outside_workspace};
 use cogiro::ode::Tolerance;
 use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, PlantError, PlantOutputs};
 use cogiro::preset::{cogiro_robot, cogiro_trajectory, InertialParameters, CABLES};
@@ -468,7 +468,19 @@ impl CoSimModel for PlantFmu {
     ) -> Result<StepOutcome, ModelError> {
         let (torque, disturbance) = inputs(values);
         match self.plant.step(&torque, &disturbance, h) {
-            Ok(()) => Ok(StepOutcome::Ok),
+            Ok(()) => match outside_workspace(&self.plant.config().robot.geometry, &self.plant.pose()) {
+                // Implausible inputs (absurd torques or disturbance): the
+                // rigid-cable model does not hold outside the frame.
+                Some(j) => Ok(StepOutcome::Discard(format!(
+                    "t = {}: the platform would leave the workspace (pose[{}] = {}): implausible inputs (torque = {:?}, wrench_disturbance = {:?})",
+                    self.plant.time(),
+                    j + 1,
+                    self.plant.pose()[j],
+                    torque.as_slice(),
+                    disturbance.as_slice()
+                ))),
+                None => Ok(StepOutcome::Ok),
+            },
             Err(e @ PlantError::NonFiniteInput { .. }) => Ok(StepOutcome::Discard(e.to_string())),
             Err(e @ PlantError::Integration(_)) => Ok(StepOutcome::Discard(e.to_string())),
             Err(e) => Err(model_error(e)),
