@@ -8,8 +8,10 @@
 
 use std::sync::OnceLock;
 
-use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
+use cogiro::control::{outside_workspace, AdaptiveNtsm, ControlOutput, ControllerConfig};
 use cogiro::dynamics::parameter_vector;
+use cogiro::kinematics::orientation_margin;
+use cogiro::plant::MIN_ORIENTATION_MARGIN;
 use cogiro::preset::{
     cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ControllerGains, TrajectorySpec, CABLES,
     PARAMETERS,
@@ -428,16 +430,56 @@ fn status_code(status: TensionStatus) -> i32 {
     }
 }
 
+/// Why no control update is possible for the current inputs.
+enum Refusal {
+    /// Not finite, or a non-finite control (absurd measurements): discard.
+    Implausible(String),
+    /// The measured pose is near the Euler-angle singularity: error.
+    Singular(String),
+}
+
 impl ControllerFmu {
-    /// The control update for the inputs in `values`, or None when they are not finite.
-    fn update(&self, values: &Values) -> Option<ControlOutput> {
+    /// The control update for the inputs in `values`, refused when they are
+    /// not finite, near the Euler-angle singularity, or give a non-finite control.
+    fn update(&self, values: &Values) -> Result<ControlOutput, Refusal> {
         let r = vrs();
         let pose = read_vector6(values, r.pose);
         let velocity = read_vector6(values, r.velocity);
         if !pose.iter().chain(velocity.iter()).all(|v| v.is_finite()) {
-            return None;
+            return Err(Refusal::Implausible(
+                "pose or velocity input is not finite".to_owned(),
+            ));
         }
-        Some(self.controller.compute(self.time, &pose, &velocity))
+        if orientation_margin(&pose) < MIN_ORIENTATION_MARGIN {
+            // Check before the maths breaks (the Euler-rate map is singular).
+            return Err(Refusal::Singular(format!(
+                "input pose[5] = {} rad is too close to the Euler-angle singularity (|cos theta| < {MIN_ORIENTATION_MARGIN})",
+                pose[4]
+            )));
+        }
+        if let Some(j) = outside_workspace(&self.controller.config().model.geometry, &pose) {
+            return Err(Refusal::Implausible(format!(
+                "input pose[{}] = {} is outside the workspace (a cable attach point leaves the frame)",
+                j + 1,
+                pose[j]
+            )));
+        }
+        let out = self.controller.compute(self.time, &pose, &velocity);
+        let finite = out
+            .torque
+            .iter()
+            .chain(out.tension_command.iter())
+            .chain(out.sliding_variable.iter())
+            .chain(out.chi_hat_rate.iter())
+            .all(|v| v.is_finite());
+        if !finite {
+            return Err(Refusal::Implausible(format!(
+                "the measured pose {:?} and velocity {:?} give a non-finite control (implausible inputs)",
+                pose.as_slice(),
+                velocity.as_slice()
+            )));
+        }
+        Ok(out)
     }
 }
 
@@ -484,11 +526,12 @@ impl CoSimModel for ControllerFmu {
             );
         }
         values.set_reals(r.chi_hat.start, self.controller.chi_hat().as_slice());
-        let Some(out) = self.update(values) else {
-            log.warning(
-                "pose or velocity input is not finite: outputs keep their last valid values",
-            );
-            return Ok(());
+        let out = match self.update(values) {
+            Ok(out) => out,
+            Err(Refusal::Implausible(m) | Refusal::Singular(m)) => {
+                log.warning(&format!("{m}: outputs keep their last valid values"));
+                return Ok(());
+            }
         };
         if out.tension_status != TensionStatus::Feasible && !self.saturation_reported {
             log.warning(&format!(
@@ -518,10 +561,10 @@ impl CoSimModel for ControllerFmu {
         _log: &mut Logger,
     ) -> Result<StepOutcome, ModelError> {
         self.time = t;
-        let Some(out) = self.update(values) else {
-            return Ok(StepOutcome::Discard(
-                "pose or velocity input is not finite".to_owned(),
-            ));
+        let out = match self.update(values) {
+            Ok(out) => out,
+            Err(Refusal::Implausible(m)) => return Ok(StepOutcome::Discard(m)),
+            Err(Refusal::Singular(m)) => return Err(ModelError::new(m)),
         };
         self.controller.advance(&out, h);
         if !self.controller.chi_hat().iter().all(|v| v.is_finite()) {
