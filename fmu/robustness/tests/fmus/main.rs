@@ -5,4 +5,5 @@
 mod common;
 
 mod acceptance;
+mod bad_inputs;
 mod bad_parameters;
