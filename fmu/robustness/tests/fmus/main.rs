@@ -7,3 +7,4 @@ mod common;
 mod acceptance;
 mod bad_inputs;
 mod bad_parameters;
+mod concurrency;
