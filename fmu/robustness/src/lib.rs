@@ -57,12 +57,20 @@ fn warn_if_stale(path: &Path) {
     };
     let root = workspace_root();
     let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
-    let mut stack: Vec<PathBuf> = ["src", "fmu/fmi2-export/src", "fmu/cogiro_fmu_common/src", "fmu/cogiro_plant/src", "fmu/cogiro_controller/src"]
-        .iter()
-        .map(|d| root.join(d))
-        .collect();
+    let mut stack: Vec<PathBuf> = [
+        "src",
+        "fmu/fmi2-export/src",
+        "fmu/cogiro_fmu_common/src",
+        "fmu/cogiro_plant/src",
+        "fmu/cogiro_controller/src",
+    ]
+    .iter()
+    .map(|d| root.join(d))
+    .collect();
     while let Some(d) = stack.pop() {
-        let Ok(entries) = std::fs::read_dir(&d) else { continue };
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
         for e in entries.flatten() {
             let p = e.path();
             if p.is_dir() {
@@ -460,7 +468,11 @@ impl<'a> RawInstance<'a> {
     }
     pub fn integer(&self, vr: u32) -> i32 {
         let (s, v) = self.get_integers(&[vr]);
-        assert!(s.is_success(), "fmi2GetInteger: {s:?}: {:?}", self.messages());
+        assert!(
+            s.is_success(),
+            "fmi2GetInteger: {s:?}: {:?}",
+            self.messages()
+        );
         v[0]
     }
     pub fn set_integers(&self, vrs: &[u32], values: &[i32]) -> Status {
@@ -498,14 +510,19 @@ impl<'a> RawInstance<'a> {
     /// Size + serialize.
     pub fn serialize(&self, st: binding::fmi2FMUstate) -> Result<Vec<u8>, Status> {
         let mut size = 0usize;
-        let s = Status::from_raw(unsafe { self.b.fmi2SerializedFMUstateSize(self.c, st, &mut size) });
+        let s =
+            Status::from_raw(unsafe { self.b.fmi2SerializedFMUstateSize(self.c, st, &mut size) });
         if s != Status::Ok {
             return Err(s);
         }
         let mut buf = vec![0u8; size];
         let s = Status::from_raw(unsafe {
-            self.b
-                .fmi2SerializeFMUstate(self.c, st, buf.as_mut_ptr() as *mut binding::fmi2Byte, size)
+            self.b.fmi2SerializeFMUstate(
+                self.c,
+                st,
+                buf.as_mut_ptr() as *mut binding::fmi2Byte,
+                size,
+            )
         });
         if s != Status::Ok {
             return Err(s);
@@ -575,11 +592,17 @@ fn ok(r: Result<fmi::fmi2::Fmi2Res, fmi::fmi2::Fmi2Error>, what: &str) {
 /// Set up, set the parameters and initialize one instance (safe API).
 pub fn initialize(inst: &mut InstanceCS, starts: &Starts, t0: f64) {
     ok(inst.setup_experiment(None, t0, None), "fmi2SetupExperiment");
-    ok(inst.enter_initialization_mode(), "fmi2EnterInitializationMode");
+    ok(
+        inst.enter_initialization_mode(),
+        "fmi2EnterInitializationMode",
+    );
     for &(vr, v) in starts {
         ok(inst.set_real(&[vr], &[v]), "fmi2SetReal (parameter)");
     }
-    ok(inst.exit_initialization_mode(), "fmi2ExitInitializationMode");
+    ok(
+        inst.exit_initialization_mode(),
+        "fmi2ExitInitializationMode",
+    );
 }
 
 /// A plant and a controller instance coupled in a closed loop (Jacobi on the
@@ -626,12 +649,24 @@ impl ClosedLoop {
         let mut pose = vec![0.0; 6];
         let mut vel = vec![0.0; 6];
         ok(self.plant.get_real(&v.plant_pose, &mut pose), "plant pose");
-        ok(self.plant.get_real(&v.plant_velocity, &mut vel), "plant velocity");
+        ok(
+            self.plant.get_real(&v.plant_velocity, &mut vel),
+            "plant velocity",
+        );
         ok(self.ctrl.set_real(&v.ctrl_pose, &pose), "controller pose");
-        ok(self.ctrl.set_real(&v.ctrl_velocity, &vel), "controller velocity");
+        ok(
+            self.ctrl.set_real(&v.ctrl_velocity, &vel),
+            "controller velocity",
+        );
         let mut torque = vec![0.0; 8];
-        ok(self.ctrl.get_real(&v.ctrl_torque, &mut torque), "controller torque");
-        ok(self.plant.set_real(&v.plant_torque, &torque), "plant torque");
+        ok(
+            self.ctrl.get_real(&v.ctrl_torque, &mut torque),
+            "controller torque",
+        );
+        ok(
+            self.plant.set_real(&v.plant_torque, &torque),
+            "plant torque",
+        );
         Sample { pose, torque }
     }
 
@@ -639,7 +674,10 @@ impl ClosedLoop {
     pub fn step(&mut self, h: f64) -> Sample {
         let s = self.exchange();
         ok(self.plant.do_step(self.time, h, true), "plant fmi2DoStep");
-        ok(self.ctrl.do_step(self.time, h, true), "controller fmi2DoStep");
+        ok(
+            self.ctrl.do_step(self.time, h, true),
+            "controller fmi2DoStep",
+        );
         self.time += h;
         s
     }

@@ -55,7 +55,8 @@ fn wrong_guid_is_refused() {
             );
             let log = r.err().expect("wrong GUID accepted");
             assert!(
-                log.iter().any(|r| r.message.contains("GUID") && r.message.contains(guid)),
+                log.iter()
+                    .any(|r| r.message.contains("GUID") && r.message.contains(guid)),
                 "{log:?}"
             );
         }
@@ -105,10 +106,16 @@ fn fmu_state_get_set_serialize_round_trip_bit_for_bit() {
 
     // Restore in place.
     lp.plant.set_fmu_state(&sp).ok().expect("set plant state");
-    lp.ctrl.set_fmu_state(&sc).ok().expect("set controller state");
+    lp.ctrl
+        .set_fmu_state(&sc)
+        .ok()
+        .expect("set controller state");
     lp.time = t_saved;
     let again = lp.run(0.01, 30);
-    assert!(same_bits(&reference, &again), "set FMU state does not reproduce the run");
+    assert!(
+        same_bits(&reference, &again),
+        "set FMU state does not reproduce the run"
+    );
 
     // Deserialize into fresh instances (instantiated state).
     let mut fresh = ClosedLoop {
@@ -119,12 +126,27 @@ fn fmu_state_get_set_serialize_round_trip_bit_for_bit() {
     };
     let dp = fresh.plant.deserialize_fmu_state(&bytes_p).unwrap();
     let dc = fresh.ctrl.deserialize_fmu_state(&bytes_c).unwrap();
-    assert_eq!(fresh.plant.serialize_fmu_state(&dp).unwrap(), bytes_p, "serialize(deserialize(b)) != b");
+    assert_eq!(
+        fresh.plant.serialize_fmu_state(&dp).unwrap(),
+        bytes_p,
+        "serialize(deserialize(b)) != b"
+    );
     assert_eq!(fresh.ctrl.serialize_fmu_state(&dc).unwrap(), bytes_c);
-    fresh.plant.set_fmu_state(&dp).ok().expect("set plant state");
-    fresh.ctrl.set_fmu_state(&dc).ok().expect("set controller state");
+    fresh
+        .plant
+        .set_fmu_state(&dp)
+        .ok()
+        .expect("set plant state");
+    fresh
+        .ctrl
+        .set_fmu_state(&dc)
+        .ok()
+        .expect("set controller state");
     let restored = fresh.run(0.01, 30);
-    assert!(same_bits(&reference, &restored), "deserialized FMU state does not reproduce the run");
+    assert!(
+        same_bits(&reference, &restored),
+        "deserialized FMU state does not reproduce the run"
+    );
 }
 
 #[test]
@@ -143,7 +165,10 @@ fn reset_gives_the_results_of_a_fresh_instance() {
     initialize(&mut lp.ctrl, &Vec::new(), 0.0);
     lp.time = 0.0;
     let after = lp.run(0.01, 40);
-    assert!(same_bits(&fresh, &after), "reset + re-initialization differs from a fresh instance");
+    assert!(
+        same_bits(&fresh, &after),
+        "reset + re-initialization differs from a fresh instance"
+    );
 }
 
 /// The controller's first torques with exact parameter estimates and the
@@ -159,7 +184,8 @@ fn statics_through_both_fmus() {
     let mut torque = vec![0.0; 8];
     ctrl.get_real(&c.array("torque", 8), &mut torque).unwrap();
     let mut status = [0];
-    ctrl.get_integer(&[c.vr("tension_status")], &mut status).unwrap();
+    ctrl.get_integer(&[c.vr("tension_status")], &mut status)
+        .unwrap();
     assert_eq!(status[0], 0, "the static wrench at x0 must be feasible");
 
     let mut plant = p.instantiate("statics_plant");
@@ -171,7 +197,10 @@ fn statics_through_both_fmus() {
         plant.do_step(k as f64 * h, h, true).unwrap();
         let mut pose = vec![0.0; 6];
         plant.get_real(&p.array("pose", 6), &mut pose).unwrap();
-        let d = (0..3).map(|i| (pose[i] - x0[i]).powi(2)).sum::<f64>().sqrt();
+        let d = (0..3)
+            .map(|i| (pose[i] - x0[i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
         worst = worst.max(d);
     }
     eprintln!("statics: largest position drift over 1 s = {worst:.3e} m");
@@ -222,7 +251,15 @@ fn plant_step_size_independence() {
         ang(&p10, &p025),
         dist(&p1, &trace[0].pose),
     );
-    assert!(dist(&p10, &p1) < 1e-6, "10 ms vs 1 ms: {:.3e} m", dist(&p10, &p1));
-    assert!(dist(&p025, &p1) < 1e-6, "0.25 ms vs 1 ms: {:.3e} m", dist(&p025, &p1));
+    assert!(
+        dist(&p10, &p1) < 1e-6,
+        "10 ms vs 1 ms: {:.3e} m",
+        dist(&p10, &p1)
+    );
+    assert!(
+        dist(&p025, &p1) < 1e-6,
+        "0.25 ms vs 1 ms: {:.3e} m",
+        dist(&p025, &p1)
+    );
     assert!(dist(&p10, &p025) < 1e-6);
 }

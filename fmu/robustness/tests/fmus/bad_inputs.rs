@@ -27,13 +27,22 @@ fn non_finite_inputs_are_refused_and_outputs_stay_valid() {
         let inputs: Vec<&VarDesc> = fmu.vars.iter().filter(|v| v.is_input()).collect();
         for v in &inputs {
             for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-                assert_eq!(i.set_reals(&[v.vr], &[bad]), Status::Error, "{} = {bad}", v.name);
+                assert_eq!(
+                    i.set_reals(&[v.vr], &[bad]),
+                    Status::Error,
+                    "{} = {bad}",
+                    v.name
+                );
                 assert!(i.logged(&v.name), "{}: {:?}", v.name, i.messages());
             }
         }
         assert_eq!(output_bits(&fmu, &i), before, "{}: outputs changed", fmu.id);
         assert!(i.do_step(0.01, 0.01).is_success(), "{:?}", i.messages());
-        eprintln!("{}: non-finite values tried on {} inputs", fmu.id, inputs.len());
+        eprintln!(
+            "{}: non-finite values tried on {} inputs",
+            fmu.id,
+            inputs.len()
+        );
     }
 }
 
@@ -78,10 +87,21 @@ fn absurd_plant_inputs_give_discard_or_error_and_keep_the_outputs() {
         let before_pose: Vec<u64> = before[..6].to_vec();
         let (gs, now) = i.get_reals(&pose);
         assert!(gs.is_success());
-        assert_eq!(now.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), before_pose);
-        let all: Vec<u32> = fmu.vars.iter().filter(|v| v.is_output() && v.kind == Kind::Real).map(|v| v.vr).collect();
+        assert_eq!(
+            now.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            before_pose
+        );
+        let all: Vec<u32> = fmu
+            .vars
+            .iter()
+            .filter(|v| v.is_output() && v.kind == Kind::Real)
+            .map(|v| v.vr)
+            .collect();
         let (_, vals) = i.get_reals(&all);
-        assert!(vals.iter().all(|v| v.is_finite() || *v == -12345.0), "{name}: NaN returned");
+        assert!(
+            vals.iter().all(|v| v.is_finite() || *v == -12345.0),
+            "{name}: NaN returned"
+        );
         eprintln!("plant {name} = {value:e}: {s:?}: {}", msgs.last().unwrap());
     }
 }
@@ -108,15 +128,24 @@ fn absurd_controller_inputs_never_give_nan() {
         };
         assert_eq!(i.set_reals(&[fmu.vr(name)], &[value]), Status::Ok);
         let (gs, now) = i.get_reals(&torque);
-        assert!(now.iter().all(|v| v.is_finite()), "{name} = {value}: {gs:?} {now:?}");
+        assert!(
+            now.iter().all(|v| v.is_finite()),
+            "{name} = {value}: {gs:?} {now:?}"
+        );
         if gs.is_success() {
             assert_eq!(now, last, "{name}: outputs are not the last valid ones");
         }
         let s = i.do_step(0.01, 0.01);
-        assert!(matches!(s, Status::Discard | Status::Error), "{name} = {value}: {s:?}");
+        assert!(
+            matches!(s, Status::Discard | Status::Error),
+            "{name} = {value}: {s:?}"
+        );
         let (_, after) = i.get_reals(&torque);
         assert!(after.iter().all(|v| v.is_finite()));
-        eprintln!("controller {name} = {value:e}: get {gs:?}, step {s:?}: {:?}", i.messages().last());
+        eprintln!(
+            "controller {name} = {value:e}: get {gs:?}, step {s:?}: {:?}",
+            i.messages().last()
+        );
     }
 }
 
@@ -134,13 +163,23 @@ fn infeasible_wrench_is_saturated_reported_and_warned() {
     assert!(i.exit_init().is_success());
     let (t_min, t_max) = (i.real(fmu.vr("t_min")), i.real(fmu.vr("t_max")));
     let tensions = i.reals(&fmu.array("tension_command", 8));
-    assert_eq!(i.integer(fmu.vr("tension_status")), 1, "status must be 'saturated'");
+    assert_eq!(
+        i.integer(fmu.vr("tension_status")),
+        1,
+        "status must be 'saturated'"
+    );
     assert!(i.real(fmu.vr("wrench_residual")) > 0.0);
     for t in &tensions {
-        assert!(*t >= t_min - 1e-9 && *t <= t_max + 1e-9, "tension {t} outside [{t_min}, {t_max}]");
+        assert!(
+            *t >= t_min - 1e-9 && *t <= t_max + 1e-9,
+            "tension {t} outside [{t_min}, {t_max}]"
+        );
     }
     assert!(i.logged("not feasible"), "{:?}", i.messages());
-    assert!(i.log.records().iter().any(|r| r.status == 1), "no warning status in the log");
+    assert!(
+        i.log.records().iter().any(|r| r.status == 1),
+        "no warning status in the log"
+    );
     assert!(i.do_step(0.0, 0.01).is_success());
 }
 
@@ -181,7 +220,10 @@ fn near_singular_orientation_is_a_clear_error() {
         }
         last_pose = i.reals(&fmu.array("pose", 6));
     }
-    assert!(matches!(status, Status::Error | Status::Discard), "{status:?}");
+    assert!(
+        matches!(status, Status::Error | Status::Discard),
+        "{status:?}"
+    );
     let msgs = i.messages().join(" | ");
     assert!(
         msgs.contains("singularity") || msgs.contains("workspace"),
@@ -197,10 +239,17 @@ fn near_singular_orientation_is_a_clear_error() {
     let i = RawInstance::ready(&fmu, &b);
     let torque = fmu.array("torque", 8);
     let before = i.reals(&torque);
-    assert_eq!(i.set_reals(&[fmu.vr("pose[5]")], &[89.9f64.to_radians()]), Status::Ok);
+    assert_eq!(
+        i.set_reals(&[fmu.vr("pose[5]")], &[89.9f64.to_radians()]),
+        Status::Ok
+    );
     let (gs, now) = i.get_reals(&torque);
     assert!(gs.is_success());
     assert_eq!(now, before, "outputs must keep their last valid values");
     assert_eq!(i.do_step(0.0, 0.01), Status::Error);
-    assert!(i.logged("pose[5]") && i.logged("singularity"), "{:?}", i.messages());
+    assert!(
+        i.logged("pose[5]") && i.logged("singularity"),
+        "{:?}",
+        i.messages()
+    );
 }

@@ -115,7 +115,12 @@ fn check(fmu: &Fmu, cases: &[Case]) -> Vec<String> {
         if !words.contains(&NO_VALUE) {
             needles.push(format!("{value}"));
         }
-        needles.extend(words.iter().filter(|w| **w != NO_VALUE).map(|w| w.to_string()));
+        needles.extend(
+            words
+                .iter()
+                .filter(|w| **w != NO_VALUE)
+                .map(|w| w.to_string()),
+        );
         if let Some(missing) = needles.iter().find(|n| !msgs.contains(n.as_str())) {
             failures.push(format!(
                 "{}: {name} = {value} refused at {stage}, but the log does not name '{missing}': {msgs}",
@@ -129,8 +134,15 @@ fn check(fmu: &Fmu, cases: &[Case]) -> Vec<String> {
         assert_eq!(i.enter_init(), Status::Ok);
         assert!(i.exit_init().is_success(), "{name}: {:?}", i.messages());
         let after = i.reals(&outputs);
-        if after.iter().map(|v| v.to_bits()).ne(good.iter().map(|v| v.to_bits())) {
-            failures.push(format!("{}: {name} = {value}: outputs after reset differ from a fresh instance", fmu.id));
+        if after
+            .iter()
+            .map(|v| v.to_bits())
+            .ne(good.iter().map(|v| v.to_bits()))
+        {
+            failures.push(format!(
+                "{}: {name} = {value}: outputs after reset differ from a fresh instance",
+                fmu.id
+            ));
         }
     }
     failures
@@ -139,7 +151,11 @@ fn check(fmu: &Fmu, cases: &[Case]) -> Vec<String> {
 #[test]
 fn bad_plant_parameters_are_refused_with_a_message() {
     let fmu = plant();
-    eprintln!("plant bad parameters tried ({}): {}", PLANT_CASES.len(), describe(PLANT_CASES));
+    eprintln!(
+        "plant bad parameters tried ({}): {}",
+        PLANT_CASES.len(),
+        describe(PLANT_CASES)
+    );
     let f = check(&fmu, PLANT_CASES);
     assert!(f.is_empty(), "{} failure(s):\n{}", f.len(), f.join("\n"));
 }
@@ -184,10 +200,18 @@ fn bad_tunable_gains_in_step_complete_are_refused_and_not_half_applied() {
                     let s = i.set_reals(&vrs, &vals);
                     assert_eq!(s, Status::Error, "tunable {vrs:?} = {vals:?} accepted");
                 }
-                assert_eq!(i.reals(&[beta, gamma, rho]), old, "a refused set changed a gain");
+                assert_eq!(
+                    i.reals(&[beta, gamma, rho]),
+                    old,
+                    "a refused set changed a gain"
+                );
                 assert!(i.logged("gamma = 2.5"), "{:?}", i.messages());
             }
-            assert!(i.do_step(k as f64 * h, h).is_success(), "{:?}", i.messages());
+            assert!(
+                i.do_step(k as f64 * h, h).is_success(),
+                "{:?}",
+                i.messages()
+            );
             out.extend(i.reals(&outputs).iter().map(|v| v.to_bits()));
         }
         out

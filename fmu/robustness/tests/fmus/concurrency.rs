@@ -31,7 +31,10 @@ fn parallel_instances_match_sequential_runs_bit_for_bit() {
         })
         .collect();
     for k in 1..runs {
-        assert!(!same_bits(&sequential[0], &sequential[k]), "runs 0 and {k} do not differ");
+        assert!(
+            !same_bits(&sequential[0], &sequential[k]),
+            "runs 0 and {k} do not differ"
+        );
     }
     // All instances alive at once, interleaved step by step in each thread.
     let parallel: Vec<Vec<Sample>> = std::thread::scope(|s| {
@@ -60,13 +63,18 @@ fn parallel_instances_match_sequential_runs_bit_for_bit() {
                 })
             })
             .collect();
-        let mut all: Vec<(usize, Vec<Sample>)> =
-            handles.into_iter().flat_map(|h| h.join().unwrap()).collect();
+        let mut all: Vec<(usize, Vec<Sample>)> = handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect();
         all.sort_by_key(|(k, _)| *k);
         all.into_iter().map(|(_, t)| t).collect()
     });
     for k in 0..runs {
-        assert!(same_bits(&sequential[k], &parallel[k]), "run {k} differs when run in parallel");
+        assert!(
+            same_bits(&sequential[k], &parallel[k]),
+            "run {k} differs when run in parallel"
+        );
     }
     eprintln!("concurrency: {runs} plant + {runs} controller instances on {threads} threads, {STEPS} steps each: bit-identical");
 }
@@ -101,7 +109,12 @@ fn save_restore_restep_reproduces_the_run() {
             for _ in 0..5 {
                 lp.exchange();
                 let tq = vec![1.0; 8];
-                fmi::fmi2::instance::Common::set_real(&mut lp.plant, &lp.vrs.plant_torque.clone(), &tq).unwrap();
+                fmi::fmi2::instance::Common::set_real(
+                    &mut lp.plant,
+                    &lp.vrs.plant_torque.clone(),
+                    &tq,
+                )
+                .unwrap();
                 fmi::fmi2::instance::CoSimulation::do_step(&lp.plant, lp.time, H, true).unwrap();
                 fmi::fmi2::instance::CoSimulation::do_step(&lp.ctrl, lp.time, H, true).unwrap();
                 lp.time += H;

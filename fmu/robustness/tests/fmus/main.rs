@@ -7,4 +7,5 @@ mod common;
 mod acceptance;
 mod bad_inputs;
 mod bad_parameters;
+mod call_sequences;
 mod concurrency;
