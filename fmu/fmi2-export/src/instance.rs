@@ -207,6 +207,11 @@ impl<M: CoSimModel> Instance<M> {
         if let Err(s) = self.check(Call::Terminate) {
             return s;
         }
+        // Outputs are computed lazily: bring them up to date while the model
+        // can still compute, since after this call the last values stand.
+        if let Err(s) = self.refresh(Call::Terminate) {
+            return s;
+        }
         self.core.state = ModelState::Terminated;
         OK
     }
@@ -311,7 +316,13 @@ impl<M: CoSimModel> Instance<M> {
         // Read into a scratch buffer and copy only when every value is
         // finite: a NaN must never reach the importer's buffer.
         let mut scratch = vec![0.0; out.len()];
-        let status = self.get(Call::GetReal, VarType::Real, vrs, &mut scratch, Values::real);
+        let status = self.get(
+            Call::GetReal,
+            VarType::Real,
+            vrs,
+            &mut scratch,
+            Values::real,
+        );
         if status != OK {
             return status;
         }
@@ -506,21 +517,27 @@ impl<M: CoSimModel> Instance<M> {
                 "fmi2DoStep: currentCommunicationPoint {t} is not the time of the FMU {time}"
             ));
         }
-        let Some(model) = self.core.model.as_ref() else {
-            return self.fail("fmi2DoStep: internal error: no model");
-        };
-        // Work on copies: a Discard or an Error leaves the instance as it was.
-        let mut model = model.clone();
-        let mut values = self.core.values.clone();
         let mut logger = Logger { log: &self.log };
-        let outcome = model
-            .do_step(&mut values, t, h, &mut logger)
-            .and_then(|o| match o {
-                StepOutcome::Discard(_) => Ok(o),
-                _ => model
-                    .calculate_outputs(&mut values, &mut logger)
-                    .map(|()| o),
-            });
+        let (outcome, stepped) = if M::TRANSACTIONAL_STEP {
+            // The model promises to leave itself and the values untouched on
+            // Discard or Error: step in place.
+            let Some(model) = self.core.model.as_mut() else {
+                return self.fail("fmi2DoStep: internal error: no model");
+            };
+            (
+                model.do_step(&mut self.core.values, t, h, &mut logger),
+                None,
+            )
+        } else {
+            // Work on copies: a Discard or an Error leaves the instance as it was.
+            let Some(model) = self.core.model.as_ref() else {
+                return self.fail("fmi2DoStep: internal error: no model");
+            };
+            let mut model = model.clone();
+            let mut values = self.core.values.clone();
+            let outcome = model.do_step(&mut values, t, h, &mut logger);
+            (outcome, Some((model, values)))
+        };
         match outcome {
             Ok(StepOutcome::Discard(why)) => {
                 self.log.emit(
@@ -532,9 +549,12 @@ impl<M: CoSimModel> Instance<M> {
                 DISCARD
             }
             Ok(o) => {
-                self.core.model = Some(model);
-                self.core.values = values;
-                self.core.dirty = false;
+                if let Some((model, values)) = stepped {
+                    self.core.model = Some(model);
+                    self.core.values = values;
+                }
+                // Outputs are brought up to date by the next get (`refresh`).
+                self.core.dirty = true;
                 self.core.time = t + h;
                 self.core.last_successful_time = t + h;
                 if let StepOutcome::Warning(why) = o {

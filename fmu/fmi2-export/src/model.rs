@@ -213,8 +213,15 @@ pub trait CoSimModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'sta
         log: &mut Logger,
     ) -> Result<(), ModelError>;
 
-    /// Advance from `t` to `t + h` with the inputs in `values` (outputs are
-    /// computed afterwards by [`CoSimModel::calculate_outputs`]).
+    /// True when [`CoSimModel::do_step`] leaves the model and `values`
+    /// unchanged whenever it returns `Discard` or `Err`. The layer then steps
+    /// in place instead of on copies, which saves two clones per step.
+    const TRANSACTIONAL_STEP: bool = false;
+
+    /// Advance from `t` to `t + h` with the inputs in `values`. The outputs
+    /// are computed afterwards, lazily, by [`CoSimModel::calculate_outputs`]
+    /// before the next get (so that a master which sets new inputs first
+    /// pays for one output calculation per step, not two).
     fn do_step(
         &mut self,
         values: &mut Values,
