@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo cable-driven parallel robot (plant)" guid="{2862a1bb-ff68-7323-fc27-b27299cd692c}" description="CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo cable-driven parallel robot (plant)" guid="{916c18f7-21f1-eb0f-fa82-f5a3d66fa62a}" description="CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="cogiro_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -419,7 +419,7 @@
       <Real start="1e-8" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="absolute_tolerance" valueReference="120" description="Absolute error tolerance of the integrator, on pose [m, rad] and rates [m/s, rad/s]" causality="parameter" variability="fixed">
-      <Real start="1e-10" min="0.0"/>
+      <Real start="1e-9" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_start[1]" valueReference="121" description="Initial pose (x)" causality="parameter" variability="fixed">
       <Real start="0.0" unit="m"/>

@@ -420,6 +420,25 @@ pub struct ControllerFmu {
     controller: AdaptiveNtsm,
     time: f64,
     saturation_reported: bool,
+    /// The last control update: time, the 12 inputs (bit patterns) and the
+    /// output, reused by the step that follows the get. Derived data, so not
+    /// part of the serialized state (it is recomputed identically).
+    #[serde(skip)]
+    last: Option<(f64, [u64; 12], ControlOutput)>,
+}
+
+fn input_bits(values: &Values) -> [u64; 12] {
+    let r = vrs();
+    let mut bits = [0u64; 12];
+    for (i, v) in values
+        .reals(r.pose.start, 6)
+        .iter()
+        .chain(values.reals(r.velocity.start, 6))
+        .enumerate()
+    {
+        bits[i] = v.to_bits();
+    }
+    bits
 }
 
 fn status_code(status: TensionStatus) -> i32 {
@@ -442,6 +461,22 @@ impl ControllerFmu {
     /// The control update for the inputs in `values`, refused when they are
     /// not finite, near the Euler-angle singularity, or give a non-finite control.
     fn update(&self, values: &Values) -> Result<ControlOutput, Refusal> {
+        self.update_at(values, self.time)
+    }
+
+    /// The cached update, if it was computed at `t` from exactly these inputs.
+    fn cached(&self, values: &Values, t: f64) -> Option<ControlOutput> {
+        match &self.last {
+            Some((time, bits, out))
+                if time.to_bits() == t.to_bits() && *bits == input_bits(values) =>
+            {
+                Some(*out)
+            }
+            _ => None,
+        }
+    }
+
+    fn update_at(&self, values: &Values, time: f64) -> Result<ControlOutput, Refusal> {
         let r = vrs();
         let pose = read_vector6(values, r.pose);
         let velocity = read_vector6(values, r.velocity);
@@ -464,7 +499,7 @@ impl ControllerFmu {
                 pose[j]
             )));
         }
-        let out = self.controller.compute(self.time, &pose, &velocity);
+        let out = self.controller.compute(time, &pose, &velocity);
         let finite = out
             .torque
             .iter()
@@ -484,6 +519,9 @@ impl ControllerFmu {
 }
 
 impl CoSimModel for ControllerFmu {
+    // do_step changes nothing unless the step succeeds.
+    const TRANSACTIONAL_STEP: bool = true;
+
     fn info() -> ModelInfo {
         let duration = Trajectory::new(&cogiro_trajectory())
             .expect("the preset trajectory is valid")
@@ -508,6 +546,7 @@ impl CoSimModel for ControllerFmu {
             controller,
             time: start_time,
             saturation_reported: false,
+            last: None,
         })
     }
 
@@ -533,6 +572,7 @@ impl CoSimModel for ControllerFmu {
                 return Ok(());
             }
         };
+        self.last = Some((self.time, input_bits(values), out));
         if out.tension_status != TensionStatus::Feasible && !self.saturation_reported {
             log.warning(&format!(
                 "t = {}: the platform wrench is not feasible within [t_min, t_max] ({:?}); tensions saturated, residual {:.3e}",
@@ -560,23 +600,30 @@ impl CoSimModel for ControllerFmu {
         h: f64,
         _log: &mut Logger,
     ) -> Result<StepOutcome, ModelError> {
-        self.time = t;
-        let out = match self.update(values) {
-            Ok(out) => out,
-            Err(Refusal::Implausible(m)) => return Ok(StepOutcome::Discard(m)),
-            Err(Refusal::Singular(m)) => return Err(ModelError::new(m)),
+        // The step uses the outputs of the last get when the inputs and the
+        // time are the same (the usual master sequence), else recomputes.
+        let out = match self.cached(values, t) {
+            Some(out) => out,
+            None => match self.update_at(values, t) {
+                Ok(out) => out,
+                Err(Refusal::Implausible(m)) => return Ok(StepOutcome::Discard(m)),
+                Err(Refusal::Singular(m)) => return Err(ModelError::new(m)),
+            },
         };
-        self.controller.advance(&out, h);
-        if !self.controller.chi_hat().iter().all(|v| v.is_finite()) {
+        let next = self.controller.chi_hat() + out.chi_hat_rate * h;
+        if !next.iter().all(|v| v.is_finite()) {
             return Err(ModelError::new(
                 "the parameter estimate diverged (not finite)",
             ));
         }
+        self.controller.advance(&out, h);
         self.time = t + h;
+        self.last = None;
         Ok(StepOutcome::Ok)
     }
 
     fn tunable_changed(&mut self, values: &Values) -> Result<(), ModelError> {
+        self.last = None; // computed with the old gains
         self.controller
             .set_gains(gains_from_values(values))
             .map_err(|e| ModelError::new(e.to_string()))

@@ -29,7 +29,7 @@ pub const MODEL_IDENTIFIER: &str = "cogiro_plant";
 /// Default relative tolerance of the plant's integrator.
 pub const DEFAULT_TOLERANCE: f64 = 1e-8;
 /// Default absolute tolerance of the plant's integrator [m, rad, m/s, rad/s].
-pub const DEFAULT_ABSOLUTE_TOLERANCE: f64 = 1e-10;
+pub const DEFAULT_ABSOLUTE_TOLERANCE: f64 = 1e-9;
 
 /// Value references of the plant's variables.
 #[derive(Clone, Copy, Debug)]
@@ -393,6 +393,9 @@ impl PlantFmu {
 }
 
 impl CoSimModel for PlantFmu {
+    // do_step changes nothing unless the step succeeds.
+    const TRANSACTIONAL_STEP: bool = true;
+
     fn info() -> ModelInfo {
         let trajectory =
             Trajectory::new(&cogiro_trajectory()).expect("the preset trajectory is valid");
@@ -467,19 +470,25 @@ impl CoSimModel for PlantFmu {
         _log: &mut Logger,
     ) -> Result<StepOutcome, ModelError> {
         let (torque, disturbance) = inputs(values);
-        match self.plant.step(&torque, &disturbance, h) {
-            Ok(()) => match outside_workspace(&self.plant.config().robot.geometry, &self.plant.pose()) {
+        // Step a copy (cheap: fixed-size data) so that a refused step leaves
+        // the model as it was, which lets the layer step in place.
+        let mut next = self.plant.clone();
+        match next.step(&torque, &disturbance, h) {
+            Ok(()) => match outside_workspace(&next.config().robot.geometry, &next.pose()) {
                 // Implausible inputs (absurd torques or disturbance): the
                 // rigid-cable model does not hold outside the frame.
                 Some(j) => Ok(StepOutcome::Discard(format!(
                     "t = {}: the platform would leave the workspace (pose[{}] = {}): implausible inputs (torque = {:?}, wrench_disturbance = {:?})",
-                    self.plant.time(),
+                    next.time(),
                     j + 1,
-                    self.plant.pose()[j],
+                    next.pose()[j],
                     torque.as_slice(),
                     disturbance.as_slice()
                 ))),
-                None => Ok(StepOutcome::Ok),
+                None => {
+                    self.plant = next;
+                    Ok(StepOutcome::Ok)
+                }
             },
             Err(e @ PlantError::NonFiniteInput { .. }) => Ok(StepOutcome::Discard(e.to_string())),
             Err(e @ PlantError::Integration(_)) => Ok(StepOutcome::Discard(e.to_string())),
