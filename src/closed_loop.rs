@@ -54,7 +54,12 @@ impl ClosedLoop {
         let mut plant = Plant::new(plant)?;
         plant.set_time(start_time);
         let controller = AdaptiveNtsm::new(controller)?;
-        Ok(Self { plant, controller, start_time, steps: 0 })
+        Ok(Self {
+            plant,
+            controller,
+            start_time,
+            steps: 0,
+        })
     }
 
     /// Current communication point t_k = t_0 + k h is computed by the caller;
@@ -67,14 +72,21 @@ impl ClosedLoop {
     /// from the plant's current pose, then the plant's outputs for those torques.
     pub fn sample(&self, h: f64) -> Result<Sample, ClosedLoopError> {
         let time = self.time(h);
-        let control = self.controller.compute(time, &self.plant.pose(), &self.plant.velocity());
+        let control = self
+            .controller
+            .compute(time, &self.plant.pose(), &self.plant.velocity());
         let plant = self.plant.outputs(&control.torque, &Vector6::zeros())?;
-        Ok(Sample { time, control, plant })
+        Ok(Sample {
+            time,
+            control,
+            plant,
+        })
     }
 
     /// Advances both sides over one communication step `h` with the inputs of `sample`.
     pub fn advance(&mut self, sample: &Sample, h: f64) -> Result<(), ClosedLoopError> {
-        self.plant.step(&sample.control.torque, &Vector6::zeros(), h)?;
+        self.plant
+            .step(&sample.control.torque, &Vector6::zeros(), h)?;
         self.controller.advance(&sample.control, h);
         self.steps += 1;
         Ok(())

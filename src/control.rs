@@ -290,7 +290,11 @@ pub fn validate_trajectory(
     for j in 0..6 {
         let v = spec.max_velocity[j];
         if !(v.is_finite() && v > 0.0) {
-            return Err(invalid(format!("max_velocity[{}]", j + 1), v, "must be finite and > 0"));
+            return Err(invalid(
+                format!("max_velocity[{}]", j + 1),
+                v,
+                "must be finite and > 0",
+            ));
         }
         let a = spec.max_acceleration[j];
         if !(a.is_finite() && a > 0.0) {

@@ -141,5 +141,9 @@ fn controller_update_does_not_allocate() {
         let out = controller.compute(t, &pose, &Vector6::repeat(0.01));
         controller.advance(&out, 1e-3);
     }
-    assert_eq!(allocations() - before, 0, "a full controller update allocated");
+    assert_eq!(
+        allocations() - before,
+        0,
+        "a full controller update allocated"
+    );
 }
