@@ -217,6 +217,58 @@ pub fn get_version() -> fmi2String {
     c"2.0".as_ptr()
 }
 
+// ------------------------------------------------------------------ unloading
+
+/// Keeps the shared library mapped until the process exits (glibc's
+/// `RTLD_NODELETE` on the object that contains this code), once per load.
+///
+/// When the importer `dlclose`s the FMU, unmapping it would (1) leak every
+/// heap block owned by the FMU's statics (its `OnceLock` variable table:
+/// "definitely lost" for memcheck, once per load) and (2) leave dangling the
+/// thread-local destructors the Rust runtime registered with the C library,
+/// which would crash the importer at the next thread exit. Pinned, a later
+/// `dlopen` of the same path gets the same library back.
+#[cfg(all(target_os = "linux", not(test)))]
+fn pin_library() {
+    use std::ffi::{c_char, c_int};
+    use std::sync::Once;
+    #[repr(C)]
+    struct DlInfo {
+        dli_fname: *const c_char,
+        dli_fbase: *mut c_void,
+        dli_sname: *const c_char,
+        dli_saddr: *mut c_void,
+    }
+    extern "C" {
+        fn dladdr(addr: *const c_void, info: *mut DlInfo) -> c_int;
+        fn dlopen(filename: *const c_char, flags: c_int) -> *mut c_void;
+    }
+    const RTLD_LAZY: c_int = 0x0001;
+    const RTLD_NOLOAD: c_int = 0x0004;
+    const RTLD_NODELETE: c_int = 0x1000;
+    static PINNED: Once = Once::new();
+    PINNED.call_once(|| {
+        let mut info = DlInfo {
+            dli_fname: ptr::null(),
+            dli_fbase: ptr::null_mut(),
+            dli_sname: ptr::null(),
+            dli_saddr: ptr::null_mut(),
+        };
+        // SAFETY: dladdr only reads the address (of a function of this
+        // object) and fills `info`; dlopen with RTLD_NOLOAD only promotes the
+        // already loaded object named by dladdr to NODELETE (one reference
+        // more, never released: the point).
+        unsafe {
+            if dladdr(pin_library as *const c_void, &mut info) != 0 && !info.dli_fname.is_null() {
+                dlopen(info.dli_fname, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+            }
+        }
+    });
+}
+
+#[cfg(not(all(target_os = "linux", not(test))))]
+fn pin_library() {}
+
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: CoSimModel>(
     instance_name: fmi2String,
@@ -227,6 +279,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
+    pin_library();
     if functions.is_null() {
         return ptr::null_mut();
     }
