@@ -70,6 +70,9 @@ fn legal(f: F, st: St) -> bool {
     }
 }
 
+/// The functions of the state table (all rows, some used by the model only
+/// through `legal`).
+#[allow(dead_code)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum F {
     DebugLogging,

@@ -9,3 +9,4 @@ mod bad_inputs;
 mod bad_parameters;
 mod call_sequences;
 mod concurrency;
+mod valgrind;

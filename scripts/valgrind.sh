@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Memory check of both FMUs: a short closed loop (fmu/robustness/examples/
+# valgrind_loop.rs, through the fmi importer and the real shared libraries
+# of build/fmus) under valgrind memcheck. Fails on any memcheck error or on
+# definitely lost bytes. Prints the summary.
+# Usage: scripts/valgrind.sh [--bin PATH] [seconds]   (default 0.3 s of simulated time)
+#   --bin PATH: use an already built driver (the Rust test does: no nested cargo).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+
+bin=""
+if [ "${1:-}" = "--bin" ]; then
+  bin=$2
+  shift 2
+fi
+seconds=${1:-0.3}
+
+if ! command -v valgrind >/dev/null 2>&1; then
+  echo "valgrind.sh: valgrind is not installed (scripts/setup.sh installs it)" >&2
+  exit 2
+fi
+fmus=${COGIRO_FMU_DIR:-$here/build/fmus}
+if [ -z "$bin" ]; then
+  if [ ! -f "$fmus/cogiro_plant.fmu" ] || [ ! -f "$fmus/cogiro_controller.fmu" ]; then
+    cargo run -q --release -p fmu-packager -- --out "$fmus" cogiro_plant cogiro_controller
+  fi
+  cargo build -q --release -p fmu-robustness --example valgrind_loop
+  bin=${CARGO_TARGET_DIR:-$here/target}/release/examples/valgrind_loop
+fi
+
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+start=$(date +%s)
+status=0
+valgrind --leak-check=full --error-exitcode=1 --errors-for-leak-kinds=definite \
+  --log-file="$log" "$bin" "$seconds" || status=$?
+elapsed=$(( $(date +%s) - start ))
+
+errors=$(sed -n 's/.*ERROR SUMMARY: \([0-9,]*\) errors.*/\1/p' "$log" | tail -1 | tr -d ,)
+definite=$(sed -n 's/.*definitely lost: \([0-9,]*\) bytes.*/\1/p' "$log" | tail -1 | tr -d ,)
+# No "definitely lost" line: valgrind found no leak at all ("All heap blocks were freed").
+definite=${definite:-0}
+echo "valgrind.sh: ${seconds} s closed loop under memcheck in ${elapsed} s"
+grep -E "in use at exit|total heap usage|definitely lost|indirectly lost|possibly lost|still reachable|All heap blocks|ERROR SUMMARY" "$log" | sed 's/^==[0-9]*== */  /'
+if [ -z "$errors" ]; then
+  echo "valgrind.sh: FAILED: no ERROR SUMMARY in the valgrind log:" >&2
+  cat "$log" >&2
+  exit 1
+fi
+if [ "$status" -ne 0 ] || [ "$errors" -ne 0 ] || [ "$definite" -ne 0 ]; then
+  echo "valgrind.sh: FAILED: exit $status, $errors errors, $definite bytes definitely lost" >&2
+  cat "$log" >&2
+  exit 1
+fi
+echo "valgrind.sh: OK: 0 errors, 0 bytes definitely lost"
