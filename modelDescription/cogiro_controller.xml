@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo adaptive terminal sliding mode controller" guid="{bccc0e8d-9b25-04f3-ffe9-8b90f195017c}" description="Adaptive non-singular terminal sliding mode control with feasible-polygon tension distribution and the pick-and-place trajectory of CoGiRo (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo adaptive terminal sliding mode controller" guid="{77862524-6852-609c-4606-5f51d84f4895}" description="Adaptive non-singular terminal sliding mode control with feasible-polygon tension distribution and the pick-and-place trajectory of CoGiRo (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="cogiro_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -517,10 +517,10 @@
     <ScalarVariable name="r[8]" valueReference="152" description="Winch transmission ratio r = cable length / winch angle (Table 3)" causality="parameter" variability="fixed">
       <Real start="0.0225" unit="m/rad" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="153" description="Gravity acceleration of the controller's model, along -z" causality="parameter" variability="fixed">
+    <ScalarVariable name="g" valueReference="153" description="Gravity acceleration, acting along -z" causality="parameter" variability="fixed">
       <Real start="9.81" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="friction_speed" valueReference="154" description="Width of the smooth Coulomb sign tanh(q_dot / friction_speed) in the regressor" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction_speed" valueReference="154" description="Coulomb friction regularisation: sign(q_dot) is replaced by tanh(q_dot / friction_speed)" causality="parameter" variability="fixed">
       <Real start="0.05" unit="rad/s" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory_pose[1,1]" valueReference="155" description="Trajectory pose x0, x (Table 4)" causality="parameter" variability="fixed">

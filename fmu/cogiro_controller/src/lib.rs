@@ -19,14 +19,14 @@ use cogiro::preset::{
 use cogiro::tension::TensionStatus;
 use cogiro::trajectory::Trajectory;
 use cogiro_fmu_common::{
-    add_dof_array, add_geometry, add_parameter_array, model_info, read_geometry,
-    read_parameter_vector, read_vector6, GeometryVrs, PoseQuantity, DOF_NAMES,
+    add_dof_array, add_parameter_array, add_robot_model, model_info, read_parameter_vector,
+    read_robot_model, read_vector6, GeometryVrs, PoseQuantity, DOF_NAMES,
 };
 use fmi2_export::{
     Causality, CoSimModel, DefaultExperiment, Logger, ModelError, ModelInfo, StepOutcome, Values,
     Var, Variability, VariableTable, VrRange,
 };
-use nalgebra::{Vector3, Vector6};
+use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
 /// The model identifier: the binary is `binaries/linux64/cogiro_controller.so`.
@@ -63,8 +63,6 @@ pub struct Vrs {
     pub t_min: u32,
     pub t_max: u32,
     pub geometry: GeometryVrs,
-    pub gravity: u32,
-    pub friction_speed: u32,
     pub trajectory_pose: VrRange,
     pub max_velocity: VrRange,
     pub max_acceleration: VrRange,
@@ -195,22 +193,7 @@ fn build_layout() -> (VariableTable, Vrs) {
             .unit("N")
             .description("Highest admissible cable tension"),
     );
-    let geometry = add_geometry(&mut t, &robot.geometry, &robot.winches.ratio);
-    let gravity = t.add(
-        Var::real("g", Parameter, Fixed)
-            .start(-robot.gravity.z)
-            .unit("m/s2")
-            .description("Gravity acceleration of the controller's model, along -z"),
-    );
-    let friction_speed = t.add(
-        Var::real("friction_speed", Parameter, Fixed)
-            .start(robot.friction_speed)
-            .unit("rad/s")
-            .min(0.0)
-            .description(
-                "Width of the smooth Coulomb sign tanh(q_dot / friction_speed) in the regressor",
-            ),
-    );
+    let geometry = add_robot_model(&mut t, &robot);
     let first = t.len() as u32;
     for (k, p) in spec.poses.iter().enumerate() {
         for (j, name) in DOF_NAMES.iter().enumerate() {
@@ -352,8 +335,6 @@ fn build_layout() -> (VariableTable, Vrs) {
         t_min,
         t_max,
         geometry,
-        gravity,
-        friction_speed,
         trajectory_pose,
         max_velocity,
         max_acceleration,
@@ -392,11 +373,7 @@ fn gains_from_values(values: &Values) -> ControllerGains {
 pub fn config_from_values(values: &Values) -> ControllerConfig {
     let r = vrs();
     let mut model = cogiro_robot();
-    let (geometry, ratio) = read_geometry(values, &r.geometry);
-    model.geometry = geometry;
-    model.winches.ratio = ratio;
-    model.gravity = Vector3::new(0.0, 0.0, -values.real(r.gravity));
-    model.friction_speed = values.real(r.friction_speed);
+    read_robot_model(values, &r.geometry, &mut model);
     model.tension_limits.min = values.real(r.t_min);
     model.tension_limits.max = values.real(r.t_max);
     let poses = (0..TRAJECTORY_POSES)

@@ -6,7 +6,7 @@
 //! common to both sides is declared once.
 #![forbid(unsafe_code)]
 
-use cogiro::preset::{CableVector, Geometry, ParameterVector, CABLES, PARAMETERS};
+use cogiro::preset::{CableVector, Geometry, ParameterVector, RobotParameters, CABLES, PARAMETERS};
 use fmi2_export::{
     BaseUnit, Causality, DefaultExperiment, ModelInfo, UnitDefinition, Values, Var, Variability,
     VariableTable, VrRange,
@@ -186,14 +186,18 @@ pub struct GeometryVrs {
     pub platform_point: VrRange,
     /// `r[i]`: winch transmission ratio [m/rad].
     pub ratio: VrRange,
+    /// `g`: gravity acceleration along -z [m/s2].
+    pub gravity: u32,
+    /// `friction_speed`: width of the smooth Coulomb sign [rad/s].
+    pub friction_speed: u32,
 }
 
-/// Declares `base_point[8,3]`, `platform_point[8,3]` and `r[8]` (fixed parameters).
-pub fn add_geometry(
-    table: &mut VariableTable,
-    geometry: &Geometry,
-    ratio: &CableVector,
-) -> GeometryVrs {
+/// Declares what plant and controller both know of the robot, as fixed
+/// parameters: `base_point[8,3]`, `platform_point[8,3]`, `r[8]`, `g` and
+/// `friction_speed`.
+pub fn add_robot_model(table: &mut VariableTable, robot: &RobotParameters) -> GeometryVrs {
+    let geometry = &robot.geometry;
+    let ratio = &robot.winches.ratio;
     use Causality::Parameter;
     use Variability::Fixed;
     let flat = |pts: &[Vector3<f64>; CABLES]| {
@@ -224,15 +228,40 @@ pub fn add_geometry(
             .description("Winch transmission ratio r = cable length / winch angle (Table 3)"),
         ratio.as_slice(),
     );
+    let gravity = table.add(
+        Var::real("g", Parameter, Fixed)
+            .start(-robot.gravity.z)
+            .unit("m/s2")
+            .description("Gravity acceleration, acting along -z"),
+    );
+    let friction_speed = table.add(
+        Var::real("friction_speed", Parameter, Fixed)
+            .start(robot.friction_speed)
+            .unit("rad/s")
+            .min(0.0)
+            .description(
+                "Coulomb friction regularisation: sign(q_dot) is replaced by tanh(q_dot / friction_speed)",
+            ),
+    );
     GeometryVrs {
         base_point,
         platform_point,
         ratio,
+        gravity,
+        friction_speed,
     }
 }
 
-/// Reads the geometry and the ratios back.
-pub fn read_geometry(values: &Values, vrs: &GeometryVrs) -> (Geometry, CableVector) {
+/// Reads what [`add_robot_model`] declared into `robot`.
+pub fn read_robot_model(values: &Values, vrs: &GeometryVrs, robot: &mut RobotParameters) {
+    let (geometry, ratio) = read_geometry(values, vrs);
+    robot.geometry = geometry;
+    robot.winches.ratio = ratio;
+    robot.gravity = Vector3::new(0.0, 0.0, -values.real(vrs.gravity));
+    robot.friction_speed = values.real(vrs.friction_speed);
+}
+
+fn read_geometry(values: &Values, vrs: &GeometryVrs) -> (Geometry, CableVector) {
     let point = |r: &VrRange, i: usize| {
         Vector3::new(
             values.real(r.at(i, 0)),

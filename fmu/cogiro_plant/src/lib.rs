@@ -13,14 +13,14 @@ use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, PlantError, PlantOutput
 use cogiro::preset::{cogiro_robot, cogiro_trajectory, InertialParameters, CABLES};
 use cogiro::trajectory::Trajectory;
 use cogiro_fmu_common::{
-    add_dof_array, add_geometry, add_parameter_array, model_info, read_cable_vector, read_geometry,
-    read_vector6, GeometryVrs, PoseQuantity,
+    add_dof_array, add_parameter_array, add_robot_model, model_info, read_cable_vector,
+    read_robot_model, read_vector6, GeometryVrs, PoseQuantity,
 };
 use fmi2_export::{
     Causality, CoSimModel, DefaultExperiment, Logger, ModelError, ModelInfo, StepOutcome, Values,
     Var, Variability, VariableTable, VrRange,
 };
-use nalgebra::{SVector, Vector3, Vector6};
+use nalgebra::{SVector, Vector6};
 use serde::{Deserialize, Serialize};
 
 /// The model identifier: the binary is `binaries/linux64/cogiro_plant.so`.
@@ -45,8 +45,6 @@ pub struct Vrs {
     pub fv: VrRange,
     pub fc: VrRange,
     pub geometry: GeometryVrs,
-    pub gravity: u32,
-    pub friction_speed: u32,
     pub tolerance: u32,
     pub absolute_tolerance: u32,
     pub pose_start: VrRange,
@@ -164,20 +162,7 @@ fn build_layout() -> (VariableTable, Vrs) {
         robot.winches.coulomb.as_slice(),
         "Winch Coulomb friction torque (Table 3)",
     );
-    let geometry = add_geometry(&mut t, &robot.geometry, &robot.winches.ratio);
-    let gravity = t.add(
-        Var::real("g", Parameter, Fixed)
-            .start(-robot.gravity.z)
-            .unit("m/s2")
-            .description("Gravity acceleration, acting along -z"),
-    );
-    let friction_speed = t.add(
-        Var::real("friction_speed", Parameter, Fixed)
-            .start(robot.friction_speed)
-            .unit("rad/s")
-            .min(0.0)
-            .description("Coulomb friction regularisation: sign(q_dot) is replaced by tanh(q_dot / friction_speed)"),
-    );
+    let geometry = add_robot_model(&mut t, &robot);
     let tolerance = t.add(
         Var::real("tolerance", Parameter, Fixed)
             .start(DEFAULT_TOLERANCE)
@@ -299,8 +284,6 @@ fn build_layout() -> (VariableTable, Vrs) {
         fv,
         fc,
         geometry,
-        gravity,
-        friction_speed,
         tolerance,
         absolute_tolerance,
         pose_start,
@@ -347,11 +330,7 @@ pub fn config_from_values(values: &Values) -> Result<PlantConfig, ModelError> {
     robot.winches.inertia = read_cable_vector(values, r.ia);
     robot.winches.viscous = read_cable_vector(values, r.fv);
     robot.winches.coulomb = read_cable_vector(values, r.fc);
-    let (geometry, ratio) = read_geometry(values, &r.geometry);
-    robot.geometry = geometry;
-    robot.winches.ratio = ratio;
-    robot.gravity = Vector3::new(0.0, 0.0, -values.real(r.gravity));
-    robot.friction_speed = values.real(r.friction_speed);
+    read_robot_model(values, &r.geometry, &mut robot);
     Ok(PlantConfig {
         robot,
         payload: PayloadSchedule {

@@ -24,9 +24,18 @@ fn main() {
     let sp = lp.plant.get_fmu_state().expect("get plant state");
     let sc = lp.ctrl.get_fmu_state().expect("get controller state");
     let bp = lp.plant.serialize_fmu_state(&sp).expect("serialize plant");
-    let bc = lp.ctrl.serialize_fmu_state(&sc).expect("serialize controller");
-    let dp = lp.plant.deserialize_fmu_state(&bp).expect("deserialize plant");
-    let dc = lp.ctrl.deserialize_fmu_state(&bc).expect("deserialize controller");
+    let bc = lp
+        .ctrl
+        .serialize_fmu_state(&sc)
+        .expect("serialize controller");
+    let dp = lp
+        .plant
+        .deserialize_fmu_state(&bp)
+        .expect("deserialize plant");
+    let dc = lp
+        .ctrl
+        .deserialize_fmu_state(&bc)
+        .expect("deserialize controller");
     let t = lp.time;
     let second = lp.run(h, n - n / 2);
     let _ = lp.plant.set_fmu_state(&dp);
@@ -35,7 +44,10 @@ fn main() {
     let again = lp.run(h, n - n / 2);
     assert!(same_bits(&second, &again), "restored run differs");
     // Refused calls (the logging path): NaN input, illegal call.
-    assert!(lp.plant.set_real(&lp.vrs.plant_torque[..1], &[f64::NAN]).is_err());
+    assert!(lp
+        .plant
+        .set_real(&lp.vrs.plant_torque[..1], &[f64::NAN])
+        .is_err());
     assert!(lp.ctrl.enter_initialization_mode().is_err());
     lp.plant.terminate().expect("terminate plant");
     lp.ctrl.terminate().expect("terminate controller");
@@ -44,8 +56,6 @@ fn main() {
     let last = again.last().or(first.last()).expect("samples");
     println!(
         "valgrind_loop: {} steps of {h} s, final z = {:.6} m, torque[1] = {:.3} N.m",
-        n,
-        last.pose[2],
-        last.torque[0]
+        n, last.pose[2], last.torque[0]
     );
 }
