@@ -244,6 +244,7 @@ fn free_platform_conserves_energy() {
         y = integrate(rhs, t0, t0 + 0.01, &y, &tol, &mut h, &mut stats).unwrap();
         worst = worst.max(((energy(&y) - e0) / e0).abs());
     }
+    eprintln!("free platform: relative energy drift over 2 s = {worst:e}");
     assert!(worst < 1e-9, "relative energy drift {worst:e}");
     // The platform really moved and turned, so the test is not trivially true.
     assert!((y[2] - 2.0).abs() > 1.0 && y.fixed_rows::<3>(9).norm() > 0.1);
