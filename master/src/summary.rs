@@ -107,6 +107,10 @@ pub struct Summary {
     pub singular_steps: usize,
     /// Points with `plant.slack_cables > 0`.
     pub slack_steps: usize,
+    /// Mean of |t_i(t_k+1) - t_i(t_k)| over the cables and the recorded
+    /// steps [N]: a chattering measure (a smooth run moves its tensions by a
+    /// small fraction of a newton per millisecond).
+    pub mean_tension_change_n: f64,
     /// Non-finite values in the recorded columns (all columns).
     pub non_finite_values: usize,
     /// Case B: attach and release (empty without payload).
@@ -156,7 +160,17 @@ impl Summary {
         let (mut tmin, mut tmax) = (f64::INFINITY, f64::NEG_INFINITY);
         let (mut at_low, mut at_high, mut at_any) = (0.0, 0.0, 0.0);
         let (mut sat, mut sing, mut slack_steps, mut non_finite) = (0, 0, 0, 0);
+        let (mut change_sum, mut previous): (f64, Option<Vec<f64>>) = (0.0, None);
         for (k, r) in rec.rows().enumerate() {
+            let current: Vec<f64> = tension.iter().map(|&j| r[j]).collect();
+            if let Some(prev) = &previous {
+                change_sum += prev
+                    .iter()
+                    .zip(&current)
+                    .map(|(a, b)| (b - a).abs())
+                    .sum::<f64>();
+            }
+            previous = Some(current);
             let t = r[0];
             non_finite += r.iter().filter(|v| !v.is_finite()).count();
             let p = pos_err[k];
@@ -200,6 +214,11 @@ impl Summary {
                 slack_steps += 1;
             }
         }
+        let mean_tension_change_n = if n > 1 {
+            change_sum / ((n - 1) * tension.len()) as f64
+        } else {
+            0.0
+        };
         let rms = if n > 0 {
             (sum_sq / n as f64).sqrt()
         } else {
@@ -277,6 +296,7 @@ impl Summary {
             saturation_steps: sat,
             singular_steps: sing,
             slack_steps,
+            mean_tension_change_n,
             non_finite_values: non_finite,
             load_changes,
         })
@@ -328,6 +348,11 @@ impl fmt::Display for Summary {
             self.saturation_steps, self.singular_steps
         )?;
         writeln!(f, "  slack-cable steps          {}", self.slack_steps)?;
+        writeln!(
+            f,
+            "  tension change per step    {:.3} N (mean over cables and steps)",
+            self.mean_tension_change_n
+        )?;
         if self.non_finite_values > 0 {
             writeln!(f, "  NON-FINITE VALUES          {}", self.non_finite_values)?;
         }

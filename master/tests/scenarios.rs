@@ -52,6 +52,13 @@ fn check_tuned_tensions(res: &RunResult) {
     );
     assert_eq!(s.slack_steps, 0, "slack cables");
     assert_eq!(s.saturation_steps, 0, "tension-distribution saturations");
+    // No chattering: a smooth run moves each tension by well under 1 N per ms
+    // (the K2 = 100 x Table 6 gains of an earlier preset chattered at 20 N).
+    assert!(
+        s.mean_tension_change_n < 1.0,
+        "the tensions chatter: {} N per step on average",
+        s.mean_tension_change_n
+    );
 }
 
 #[test]
