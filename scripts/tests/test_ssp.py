@@ -4,6 +4,7 @@ import zipfile
 import numpy as np
 
 import make_ssp
+from cosim_fmpy import load_preset
 
 
 def test_ssp_contents_and_fmpy_reader(fmus, tmp_path):
@@ -19,7 +20,11 @@ def test_ssp_contents_and_fmpy_reader(fmus, tmp_path):
     assert ("plant", "pose[1]", "controller", "pose[1]") in conns
     assert ("controller", "torque[8]", "plant", "torque[8]") in conns
     params = ssd.system.elements[1].parameterBindings[0].parameterValues[0].parameters
-    assert any(q.name.endswith("K1[1]") and float(q.value) == 210000.0 for q in params)
+    # The bound values are the preset file's, whatever the preset holds today.
+    expected = load_preset("tuned")
+    bound = {q.name.split(".")[-1]: float(q.value) for q in params}
+    assert bound.get("K1[1]") == float(expected["K1[1]"]), (bound.get("K1[1]"), expected["K1[1]"])
+    assert len(bound) == len(expected)
     assert len(res) > 0
     for n in res.dtype.names:
         assert np.all(np.isfinite(res[n].astype(float))), n
