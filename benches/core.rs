@@ -10,7 +10,7 @@ use cogiro::control::{AdaptiveNtsm, ControllerConfig};
 use cogiro::dynamics::{forward_dynamics, parameter_vector, regressor};
 use cogiro::kinematics::CableState;
 use cogiro::ode::Tolerance;
-use cogiro::plant::{PayloadSchedule, Plant, PlantConfig};
+use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, Solver};
 use cogiro::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory};
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector6;
@@ -26,15 +26,7 @@ fn bench(c: &mut Criterion) {
     });
     let cables = CableState::new(&robot.geometry, &pose);
     c.bench_function("regressor_6x34", |b| {
-        b.iter(|| {
-            regressor(
-                black_box(&robot),
-                &cables,
-                black_box(&pose),
-                &velocity,
-                &acceleration,
-            )
-        })
+        b.iter(|| regressor(black_box(&robot), &cables, &velocity, &acceleration))
     });
     let torque = robot.winches.ratio * 300.0;
     c.bench_function("forward_dynamics", |b| {
@@ -43,7 +35,6 @@ fn bench(c: &mut Criterion) {
                 &robot,
                 &robot.platform,
                 &cables,
-                black_box(&pose),
                 &velocity,
                 &torque,
                 &Vector6::zeros(),
@@ -82,6 +73,7 @@ fn bench(c: &mut Criterion) {
             relative: 1e-8,
             absolute: 1e-10,
         },
+        solver: Solver::DormandPrince,
     })
     .unwrap();
     let (holding, _) = cogiro::control::holding_torques(&robot, &robot.platform, &x0);

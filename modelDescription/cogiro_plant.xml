@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo cable-driven parallel robot (plant)" guid="{916c18f7-21f1-eb0f-fa82-f5a3d66fa62a}" description="CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo cable-driven parallel robot (plant)" guid="{f1653fcc-e20f-59d9-24d0-5cb2a435b9b6}" description="CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="cogiro_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -636,6 +636,12 @@
     </ScalarVariable>
     <ScalarVariable name="payload_attached" valueReference="192" description="Whether the payload is on the platform" causality="output" variability="discrete">
       <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="solver" valueReference="193" description="Integrator: 1 = Dormand-Prince 5(4) with error control (tolerance, absolute_tolerance); 2 = Kutta's 3rd-order Runge-Kutta in fixed substeps of at most max_step (faster, no error control)" causality="parameter" variability="fixed">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_step" valueReference="194" description="Largest substep of the fixed-step integrator (solver = 2); must be inside its stability limit, about 1.3 ms for Table 3's winches" causality="parameter" variability="fixed">
+      <Real start="0.001" unit="s" min="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

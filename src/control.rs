@@ -95,7 +95,18 @@ fn signed_power(x: f64, p: f64) -> f64 {
     if x == 0.0 {
         0.0
     } else {
-        x.abs().powf(p).copysign(x)
+        power(x.abs(), p).copysign(x)
+    }
+}
+
+/// `x^p` for x >= 0, with a square root for the common p = 1/2 (gamma = 1.5
+/// gives it in the law): `powf` was a quarter of a controller update.
+#[inline]
+fn power(x: f64, p: f64) -> f64 {
+    if p == 0.5 {
+        x.sqrt()
+    } else {
+        x.powf(p)
     }
 }
 
@@ -204,22 +215,33 @@ impl AdaptiveNtsm {
         let e = pose - desired.position;
         let e_dot = velocity - desired.velocity;
 
-        let s = Vector6::from_fn(|i, _| e[i] + beta * signed_power(e_dot[i], *gamma));
+        // |e_dot|^(gamma - 1) is the one power of e_dot the law needs:
+        // |e_dot|^gamma = |e_dot| |e_dot|^(gamma - 1) and
+        // |e_dot|^(2 - gamma) = |e_dot| / |e_dot|^(gamma - 1) (0 at 0, gamma < 2).
+        let rate_power = e_dot.map(|x| power(x.abs(), gamma - 1.0));
+        let s = Vector6::from_fn(|i, _| {
+            e[i] + beta * (e_dot[i].abs() * rate_power[i]).copysign(e_dot[i])
+        });
         let v = Vector6::from_fn(|i, _| {
-            desired.acceleration[i] - signed_power(e_dot[i], 2.0 - gamma) / (beta * gamma)
+            let x = e_dot[i];
+            let p = if x == 0.0 {
+                0.0
+            } else {
+                (x.abs() / rate_power[i]).copysign(x)
+            };
+            desired.acceleration[i] - p / (beta * gamma)
         });
         let u_s = Vector6::from_fn(|i, _| -k1[i] * s[i] - k2[i] * signed_power(s[i], *rho));
 
         let cables = CableState::new(&model.geometry, pose);
-        let angles = pose.fixed_rows::<3>(3).into_owned();
-        let phi_p = platform_regressor(&cables, pose, velocity, &v, &model.gravity);
+        let phi_p = platform_regressor(&cables, velocity, &v, &model.gravity);
         let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
         let ratio = &model.winches.ratio;
         let winch = WinchMotion::new(
             &model.winches,
             model.friction_speed,
             &cables.cable_speeds(velocity),
-            &(cables.jacobian * v + cables.jacobian_rate_times_velocity(&angles, velocity)),
+            &(cables.jacobian * v + cables.jacobian_rate_times_velocity(velocity)),
         );
         let ia = self.chi_hat.fixed_rows::<CABLES>(PLATFORM_PARAMETERS);
         let fv = self
@@ -242,7 +264,7 @@ impl AdaptiveNtsm {
         let torque = ratio.component_mul(&solution.tensions) - winch_torque;
 
         // chi_hat_dot = -beta gamma Lambda Phi^T y with y = |e_dot|^(gamma-1) o s.
-        let y = Vector6::from_fn(|i, _| e_dot[i].abs().powf(gamma - 1.0) * s[i]);
+        let y = rate_power.component_mul(&s);
         let mut rate = ParameterVector::zeros();
         rate.fixed_rows_mut::<PLATFORM_PARAMETERS>(0)
             .copy_from(&(phi_p.transpose() * y));
@@ -406,8 +428,7 @@ pub fn holding_torques(
 ) -> (CableVector, crate::tension::TensionSolution) {
     let cables = CableState::new(&model.geometry, pose);
     let zero = Vector6::zeros();
-    let weight =
-        crate::dynamics::platform_force(platform, &cables, pose, &zero, &zero, &model.gravity);
+    let weight = crate::dynamics::platform_force(platform, &cables, &zero, &zero, &model.gravity);
     let solution = distribute(&cables.wrench_matrix(), &weight, &model.tension_limits);
     (
         model.winches.ratio.component_mul(&solution.tensions),

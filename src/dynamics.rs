@@ -19,7 +19,7 @@
 
 use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector6};
 
-use crate::kinematics::{euler_rate_bias, split, CableState};
+use crate::kinematics::{split, CableState};
 use crate::preset::{
     CableVector, InertialParameters, ParameterVector, RobotParameters, WinchParameters, CABLES,
     PARAMETERS, PLATFORM_PARAMETERS,
@@ -56,16 +56,14 @@ struct FrameMotion {
 impl FrameMotion {
     fn new(
         cables: &CableState,
-        pose: &Vector6<f64>,
         velocity: &Vector6<f64>,
         acceleration: &Vector6<f64>,
         gravity: &Vector3<f64>,
     ) -> Self {
-        let angles = pose.fixed_rows::<3>(3).into_owned();
         let rates = velocity.fixed_rows::<3>(3).into_owned();
         let omega = cables.euler_rate * rates;
         let alpha =
-            cables.euler_rate * acceleration.fixed_rows::<3>(3) + euler_rate_bias(&angles, &rates);
+            cables.euler_rate * acceleration.fixed_rows::<3>(3) + cables.trig.rate_bias(&rates);
         let accel_minus_g = acceleration.fixed_rows::<3>(0) - gravity;
         Self {
             omega,
@@ -83,12 +81,11 @@ impl FrameMotion {
 /// n = R (I_p alpha_p + omega_p x I_p omega_p) + (R MS) x (a - g).
 pub fn platform_regressor(
     cables: &CableState,
-    pose: &Vector6<f64>,
     velocity: &Vector6<f64>,
     acceleration: &Vector6<f64>,
     gravity: &Vector3<f64>,
 ) -> PlatformRegressor {
-    let m = FrameMotion::new(cables, pose, velocity, acceleration, gravity);
+    let m = FrameMotion::new(cables, velocity, acceleration, gravity);
     let r = &cables.rotation;
     let rt = r.transpose();
     let omega_p = rt * m.omega;
@@ -121,12 +118,11 @@ pub fn platform_regressor(
 pub fn platform_force(
     params: &InertialParameters,
     cables: &CableState,
-    pose: &Vector6<f64>,
     velocity: &Vector6<f64>,
     acceleration: &Vector6<f64>,
     gravity: &Vector3<f64>,
 ) -> Vector6<f64> {
-    let m = FrameMotion::new(cables, pose, velocity, acceleration, gravity);
+    let m = FrameMotion::new(cables, velocity, acceleration, gravity);
     let r = &cables.rotation;
     let ms = r * params.first_moment();
     let inertia = r * params.inertia() * r.transpose();
@@ -203,12 +199,10 @@ fn project_torque(cables: &CableState, ratio: &CableVector, torque: &CableVector
 pub fn regressor(
     robot: &RobotParameters,
     cables: &CableState,
-    pose: &Vector6<f64>,
     velocity: &Vector6<f64>,
     acceleration: &Vector6<f64>,
 ) -> Regressor {
-    let angles = pose.fixed_rows::<3>(3).into_owned();
-    let jdot_xdot = cables.jacobian_rate_times_velocity(&angles, velocity);
+    let jdot_xdot = cables.jacobian_rate_times_velocity(velocity);
     let motion = WinchMotion::new(
         &robot.winches,
         robot.friction_speed,
@@ -219,7 +213,6 @@ pub fn regressor(
     phi.fixed_view_mut::<6, PLATFORM_PARAMETERS>(0, 0)
         .copy_from(&platform_regressor(
             cables,
-            pose,
             velocity,
             acceleration,
             &robot.gravity,
@@ -285,12 +278,10 @@ impl OperationalSpaceModel {
         gravity: &Vector3<f64>,
         friction_speed: f64,
         cables: &CableState,
-        pose: &Vector6<f64>,
         velocity: &Vector6<f64>,
     ) -> Self {
         let zero = Vector6::zeros();
-        let angles = pose.fixed_rows::<3>(3).into_owned();
-        let jdot_xdot = cables.jacobian_rate_times_velocity(&angles, velocity);
+        let jdot_xdot = cables.jacobian_rate_times_velocity(velocity);
         let motion = WinchMotion::new(
             winches,
             friction_speed,
@@ -299,8 +290,8 @@ impl OperationalSpaceModel {
         );
         let ratio = &winches.ratio;
         let inertia = equivalent_inertia(platform, winches, cables);
-        let gravity_force = platform_force(platform, cables, pose, &zero, &zero, gravity);
-        let coriolis = platform_force(platform, cables, pose, velocity, &zero, &Vector3::zeros())
+        let gravity_force = platform_force(platform, cables, &zero, &zero, gravity);
+        let coriolis = platform_force(platform, cables, velocity, &zero, &Vector3::zeros())
             + project_torque(
                 cables,
                 ratio,
@@ -359,6 +350,57 @@ fn equivalent_inertia(
     platform_mass_matrix(platform, cables) + cables.jacobian.transpose() * weighted
 }
 
+/// Solves A x = b for a symmetric positive definite 6 x 6 A by Cholesky
+/// (reads the lower triangle); None when A is not positive definite.
+///
+/// Written out for the fixed size: nalgebra's generic `cholesky().solve()`
+/// took a fifth of the plant's right-hand side.
+// Index loops read like the textbook algorithm here.
+#[allow(clippy::needless_range_loop)]
+fn solve_spd(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
+    const N: usize = 6;
+    // A = L L^T; `inv` holds 1 / L_jj so that the loops multiply instead of
+    // divide (the divisions' latency dominated).
+    let mut l = [[0.0f64; N]; N];
+    let mut inv = [0.0f64; N];
+    for j in 0..N {
+        let mut d = a[(j, j)];
+        for k in 0..j {
+            d -= l[j][k] * l[j][k];
+        }
+        // Also refuses NaN.
+        if d.is_nan() || d <= 0.0 {
+            return None;
+        }
+        let r = 1.0 / d.sqrt();
+        inv[j] = r;
+        for i in j + 1..N {
+            let mut v = a[(i, j)];
+            for k in 0..j {
+                v -= l[i][k] * l[j][k];
+            }
+            l[i][j] = v * r;
+        }
+    }
+    let mut y = [0.0f64; N];
+    for i in 0..N {
+        let mut v = b[i];
+        for k in 0..i {
+            v -= l[i][k] * y[k];
+        }
+        y[i] = v * inv[i];
+    }
+    let mut x = Vector6::zeros();
+    for i in (0..N).rev() {
+        let mut v = y[i];
+        for k in i + 1..N {
+            v -= l[k][i] * x[k];
+        }
+        x[i] = v * inv[i];
+    }
+    Some(x)
+}
+
 /// Platform acceleration x_ddot of the rigid-cable robot for motor torques
 /// `torque` [N m] and a disturbance wrench `disturbance` = [f; n] in R_b
 /// (n about the platform origin) [N, N m]; also returns J_dot x_dot, which
@@ -369,14 +411,12 @@ pub fn forward_acceleration(
     robot: &RobotParameters,
     platform: &InertialParameters,
     cables: &CableState,
-    pose: &Vector6<f64>,
     velocity: &Vector6<f64>,
     torque: &CableVector,
     disturbance: &Vector6<f64>,
 ) -> Result<(Vector6<f64>, CableVector), DynamicsError> {
     let winches = &robot.winches;
-    let angles = pose.fixed_rows::<3>(3).into_owned();
-    let jdot_xdot = cables.jacobian_rate_times_velocity(&angles, velocity);
+    let jdot_xdot = cables.jacobian_rate_times_velocity(velocity);
     let at_rest_acceleration = WinchMotion::new(
         winches,
         robot.friction_speed,
@@ -389,7 +429,6 @@ pub fn forward_acceleration(
     let platform_bias = platform_force(
         platform,
         cables,
-        pose,
         velocity,
         &Vector6::zeros(),
         &robot.gravity,
@@ -397,10 +436,8 @@ pub fn forward_acceleration(
     let rhs = generalised_force(cables, disturbance)
         - platform_bias
         - project_torque(cables, &winches.ratio, &winch_side);
-    let acceleration = equivalent_inertia(platform, winches, cables)
-        .cholesky()
-        .ok_or(DynamicsError::InertiaNotPositiveDefinite)?
-        .solve(&rhs);
+    let acceleration = solve_spd(&equivalent_inertia(platform, winches, cables), &rhs)
+        .ok_or(DynamicsError::InertiaNotPositiveDefinite)?;
     Ok((acceleration, jdot_xdot))
 }
 
@@ -412,13 +449,12 @@ pub fn forward_dynamics(
     robot: &RobotParameters,
     platform: &InertialParameters,
     cables: &CableState,
-    pose: &Vector6<f64>,
     velocity: &Vector6<f64>,
     torque: &CableVector,
     disturbance: &Vector6<f64>,
 ) -> Result<ForwardDynamics, DynamicsError> {
     let (acceleration, jdot_xdot) =
-        forward_acceleration(robot, platform, cables, pose, velocity, torque, disturbance)?;
+        forward_acceleration(robot, platform, cables, velocity, torque, disturbance)?;
     let winches = &robot.winches;
     let motion = WinchMotion::new(
         winches,
@@ -431,4 +467,32 @@ pub fn forward_dynamics(
         acceleration,
         tensions,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solve_spd_agrees_with_nalgebra_and_refuses_indefinite_matrices() {
+        // A = B B^T + I from a fixed, non-trivial B.
+        let b = Matrix6::from_fn(|i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0 + 0.1 * (i as f64));
+        let a = b * b.transpose() + Matrix6::identity();
+        let rhs = Vector6::new(1.0, -2.0, 3.0, 0.5, -0.25, 4.0);
+        let ours = solve_spd(&a, &rhs).unwrap();
+        let reference = a.cholesky().unwrap().solve(&rhs);
+        assert!(
+            (ours - reference).amax() < 1e-9 * reference.amax(),
+            "{ours} vs {reference}"
+        );
+        assert!((a * ours - rhs).amax() < 1e-9);
+
+        let mut indefinite = a;
+        indefinite[(3, 3)] = -1.0;
+        assert!(solve_spd(&indefinite, &rhs).is_none());
+        let mut nan = a;
+        nan[(0, 0)] = f64::NAN;
+        assert!(solve_spd(&nan, &rhs).is_none());
+        assert!(solve_spd(&Matrix6::zeros(), &rhs).is_none());
+    }
 }

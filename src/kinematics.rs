@@ -11,48 +11,102 @@ use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 
 use crate::preset::{CableVector, Geometry, CABLES};
 
+/// Sines and cosines of the Euler angles [phi theta psi], computed once per
+/// pose: every matrix below is built from them (the trigonometric calls were
+/// a fifth of a plant right-hand side when each function made its own).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerTrig {
+    /// sin(phi).
+    pub sf: f64,
+    /// cos(phi).
+    pub cf: f64,
+    /// sin(theta).
+    pub st: f64,
+    /// cos(theta).
+    pub ct: f64,
+    /// sin(psi).
+    pub sp: f64,
+    /// cos(psi).
+    pub cp: f64,
+}
+
+impl EulerTrig {
+    /// Sines and cosines of `angles` = [phi theta psi] [rad].
+    pub fn new(angles: &Vector3<f64>) -> Self {
+        let (sf, cf) = angles[0].sin_cos();
+        let (st, ct) = angles[1].sin_cos();
+        let (sp, cp) = angles[2].sin_cos();
+        Self {
+            sf,
+            cf,
+            st,
+            ct,
+            sp,
+            cp,
+        }
+    }
+
+    /// R_b^p = Rot(x, phi) Rot(y, theta) Rot(z, psi), eq. (1)-(2).
+    pub fn rotation(&self) -> Matrix3<f64> {
+        let Self {
+            sf,
+            cf,
+            st,
+            ct,
+            sp,
+            cp,
+        } = *self;
+        Matrix3::new(
+            ct * cp,
+            -ct * sp,
+            st,
+            cf * sp + sf * st * cp,
+            cf * cp - sf * st * sp,
+            -sf * ct,
+            sf * sp - cf * st * cp,
+            sf * cp + cf * st * sp,
+            cf * ct,
+        )
+    }
+
+    /// T(phi, theta) with omega = T [phi_dot theta_dot psi_dot], omega in the base frame.
+    ///
+    /// Columns: e_x, Rot(x, phi) e_y, Rot(x, phi) Rot(y, theta) e_z. Singular when
+    /// cos(theta) = 0 (gimbal lock), far outside CoGiRo's workspace.
+    pub fn rate_matrix(&self) -> Matrix3<f64> {
+        let Self { sf, cf, st, ct, .. } = *self;
+        Matrix3::new(1.0, 0.0, st, 0.0, cf, -sf * ct, 0.0, sf, cf * ct)
+    }
+
+    /// T_dot(phi, theta) [phi_dot theta_dot psi_dot]: the part of the angular
+    /// acceleration alpha = T phi_ddot + T_dot phi_dot that the rates alone give.
+    pub fn rate_bias(&self, rates: &Vector3<f64>) -> Vector3<f64> {
+        let Self { sf, cf, st, ct, .. } = *self;
+        let (df, dt, dp) = (rates[0], rates[1], rates[2]);
+        // d/dt of the second and third columns of T, times theta_dot and psi_dot.
+        let col2 = Vector3::new(0.0, -sf * df, cf * df);
+        let col3 = Vector3::new(
+            ct * dt,
+            -cf * ct * df + sf * st * dt,
+            -sf * ct * df - cf * st * dt,
+        );
+        col2 * dt + col3 * dp
+    }
+}
+
 /// Rotation matrix R_b^p of eq. (1)-(2) from the Euler angles [phi theta psi] [rad].
 pub fn rotation(angles: &Vector3<f64>) -> Matrix3<f64> {
-    let (sf, cf) = angles[0].sin_cos();
-    let (st, ct) = angles[1].sin_cos();
-    let (sp, cp) = angles[2].sin_cos();
-    Matrix3::new(
-        ct * cp,
-        -ct * sp,
-        st,
-        cf * sp + sf * st * cp,
-        cf * cp - sf * st * sp,
-        -sf * ct,
-        sf * sp - cf * st * cp,
-        sf * cp + cf * st * sp,
-        cf * ct,
-    )
+    EulerTrig::new(angles).rotation()
 }
 
-/// T(phi, theta) with omega = T [phi_dot theta_dot psi_dot], omega in the base frame.
-///
-/// Columns: e_x, Rot(x, phi) e_y, Rot(x, phi) Rot(y, theta) e_z. Singular when
-/// cos(theta) = 0 (gimbal lock), far outside CoGiRo's workspace.
+/// T(phi, theta) with omega = T [phi_dot theta_dot psi_dot] (see [`EulerTrig::rate_matrix`]).
 pub fn euler_rate_matrix(angles: &Vector3<f64>) -> Matrix3<f64> {
-    let (sf, cf) = angles[0].sin_cos();
-    let (st, ct) = angles[1].sin_cos();
-    Matrix3::new(1.0, 0.0, st, 0.0, cf, -sf * ct, 0.0, sf, cf * ct)
+    EulerTrig::new(angles).rate_matrix()
 }
 
-/// T_dot(phi, theta) [phi_dot theta_dot psi_dot]: the part of the angular
-/// acceleration alpha = T phi_ddot + T_dot phi_dot that the rates alone give.
+/// T_dot(phi, theta) [phi_dot theta_dot psi_dot] (see [`EulerTrig::rate_bias`]).
 pub fn euler_rate_bias(angles: &Vector3<f64>, rates: &Vector3<f64>) -> Vector3<f64> {
-    let (sf, cf) = angles[0].sin_cos();
-    let (st, ct) = angles[1].sin_cos();
-    let (df, dt, dp) = (rates[0], rates[1], rates[2]);
-    // d/dt of the second and third columns of T, times theta_dot and psi_dot.
-    let col2 = Vector3::new(0.0, -sf * df, cf * df);
-    let col3 = Vector3::new(
-        ct * dt,
-        -cf * ct * df + sf * st * dt,
-        -sf * ct * df - cf * st * dt,
-    );
-    col2 * dt + col3 * dp
+    EulerTrig::new(angles).rate_bias(rates)
 }
 
 /// Distance of the orientation from the Euler-angle singularity: |cos(theta)|.
@@ -71,6 +125,8 @@ pub fn split(v: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
 /// Everything the cables look like at one pose.
 #[derive(Clone, Debug)]
 pub struct CableState {
+    /// Sines and cosines of the Euler angles.
+    pub trig: EulerTrig,
     /// R_b^p, eq. (2).
     pub rotation: Matrix3<f64>,
     /// T with omega = T phi_dot.
@@ -89,8 +145,9 @@ impl CableState {
     /// Cable vectors, lengths and Jacobian at `pose` [m, rad].
     pub fn new(geometry: &Geometry, pose: &Vector6<f64>) -> Self {
         let (position, angles) = split(pose);
-        let rotation = rotation(&angles);
-        let euler_rate = euler_rate_matrix(&angles);
+        let trig = EulerTrig::new(&angles);
+        let rotation = trig.rotation();
+        let euler_rate = trig.rate_matrix();
         let mut lever_arms = [Vector3::zeros(); CABLES];
         let mut unit_vectors = [Vector3::zeros(); CABLES];
         let mut lengths = CableVector::zeros();
@@ -113,6 +170,7 @@ impl CableState {
             lengths[i] = length;
         }
         Self {
+            trig,
             rotation,
             euler_rate,
             lever_arms,
@@ -133,15 +191,11 @@ impl CableState {
     }
 
     /// J_dot x_dot of eq. (9) [m/s^2]: the cable accelerations at x_ddot = 0.
-    pub fn jacobian_rate_times_velocity(
-        &self,
-        angles: &Vector3<f64>,
-        velocity: &Vector6<f64>,
-    ) -> CableVector {
+    pub fn jacobian_rate_times_velocity(&self, velocity: &Vector6<f64>) -> CableVector {
         let p_dot = velocity.fixed_rows::<3>(0).into_owned();
         let rates = velocity.fixed_rows::<3>(3).into_owned();
         let omega = self.euler_rate * rates;
-        let alpha_bias = euler_rate_bias(angles, &rates);
+        let alpha_bias = self.trig.rate_bias(&rates);
         let mut out = CableVector::zeros();
         for i in 0..CABLES {
             let r = self.lever_arms[i];

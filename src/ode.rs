@@ -90,10 +90,31 @@ const E7: f64 = -1.0 / 40.0;
 /// `step` is the initial step guess; on return it holds the step the error
 /// control proposes next, so that consecutive calls continue smoothly.
 pub fn integrate<const N: usize, E, F>(
+    f: F,
+    t0: f64,
+    t1: f64,
+    y0: &SVector<f64, N>,
+    tolerance: &Tolerance,
+    step: &mut f64,
+    stats: &mut Statistics,
+) -> Result<SVector<f64, N>, IntegrationError<E>>
+where
+    F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+{
+    integrate_from(f, t0, t1, y0, None, tolerance, step, stats)
+}
+
+/// [`integrate`] with the derivative at the start, f(t0, y0), when the caller
+/// already has it (the plant computed it for its outputs): it saves one of
+/// the seven evaluations of a step. It must equal f(t0, y0) exactly for the
+/// result to be the same as [`integrate`]'s.
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_from<const N: usize, E, F>(
     mut f: F,
     t0: f64,
     t1: f64,
     y0: &SVector<f64, N>,
+    dy0: Option<&SVector<f64, N>>,
     tolerance: &Tolerance,
     step: &mut f64,
     stats: &mut Statistics,
@@ -115,7 +136,10 @@ where
     } else {
         span
     };
-    let mut k1 = rhs(t, &y)?;
+    let mut k1 = match dy0 {
+        Some(d) => *d,
+        None => rhs(t, &y)?,
+    };
     loop {
         let remaining = t1 - t;
         // Land exactly on t1, and avoid a sliver of a last step.
@@ -177,4 +201,54 @@ where
             return Err(IntegrationError::StepSizeUnderflow { time: t, step: h });
         }
     }
+}
+
+/// Integrates y' = f(t, y) from `t0` to `t1` with Kutta's third-order
+/// Runge-Kutta method in equal substeps of at most `max_step`, and returns
+/// y(t1). `dy0`, when given, is f(t0, y0) (as for [`integrate_from`]).
+///
+/// Three evaluations per substep (two when `dy0` is known), no error control:
+/// the caller picks `max_step` inside the method's stability region, which
+/// reaches |h lambda| = 2.51 on the negative real axis.
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_kutta3<const N: usize, E, F>(
+    mut f: F,
+    t0: f64,
+    t1: f64,
+    y0: &SVector<f64, N>,
+    dy0: Option<&SVector<f64, N>>,
+    max_step: f64,
+    stats: &mut Statistics,
+) -> Result<SVector<f64, N>, IntegrationError<E>>
+where
+    F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+{
+    let mut rhs = |t: f64, y: &SVector<f64, N>| {
+        f(t, y).map_err(|source| IntegrationError::RightHandSide { time: t, source })
+    };
+    let span = t1 - t0;
+    if span <= 0.0 {
+        return Ok(*y0);
+    }
+    // The smallest number of equal substeps that respects max_step, with a
+    // relative slack of 1e-6: t1 - t0 of a 1 ms communication step late in a
+    // run differs from 1 ms by round-off, which must not double the work.
+    let substeps = (span / max_step * (1.0 - 1e-6)).ceil().max(1.0);
+    let h = span / substeps;
+    let mut y = *y0;
+    for k in 0..substeps as u64 {
+        let t = t0 + k as f64 * h;
+        let k1 = match (k, dy0) {
+            (0, Some(d)) => *d,
+            _ => rhs(t, &y)?,
+        };
+        let k2 = rhs(t + 0.5 * h, &(y + k1 * (0.5 * h)))?;
+        let k3 = rhs(t + h, &(y + (k2 * 2.0 - k1) * h))?;
+        y += (k1 + k2 * 4.0 + k3) * (h / 6.0);
+        stats.accepted += 1;
+    }
+    if !y.iter().all(|v| v.is_finite()) {
+        return Err(IntegrationError::NotFinite { time: t1 });
+    }
+    Ok(y)
 }

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::control::{validate_known_model, ControlError};
 use crate::dynamics::{forward_acceleration, forward_dynamics, DynamicsError};
 use crate::kinematics::{orientation_margin, winch_angles, CableState};
-use crate::ode::{integrate, IntegrationError, Statistics, Tolerance};
+use crate::ode::{integrate_from, integrate_kutta3, IntegrationError, Statistics, Tolerance};
 use crate::preset::{CableVector, InertialParameters, RobotParameters};
 
 /// State of the integrator: [x; x_dot].
@@ -43,8 +43,46 @@ pub struct PlantConfig {
     pub pose_start: Vector6<f64>,
     /// Initial pose rates [m/s, rad/s].
     pub velocity_start: Vector6<f64>,
-    /// Error tolerances of the integrator.
+    /// Error tolerances of the integrator (used by [`Solver::DormandPrince`]).
     pub tolerance: Tolerance,
+    /// How a step is integrated.
+    pub solver: Solver,
+}
+
+/// The plant's integrator.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Solver {
+    /// Dormand-Prince 5(4) with error control (`tolerance`): accurate for any
+    /// communication step, about seven right-hand sides per millisecond.
+    DormandPrince,
+    /// Kutta's third-order Runge-Kutta in equal substeps of at most
+    /// `max_step` [s]: three right-hand sides per substep (two when the
+    /// master read the outputs first), no error control. `max_step` must be
+    /// inside the stability limit that [`Plant::new`] checks (see
+    /// [`kutta3_step_limit`]).
+    Kutta3 {
+        /// Largest substep [s].
+        max_step: f64,
+    },
+}
+
+/// Largest substep [s] [`Solver::Kutta3`] accepts for `robot`: 2.5 times the
+/// fastest winch time constant near rest, I_a / (F_c / friction_speed + F_v)
+/// (the smooth Coulomb friction's slope at q_dot = 0 is F_c / friction_speed).
+/// The platform's share of the inertia only makes the real time constants
+/// longer, so this bound is conservative; RK3 is stable up to |h lambda| = 2.51.
+pub fn kutta3_step_limit(robot: &RobotParameters) -> f64 {
+    let w = &robot.winches;
+    (0..w.ratio.len())
+        .map(|i| {
+            let damping = w.coulomb[i] / robot.friction_speed + w.viscous[i];
+            if damping > 0.0 {
+                2.5 * w.inertia[i] / damping
+            } else {
+                f64::INFINITY
+            }
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Why the plant refused a configuration or a step.
@@ -65,6 +103,14 @@ pub enum PlantError {
     /// The integrator failed.
     #[error("integration failed: {0}")]
     Integration(String),
+    /// The fixed-step solver's substep is outside its stability limit.
+    #[error("max_step = {value} s is above the stability limit {limit:.3e} s of the fixed-step solver (2.5 x the fastest winch time constant I_a / (F_c / friction_speed + F_v)): lower max_step or use the error-controlled solver")]
+    UnstableStep {
+        /// The substep asked for [s].
+        value: f64,
+        /// The limit [s].
+        limit: f64,
+    },
     /// An input is not finite.
     #[error("input {name} = {value} is not finite")]
     NonFiniteInput {
@@ -107,6 +153,55 @@ pub struct Plant {
     /// Step the error control proposes next [s].
     step_hint: f64,
     stats: Statistics,
+    /// The state derivative [`Plant::outputs`] computed last: the first stage
+    /// of the next step when time, state and inputs are still the same (a
+    /// master asks for the outputs, then steps with the same inputs).
+    #[serde(skip)]
+    derivative_memo: DerivativeMemo,
+}
+
+/// Where and for which inputs a state derivative was evaluated.
+#[derive(Clone, Copy, Debug)]
+struct Evaluated {
+    time: f64,
+    state: PlantState,
+    torque: CableVector,
+    disturbance: Vector6<f64>,
+    platform: InertialParameters,
+    derivative: PlantState,
+}
+
+/// A cache, not part of the plant's value: ignored by equality and
+/// serialization (a restored plant simply evaluates once more).
+#[derive(Clone, Debug, Default)]
+struct DerivativeMemo(std::cell::Cell<Option<Evaluated>>);
+
+impl PartialEq for DerivativeMemo {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl DerivativeMemo {
+    fn get(
+        &self,
+        time: f64,
+        state: &PlantState,
+        torque: &CableVector,
+        disturbance: &Vector6<f64>,
+        platform: &InertialParameters,
+    ) -> Option<PlantState> {
+        self.0
+            .get()
+            .filter(|e| {
+                e.time == time
+                    && e.state == *state
+                    && e.torque == *torque
+                    && e.disturbance == *disturbance
+                    && e.platform == *platform
+            })
+            .map(|e| e.derivative)
+    }
 }
 
 fn check_inertial(name: &str, p: &InertialParameters) -> Result<(), ControlError> {
@@ -184,6 +279,23 @@ impl Plant {
                 .into());
             }
         }
+        if let Solver::Kutta3 { max_step } = config.solver {
+            if !(max_step > 0.0 && max_step.is_finite()) {
+                return Err(ControlError::InvalidParameter {
+                    name: "max_step".into(),
+                    value: max_step,
+                    reason: "must be > 0 and finite",
+                }
+                .into());
+            }
+            let limit = kutta3_step_limit(robot);
+            if max_step > limit {
+                return Err(PlantError::UnstableStep {
+                    value: max_step,
+                    limit,
+                });
+            }
+        }
         let p = &config.payload;
         for (name, v) in [
             ("payload_attach_time", p.attach_time),
@@ -229,6 +341,7 @@ impl Plant {
             state,
             step_hint: 1e-3,
             stats: Statistics::default(),
+            derivative_memo: DerivativeMemo::default(),
         })
     }
 
@@ -286,15 +399,21 @@ impl Plant {
         let pose = self.pose();
         let velocity = self.velocity();
         let cables = CableState::new(&robot.geometry, &pose);
-        let dynamics = forward_dynamics(
-            robot,
-            self.platform_at(self.time),
-            &cables,
-            &pose,
-            &velocity,
-            torque,
-            disturbance,
-        )?;
+        let platform = self.platform_at(self.time);
+        let dynamics = forward_dynamics(robot, platform, &cables, &velocity, torque, disturbance)?;
+        let mut derivative = PlantState::zeros();
+        derivative.fixed_rows_mut::<6>(0).copy_from(&velocity);
+        derivative
+            .fixed_rows_mut::<6>(6)
+            .copy_from(&dynamics.acceleration);
+        self.derivative_memo.0.set(Some(Evaluated {
+            time: self.time,
+            state: self.state,
+            torque: *torque,
+            disturbance: *disturbance,
+            platform: *platform,
+            derivative,
+        }));
         let cable_speeds = cables.cable_speeds(&velocity);
         let ratio = &robot.winches.ratio;
         Ok(PlantOutputs {
@@ -367,7 +486,6 @@ impl Plant {
                     robot,
                     &platform,
                     &cables,
-                    &pose,
                     &velocity,
                     torque,
                     disturbance,
@@ -377,16 +495,30 @@ impl Plant {
                 dy.fixed_rows_mut::<6>(6).copy_from(&acceleration);
                 Ok(dy)
             };
-            state = integrate(
-                rhs,
-                t,
-                cut,
-                &state,
-                &self.config.tolerance,
-                &mut step_hint,
-                &mut stats,
-            )
-            .map_err(|e| match e {
+            // Same evaluation as in `outputs` (same function, same
+            // arguments), so reusing it changes no bit of the result.
+            let start = if t == self.time {
+                self.derivative_memo
+                    .get(t, &state, torque, disturbance, &platform)
+            } else {
+                None
+            };
+            let integrated = match self.config.solver {
+                Solver::DormandPrince => integrate_from(
+                    rhs,
+                    t,
+                    cut,
+                    &state,
+                    start.as_ref(),
+                    &self.config.tolerance,
+                    &mut step_hint,
+                    &mut stats,
+                ),
+                Solver::Kutta3 { max_step } => {
+                    integrate_kutta3(rhs, t, cut, &state, start.as_ref(), max_step, &mut stats)
+                }
+            };
+            state = integrated.map_err(|e| match e {
                 IntegrationError::RightHandSide { source, .. } => source,
                 other => PlantError::Integration(other.to_string()),
             })?;

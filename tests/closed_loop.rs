@@ -5,7 +5,7 @@ use cogiro::closed_loop::ClosedLoop;
 use cogiro::control::ControllerConfig;
 use cogiro::dynamics::parameter_vector;
 use cogiro::ode::Tolerance;
-use cogiro::plant::{PayloadSchedule, PlantConfig};
+use cogiro::plant::{PayloadSchedule, PlantConfig, Solver};
 use cogiro::preset::{
     cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ParameterVector, TrajectorySpec,
 };
@@ -34,6 +34,7 @@ fn plant_config() -> PlantConfig {
             relative: 1e-9,
             absolute: 1e-11,
         },
+        solver: Solver::DormandPrince,
     }
 }
 
@@ -126,4 +127,69 @@ fn overestimated_mass_lifts_then_the_estimate_falls() {
         (m_end - truth[9]).abs() < 0.2 * (start[9] - truth[9]).abs(),
         "{m_end}"
     );
+}
+
+/// Runs `steps` communication steps of the paper's trajectory (exact
+/// estimates, paper gains), returning the plant pose after each step.
+fn first_segment(solver: Solver, steps: usize) -> Vec<Vector6<f64>> {
+    let mut plant = plant_config();
+    plant.solver = solver;
+    let mut controller = controller_config(true_parameters());
+    controller.trajectory = cogiro_trajectory();
+    let mut lp = ClosedLoop::new(plant, controller, 0.0).unwrap();
+    (0..steps)
+        .map(|_| {
+            let s = lp.sample(H).unwrap();
+            lp.advance(&s, H).unwrap();
+            lp.plant.pose()
+        })
+        .collect()
+}
+
+#[test]
+fn fixed_step_solver_follows_the_error_controlled_one() {
+    // 4 s, starting from rest and accelerating towards x1: stiff friction near
+    // rest, then motion.
+    let steps = 4000;
+    let reference = first_segment(Solver::DormandPrince, steps);
+    let fixed = first_segment(Solver::Kutta3 { max_step: 1e-3 }, steps);
+    let worst = reference
+        .iter()
+        .zip(&fixed)
+        .map(|(a, b)| (a - b).amax())
+        .fold(0.0, f64::max);
+    let moved = (reference[steps - 1] - reference[0])
+        .fixed_rows::<3>(0)
+        .norm();
+    println!("moved {moved:.4} m; largest pose difference {worst:e}");
+    assert!(moved > 1e-3, "the platform should move ({moved} m)");
+    // Observed 9.1e-7 m.
+    assert!(
+        worst < 5e-6,
+        "RK3 at 1 ms drifts {worst:e} from Dormand-Prince"
+    );
+    assert!(worst > 0.0, "the two solvers cannot agree to the last bit");
+}
+
+#[test]
+fn fixed_step_solver_refuses_an_unstable_substep() {
+    let limit = cogiro::plant::kutta3_step_limit(&cogiro_robot());
+    // Table 3: I_a / (F_c / 0.05 + F_v) = 0.0311 / 60.02 s, times 2.5.
+    assert!((limit - 2.5 * 0.0311 / 60.02).abs() < 1e-12, "{limit}");
+    let mut config = plant_config();
+    config.solver = Solver::Kutta3 { max_step: 1e-3 };
+    assert!(cogiro::plant::Plant::new(config.clone()).is_ok());
+    config.solver = Solver::Kutta3 {
+        max_step: 1.01 * limit,
+    };
+    let err = cogiro::plant::Plant::new(config.clone())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("max_step") && err.contains("stability limit"),
+        "{err}"
+    );
+    config.solver = Solver::Kutta3 { max_step: 0.0 };
+    let err = cogiro::plant::Plant::new(config).unwrap_err().to_string();
+    assert!(err.contains("max_step"), "{err}");
 }

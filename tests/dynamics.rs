@@ -79,12 +79,12 @@ proptest! {
         let robot = cogiro_robot();
         let params = if loaded { robot.platform_with_payload } else { robot.platform };
         let cables = CableState::new(&robot.geometry, &pose);
-        let phi = platform_regressor(&cables, &pose, &v, &a, &robot.gravity);
+        let phi = platform_regressor(&cables, &v, &a, &robot.gravity);
         let by_regressor = phi * params.0;
         let direct = newton_euler_about_com(&params, &pose, &v, &a, &robot.gravity);
         let scale = direct.norm().max(1.0);
         prop_assert!((by_regressor - direct).norm() < 1e-6 * scale, "{by_regressor} vs {direct}");
-        let fast = platform_force(&params, &cables, &pose, &v, &a, &robot.gravity);
+        let fast = platform_force(&params, &cables, &v, &a, &robot.gravity);
         prop_assert!((fast - by_regressor).norm() < 1e-9 * scale);
     }
 
@@ -93,8 +93,8 @@ proptest! {
         let robot = cogiro_robot();
         let cables = CableState::new(&robot.geometry, &pose);
         let chi = parameter_vector(&robot.platform, &robot.winches);
-        let lhs = regressor(&robot, &cables, &pose, &v, &a) * chi;
-        let model = OperationalSpaceModel::new(&robot.platform, &robot.winches, &robot.gravity, robot.friction_speed, &cables, &pose, &v);
+        let lhs = regressor(&robot, &cables, &v, &a) * chi;
+        let model = OperationalSpaceModel::new(&robot.platform, &robot.winches, &robot.gravity, robot.friction_speed, &cables, &v);
         let rhs = model.inertia * a + model.bias();
         prop_assert!((lhs - rhs).norm() < 1e-9 * rhs.norm().max(1.0));
     }
@@ -104,7 +104,7 @@ proptest! {
         let robot = cogiro_robot();
         let params = if loaded { robot.platform_with_payload } else { robot.platform };
         let cables = CableState::new(&robot.geometry, &pose);
-        let model = OperationalSpaceModel::new(&params, &robot.winches, &robot.gravity, robot.friction_speed, &cables, &pose, &Vector6::zeros());
+        let model = OperationalSpaceModel::new(&params, &robot.winches, &robot.gravity, robot.friction_speed, &cables, &Vector6::zeros());
         let a = model.inertia;
         prop_assert!((a - a.transpose()).amax() < 1e-9 * a.amax());
         let eig = a.symmetric_eigen().eigenvalues;
@@ -119,15 +119,15 @@ proptest! {
         let robot = cogiro_robot();
         let cables = CableState::new(&robot.geometry, &pose);
         let torque = CableVector::from(tau);
-        let out = forward_dynamics(&robot, &robot.platform, &cables, &pose, &v, &torque, &fd).unwrap();
+        let out = forward_dynamics(&robot, &robot.platform, &cables, &v, &torque, &fd).unwrap();
         // Phi(x, x_dot, x_ddot) chi = F_ext + E^T F_d with F_ext = -J^T R^-1 Gamma.
         let chi = parameter_vector(&robot.platform, &robot.winches);
-        let lhs = regressor(&robot, &cables, &pose, &v, &out.acceleration) * chi;
+        let lhs = regressor(&robot, &cables, &v, &out.acceleration) * chi;
         let f_ext = -cables.jacobian.transpose() * torque.component_div(&robot.winches.ratio);
         let rhs = f_ext + cogiro::dynamics::generalised_force(&cables, &fd);
         prop_assert!((lhs - rhs).norm() < 1e-9 * rhs.norm().max(1.0));
         // The tensions are the ones the platform feels: Phi_p chi_p = -J^T t + E^T F_d.
-        let platform_side = platform_force(&robot.platform, &cables, &pose, &v, &out.acceleration, &robot.gravity);
+        let platform_side = platform_force(&robot.platform, &cables, &v, &out.acceleration, &robot.gravity);
         let cable_side = -cables.jacobian.transpose() * out.tensions + cogiro::dynamics::generalised_force(&cables, &fd);
         prop_assert!((platform_side - cable_side).norm() < 1e-9 * platform_side.norm().max(1.0));
     }
@@ -143,7 +143,6 @@ fn static_torques_are_ratio_times_tension() {
     let weight = platform_force(
         &robot.platform,
         &cables,
-        &pose,
         &Vector6::zeros(),
         &Vector6::zeros(),
         &robot.gravity,
@@ -156,7 +155,6 @@ fn static_torques_are_ratio_times_tension() {
         &robot,
         &robot.platform,
         &cables,
-        &pose,
         &Vector6::zeros(),
         &torque,
         &Vector6::zeros(),
@@ -178,7 +176,6 @@ fn more_torque_winds_the_cables_in() {
         &robot,
         &robot.platform,
         &cables,
-        &pose,
         &Vector6::zeros(),
         &CableVector::repeat(20.0),
         &Vector6::zeros(),
@@ -188,7 +185,6 @@ fn more_torque_winds_the_cables_in() {
         &robot,
         &robot.platform,
         &cables,
-        &pose,
         &Vector6::zeros(),
         &CableVector::repeat(25.0),
         &Vector6::zeros(),
@@ -220,7 +216,7 @@ fn free_platform_conserves_energy() {
         let vel = y.fixed_rows::<6>(6).into_owned();
         let cables = CableState::new(&robot.geometry, &pose);
         let a = platform_mass_matrix(&params, &cables);
-        let bias = platform_force(&params, &cables, &pose, &vel, &Vector6::zeros(), &gravity);
+        let bias = platform_force(&params, &cables, &vel, &Vector6::zeros(), &gravity);
         let acc = a.cholesky().ok_or("A not SPD")?.solve(&(-bias));
         let mut d = SVector::<f64, 12>::zeros();
         d.fixed_rows_mut::<6>(0).copy_from(&vel);

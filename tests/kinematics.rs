@@ -51,8 +51,7 @@ proptest! {
     #[test]
     fn jacobian_rate_matches_finite_differences(pose in workspace_pose(), v in rates()) {
         let cables = CableState::new(&cogiro_geometry(), &pose);
-        let angles = pose.fixed_rows::<3>(3).into_owned();
-        let analytic = cables.jacobian_rate_times_velocity(&angles, &v);
+        let analytic = cables.jacobian_rate_times_velocity(&v);
         let numeric = length_second_derivative(&pose, &v, 1e-4);
         prop_assert!((analytic - numeric).amax() < 1e-5, "J_dot x_dot {analytic} vs {numeric}");
     }

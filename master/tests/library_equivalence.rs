@@ -18,11 +18,11 @@ use cogiro::closed_loop::ClosedLoop;
 use cogiro::control::ControllerConfig;
 use cogiro::dynamics::parameter_vector;
 use cogiro::ode::Tolerance;
-use cogiro::plant::{PayloadSchedule, PlantConfig};
+use cogiro::plant::{PayloadSchedule, PlantConfig, Solver};
 use cogiro::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ControllerGains};
 use cogiro::trajectory::Trajectory;
 use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
-use cogiro_cosim::{Preset, System};
+use cogiro_cosim::{Preset, System, VarRef};
 use nalgebra::Vector6;
 
 /// The preset file's controller gains, on top of Table 6.
@@ -70,17 +70,41 @@ fn plant_start(sys: &System, name: &str) -> f64 {
 
 /// Run `case` with `preset` through the FMUs and through `ClosedLoop`; return
 /// the largest |pose difference| (position and angles) over all points.
-fn compare(case: Case, preset: GainPreset, stop: Option<f64>) -> (f64, f64, usize) {
+fn compare(
+    case: Case,
+    preset: GainPreset,
+    stop: Option<f64>,
+    plant_sets: &[(&str, &str)],
+) -> (f64, f64, usize) {
     let (plant_fmu, controller_fmu) = common::require_cogiro_fmus();
     let mut s = Scenario::new(case, preset.clone());
     s.plant_fmu = plant_fmu;
     s.controller_fmu = controller_fmu;
     s.fmu_logging = false;
     s.stop = stop;
+    s.sets = plant_sets
+        .iter()
+        .map(|(name, value)| (VarRef::new("plant", *name), value.to_string()))
+        .collect();
     let sys = scenario::build(&s).unwrap();
     let tolerance = Tolerance {
         relative: plant_start(&sys, "tolerance"),
         absolute: plant_start(&sys, "absolute_tolerance"),
+    };
+    // The solver as the FMU's start values (and the sets above) choose it.
+    let set_or_start = |name: &str| -> f64 {
+        plant_sets
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, v)| v.parse().unwrap())
+            .unwrap_or_else(|| plant_start(&sys, name))
+    };
+    let solver = match set_or_start("solver") as i32 {
+        1 => Solver::DormandPrince,
+        2 => Solver::Kutta3 {
+            max_step: set_or_start("max_step"),
+        },
+        other => panic!("unknown solver {other}"),
     };
     drop(sys);
     let res = scenario::run(&s).unwrap();
@@ -101,6 +125,7 @@ fn compare(case: Case, preset: GainPreset, stop: Option<f64>) -> (f64, f64, usiz
         pose_start: spec.poses[0],
         velocity_start: Vector6::zeros(),
         tolerance,
+        solver,
     };
     let controller = ControllerConfig {
         model: robot.clone(),
@@ -153,7 +178,7 @@ fn compare(case: Case, preset: GainPreset, stop: Option<f64>) -> (f64, f64, usiz
 
 #[test]
 fn case_b_tuned_equals_library() {
-    let (pos, ang, n) = compare(Case::B, GainPreset::Tuned, None);
+    let (pos, ang, n) = compare(Case::B, GainPreset::Tuned, None, &[]);
     assert!(n > 100_000);
     assert!(pos <= 1e-9, "position differs by {pos} m");
     assert!(ang <= 1e-9, "angles differ by {ang} rad");
@@ -161,8 +186,17 @@ fn case_b_tuned_equals_library() {
 
 #[test]
 fn case_a_paper_20s_equals_library() {
-    let (pos, ang, n) = compare(Case::A, GainPreset::Paper, Some(20.0));
+    let (pos, ang, n) = compare(Case::A, GainPreset::Paper, Some(20.0), &[]);
     assert_eq!(n, 20_001);
+    assert!(pos <= 1e-9, "position differs by {pos} m");
+    assert!(ang <= 1e-9, "angles differ by {ang} rad");
+}
+
+#[test]
+fn case_b_tuned_fixed_step_solver_equals_library() {
+    // The plant's fixed-step solver chosen through its parameters.
+    let (pos, ang, n) = compare(Case::B, GainPreset::Tuned, None, &[("solver", "2")]);
+    assert!(n > 100_000);
     assert!(pos <= 1e-9, "position differs by {pos} m");
     assert!(ang <= 1e-9, "angles differ by {ang} rad");
 }

@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 
 use cogiro::control::{holding_torques, outside_workspace};
 use cogiro::ode::Tolerance;
-use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, PlantError, PlantOutputs};
+use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, PlantError, PlantOutputs, Solver};
 use cogiro::preset::{cogiro_robot, cogiro_trajectory, InertialParameters, CABLES};
 use cogiro::trajectory::Trajectory;
 use cogiro_fmu_common::{
@@ -31,6 +31,13 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-8;
 /// Default absolute tolerance of the plant's integrator [m, rad, m/s, rad/s].
 pub const DEFAULT_ABSOLUTE_TOLERANCE: f64 = 1e-9;
 
+/// `solver` = 1: Dormand-Prince 5(4) with error control (the default).
+pub const SOLVER_DORMAND_PRINCE: i32 = 1;
+/// `solver` = 2: Kutta's third-order Runge-Kutta in fixed substeps.
+pub const SOLVER_KUTTA3: i32 = 2;
+/// Default `max_step` of the fixed-step solver [s].
+pub const DEFAULT_MAX_STEP: f64 = 1e-3;
+
 /// Value references of the plant's variables.
 #[derive(Clone, Copy, Debug)]
 pub struct Vrs {
@@ -47,6 +54,8 @@ pub struct Vrs {
     pub geometry: GeometryVrs,
     pub tolerance: u32,
     pub absolute_tolerance: u32,
+    pub solver: u32,
+    pub max_step: u32,
     pub pose_start: VrRange,
     pub velocity_start: VrRange,
     pub pose: VrRange,
@@ -272,6 +281,20 @@ fn build_layout() -> (VariableTable, Vrs) {
             .no_feedthrough()
             .description("Whether the payload is on the platform"),
     );
+    // Added after the first release: declared last so that the value
+    // references above stay as they were.
+    let solver = t.add(
+        Var::integer("solver", Parameter, Fixed)
+            .start(SOLVER_DORMAND_PRINCE)
+            .description("Integrator: 1 = Dormand-Prince 5(4) with error control (tolerance, absolute_tolerance); 2 = Kutta's 3rd-order Runge-Kutta in fixed substeps of at most max_step (faster, no error control)"),
+    );
+    let max_step = t.add(
+        Var::real("max_step", Parameter, Fixed)
+            .start(DEFAULT_MAX_STEP)
+            .min(0.0)
+            .unit("s")
+            .description("Largest substep of the fixed-step integrator (solver = 2); must be inside its stability limit, about 1.3 ms for Table 3's winches"),
+    );
     let vrs = Vrs {
         torque,
         wrench_disturbance,
@@ -286,6 +309,8 @@ fn build_layout() -> (VariableTable, Vrs) {
         geometry,
         tolerance,
         absolute_tolerance,
+        solver,
+        max_step,
         pose_start,
         velocity_start,
         pose,
@@ -343,6 +368,28 @@ pub fn config_from_values(values: &Values) -> Result<PlantConfig, ModelError> {
         tolerance: Tolerance {
             relative: values.real(r.tolerance),
             absolute: values.real(r.absolute_tolerance),
+        },
+        solver: match values.integer(r.solver) {
+            // max_step is checked whichever solver is chosen, so that a bad
+            // value does not lie in wait for a later switch of `solver`.
+            _ if !(values.real(r.max_step) > 0.0 && values.real(r.max_step).is_finite()) => {
+                return Err(ModelError::bad_value(
+                    "max_step",
+                    values.real(r.max_step),
+                    "must be > 0 and finite",
+                ))
+            }
+            SOLVER_DORMAND_PRINCE => Solver::DormandPrince,
+            SOLVER_KUTTA3 => Solver::Kutta3 {
+                max_step: values.real(r.max_step),
+            },
+            other => {
+                return Err(ModelError::bad_value(
+                    "solver",
+                    other,
+                    "must be 1 (Dormand-Prince 5(4)) or 2 (Kutta's RK3, fixed step)",
+                ))
+            }
         },
     })
 }

@@ -111,6 +111,8 @@ pub struct VarDesc {
     pub causality: Causality,
     pub variability: Option<Variability>,
     pub real_start: Option<f64>,
+    /// Start value of an Integer variable.
+    pub int_start: Option<i32>,
 }
 
 impl VarDesc {
@@ -162,11 +164,11 @@ impl Fmu {
             .variables
             .iter()
             .map(|sv| {
-                let (kind, real_start) = match &sv.elem {
-                    ScalarVariableElement::Real(r) => (Kind::Real, r.start),
-                    ScalarVariableElement::Integer(_) => (Kind::Integer, None),
-                    ScalarVariableElement::Boolean(_) => (Kind::Boolean, None),
-                    _ => (Kind::String, None),
+                let (kind, real_start, int_start) = match &sv.elem {
+                    ScalarVariableElement::Real(r) => (Kind::Real, r.start, None),
+                    ScalarVariableElement::Integer(i) => (Kind::Integer, None, i.start),
+                    ScalarVariableElement::Boolean(_) => (Kind::Boolean, None, None),
+                    _ => (Kind::String, None, None),
                 };
                 VarDesc {
                     name: sv.name.clone(),
@@ -175,6 +177,7 @@ impl Fmu {
                     causality: sv.causality.clone(),
                     variability: sv.variability,
                     real_start,
+                    int_start,
                 }
             })
             .collect();

@@ -29,6 +29,8 @@ pub const PLANT_CASES: &[Case] = &[
     ("tolerance", 0.0, &[]),
     ("tolerance", 1.5, &[]),
     ("absolute_tolerance", -1e-10, &[]),
+    ("max_step", 0.0, &[]),
+    ("max_step", -1e-3, &[]),
     ("friction_speed", 0.0, &[]),
     ("pose_start[5]", 1.55, &["singular"]),
     ("pose_start[5]", -1.56, &["singular"]),
@@ -217,4 +219,43 @@ fn bad_tunable_gains_in_step_complete_are_refused_and_not_half_applied() {
         out
     };
     assert_eq!(run(false), run(true), "refused sets changed the run");
+}
+
+#[test]
+fn bad_solver_choices_are_refused_with_a_message() {
+    let fmu = Fmu::plant();
+    let b = fmu.binding();
+    let (solver, max_step) = (fmu.vr("solver"), fmu.vr("max_step"));
+    // (solver, max_step, words of the message)
+    let cases: &[(i32, f64, &[&str])] = &[
+        (0, 1e-3, &["solver", "0"]),
+        (3, 1e-3, &["solver", "3"]),
+        // Above RK3's stability limit for Table 3's winches (1.3 ms).
+        (2, 5e-3, &["max_step", "0.005", "stability limit"]),
+    ];
+    for &(choice, step, words) in cases {
+        let i = RawInstance::new(&fmu, &b);
+        assert_eq!(i.setup(0.0), Status::Ok);
+        assert_eq!(i.enter_init(), Status::Ok);
+        assert_eq!(i.set_integers(&[solver], &[choice]), Status::Ok);
+        assert_eq!(i.set_reals(&[max_step], &[step]), Status::Ok);
+        assert_eq!(
+            i.exit_init(),
+            Status::Error,
+            "solver {choice}, max_step {step}"
+        );
+        let msgs = i.messages().join(" | ");
+        for w in words {
+            assert!(
+                msgs.contains(w),
+                "solver {choice}, max_step {step}: '{w}' missing in {msgs}"
+            );
+        }
+    }
+    // And the fixed-step solver inside its limit initializes.
+    let i = RawInstance::new(&fmu, &b);
+    assert_eq!(i.setup(0.0), Status::Ok);
+    assert_eq!(i.enter_init(), Status::Ok);
+    assert_eq!(i.set_integers(&[solver], &[2]), Status::Ok);
+    assert!(i.exit_init().is_success(), "{:?}", i.messages());
 }

@@ -813,7 +813,13 @@ impl Harness<'_> {
         let vrs = [vr];
         let vp = if null_vr { ptr::null() } else { vrs.as_ptr() };
         let reals = [real];
-        let ints = [if matches!(val, Val::Perturbed) { 0 } else { 1 }];
+        // Booleans: true or false. Integers (enumeration-like parameters such
+        // as the plant's `solver`): only their start value is known to be
+        // valid, so both choices write it.
+        let ints = [match var.as_ref().and_then(|v| v.int_start) {
+            Some(start) if ty == Ty::Integer => start,
+            _ => i32::from(!matches!(val, Val::Perturbed)),
+        }];
         let name = CString::new("text").unwrap();
         let strings = [name.as_ptr()];
         // SAFETY: arrays of one element (or NULL, to be refused).
