@@ -415,6 +415,20 @@ pub fn forward_acceleration(
     torque: &CableVector,
     disturbance: &Vector6<f64>,
 ) -> Result<(Vector6<f64>, CableVector), DynamicsError> {
+    acceleration_and_winch_motion(robot, platform, cables, velocity, torque, disturbance)
+        .map(|(acceleration, jdot_xdot, _)| (acceleration, jdot_xdot))
+}
+
+/// [`forward_acceleration`], also returning the winch motion at x_ddot = 0
+/// (speeds and friction signs, which the tensions reuse).
+fn acceleration_and_winch_motion(
+    robot: &RobotParameters,
+    platform: &InertialParameters,
+    cables: &CableState,
+    velocity: &Vector6<f64>,
+    torque: &CableVector,
+    disturbance: &Vector6<f64>,
+) -> Result<(Vector6<f64>, CableVector, WinchMotion), DynamicsError> {
     let winches = &robot.winches;
     let jdot_xdot = cables.jacobian_rate_times_velocity(velocity);
     let at_rest_acceleration = WinchMotion::new(
@@ -438,7 +452,7 @@ pub fn forward_acceleration(
         - project_torque(cables, &winches.ratio, &winch_side);
     let acceleration = solve_spd(&equivalent_inertia(platform, winches, cables), &rhs)
         .ok_or(DynamicsError::InertiaNotPositiveDefinite)?;
-    Ok((acceleration, jdot_xdot))
+    Ok((acceleration, jdot_xdot, at_rest_acceleration))
 }
 
 /// Forward dynamics of the rigid-cable robot: platform acceleration and cable
@@ -453,15 +467,14 @@ pub fn forward_dynamics(
     torque: &CableVector,
     disturbance: &Vector6<f64>,
 ) -> Result<ForwardDynamics, DynamicsError> {
-    let (acceleration, jdot_xdot) =
-        forward_acceleration(robot, platform, cables, velocity, torque, disturbance)?;
+    let (acceleration, jdot_xdot, at_rest) =
+        acceleration_and_winch_motion(robot, platform, cables, velocity, torque, disturbance)?;
     let winches = &robot.winches;
-    let motion = WinchMotion::new(
-        winches,
-        robot.friction_speed,
-        &cables.cable_speeds(velocity),
-        &(cables.jacobian * acceleration + jdot_xdot),
-    );
+    // Speeds and friction signs are those at x_ddot = 0 (no second tanh).
+    let motion = WinchMotion {
+        acceleration: (cables.jacobian * acceleration + jdot_xdot).component_div(&winches.ratio),
+        ..at_rest
+    };
     let tensions = (torque + motion.winch_torque(winches)).component_div(&winches.ratio);
     Ok(ForwardDynamics {
         acceleration,

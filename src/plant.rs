@@ -144,6 +144,32 @@ pub struct PlantOutputs {
     pub slack_cables: u32,
 }
 
+/// The time-varying part of a [`Plant`], see [`Plant::snapshot`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantSnapshot {
+    time: f64,
+    state: PlantState,
+    step_hint: f64,
+    stats: Statistics,
+}
+
+/// The part of [`PlantOutputs`] that the state alone determines.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KinematicOutputs {
+    /// x [m, rad].
+    pub pose: Vector6<f64>,
+    /// x_dot [m/s, rad/s].
+    pub velocity: Vector6<f64>,
+    /// Cable lengths L [m].
+    pub cable_lengths: CableVector,
+    /// Cable speeds L_dot [m/s].
+    pub cable_speeds: CableVector,
+    /// Winch angles q = L / r [rad].
+    pub winch_angles: CableVector,
+    /// Winch speeds q_dot [rad/s].
+    pub winch_speeds: CableVector,
+}
+
 /// The plant: configuration, time and state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plant {
@@ -396,9 +422,8 @@ impl Plant {
         disturbance: &Vector6<f64>,
     ) -> Result<PlantOutputs, PlantError> {
         let robot = &self.config.robot;
-        let pose = self.pose();
-        let velocity = self.velocity();
-        let cables = CableState::new(&robot.geometry, &pose);
+        let (cables, kinematic) = self.kinematics();
+        let velocity = kinematic.velocity;
         let platform = self.platform_at(self.time);
         let dynamics = forward_dynamics(robot, platform, &cables, &velocity, torque, disturbance)?;
         let mut derivative = PlantState::zeros();
@@ -414,19 +439,61 @@ impl Plant {
             platform: *platform,
             derivative,
         }));
-        let cable_speeds = cables.cable_speeds(&velocity);
-        let ratio = &robot.winches.ratio;
         Ok(PlantOutputs {
-            pose,
+            pose: kinematic.pose,
             velocity,
             acceleration: dynamics.acceleration,
             tensions: dynamics.tensions,
+            cable_lengths: kinematic.cable_lengths,
+            cable_speeds: kinematic.cable_speeds,
+            winch_angles: kinematic.winch_angles,
+            winch_speeds: kinematic.winch_speeds,
+            slack_cables: dynamics.tensions.iter().filter(|&&t| t < 0.0).count() as u32,
+        })
+    }
+
+    /// The outputs that depend on the state alone, not on the inputs: the
+    /// same values as the corresponding fields of [`Plant::outputs`].
+    pub fn kinematic_outputs(&self) -> KinematicOutputs {
+        self.kinematics().1
+    }
+
+    fn kinematics(&self) -> (CableState, KinematicOutputs) {
+        let robot = &self.config.robot;
+        let pose = self.pose();
+        let velocity = self.velocity();
+        let cables = CableState::new(&robot.geometry, &pose);
+        let cable_speeds = cables.cable_speeds(&velocity);
+        let ratio = &robot.winches.ratio;
+        let outputs = KinematicOutputs {
+            pose,
+            velocity,
             cable_lengths: cables.lengths,
             cable_speeds,
             winch_angles: winch_angles(&cables.lengths, ratio),
             winch_speeds: cable_speeds.component_div(ratio),
-            slack_cables: dynamics.tensions.iter().filter(|&&t| t < 0.0).count() as u32,
-        })
+        };
+        (cables, outputs)
+    }
+
+    /// What a step changes (time, state, integrator hint and counters): a
+    /// caller that may reject a successful step saves this instead of
+    /// cloning the whole plant, configuration included.
+    pub fn snapshot(&self) -> PlantSnapshot {
+        PlantSnapshot {
+            time: self.time,
+            state: self.state,
+            step_hint: self.step_hint,
+            stats: self.stats,
+        }
+    }
+
+    /// Goes back to a [`Plant::snapshot`] of this plant.
+    pub fn restore(&mut self, snapshot: &PlantSnapshot) {
+        self.time = snapshot.time;
+        self.state = snapshot.state;
+        self.step_hint = snapshot.step_hint;
+        self.stats = snapshot.stats;
     }
 
     /// Advances from the current time by `h` [s] with the inputs held constant.

@@ -9,7 +9,9 @@ use std::sync::OnceLock;
 
 use cogiro::control::{holding_torques, outside_workspace};
 use cogiro::ode::Tolerance;
-use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, PlantError, PlantOutputs, Solver};
+use cogiro::plant::{
+    KinematicOutputs, PayloadSchedule, Plant, PlantConfig, PlantError, PlantOutputs, Solver,
+};
 use cogiro::preset::{cogiro_robot, cogiro_trajectory, InertialParameters, CABLES};
 use cogiro::trajectory::Trajectory;
 use cogiro_fmu_common::{
@@ -405,15 +407,32 @@ fn inputs(values: &Values) -> (cogiro::preset::CableVector, Vector6<f64>) {
 impl PlantFmu {
     fn write(values: &mut Values, o: &PlantOutputs, attached: bool) {
         let r = vrs();
-        values.set_reals(r.pose.start, o.pose.as_slice());
-        values.set_reals(r.velocity.start, o.velocity.as_slice());
+        Self::write_kinematic(
+            values,
+            &KinematicOutputs {
+                pose: o.pose,
+                velocity: o.velocity,
+                cable_lengths: o.cable_lengths,
+                cable_speeds: o.cable_speeds,
+                winch_angles: o.winch_angles,
+                winch_speeds: o.winch_speeds,
+            },
+            attached,
+        );
         values.set_reals(r.acceleration.start, o.acceleration.as_slice());
         values.set_reals(r.tension.start, o.tensions.as_slice());
+        values.set_integer(r.slack_cables, o.slack_cables as i32);
+    }
+
+    /// The outputs declared `no_feedthrough`: exactly these, no more.
+    fn write_kinematic(values: &mut Values, o: &KinematicOutputs, attached: bool) {
+        let r = vrs();
+        values.set_reals(r.pose.start, o.pose.as_slice());
+        values.set_reals(r.velocity.start, o.velocity.as_slice());
         values.set_reals(r.cable_length.start, o.cable_lengths.as_slice());
         values.set_reals(r.cable_speed.start, o.cable_speeds.as_slice());
         values.set_reals(r.winch_angle.start, o.winch_angles.as_slice());
         values.set_reals(r.winch_speed.start, o.winch_speeds.as_slice());
-        values.set_integer(r.slack_cables, o.slack_cables as i32);
         values.set_boolean(r.payload_attached, attached);
     }
 }
@@ -488,6 +507,16 @@ impl CoSimModel for PlantFmu {
         Ok(())
     }
 
+    fn calculate_state_outputs(
+        &mut self,
+        values: &mut Values,
+        _log: &mut Logger,
+    ) -> Result<bool, ModelError> {
+        let attached = self.plant.payload_attached(self.plant.time());
+        Self::write_kinematic(values, &self.plant.kinematic_outputs(), attached);
+        Ok(true)
+    }
+
     fn do_step(
         &mut self,
         values: &mut Values,
@@ -496,26 +525,30 @@ impl CoSimModel for PlantFmu {
         _log: &mut Logger,
     ) -> Result<StepOutcome, ModelError> {
         let (torque, disturbance) = inputs(values);
-        // Step a copy (cheap: fixed-size data) so that a refused step leaves
-        // the model as it was, which lets the layer step in place.
-        let mut next = self.plant.clone();
-        match next.step(&torque, &disturbance, h) {
-            Ok(()) => match outside_workspace(&next.config().robot.geometry, &next.pose()) {
-                // Implausible inputs (absurd torques or disturbance): the
-                // rigid-cable model does not hold outside the frame.
-                Some(j) => Ok(StepOutcome::Discard(format!(
-                    "t = {}: the platform would leave the workspace (pose[{}] = {}): implausible inputs (torque = {:?}, wrench_disturbance = {:?})",
-                    next.time(),
-                    j + 1,
-                    next.pose()[j],
-                    torque.as_slice(),
-                    disturbance.as_slice()
-                ))),
-                None => {
-                    self.plant = next;
-                    Ok(StepOutcome::Ok)
+        // A refused step must leave the model as it was (which lets the layer
+        // step in place): `Plant::step` does on error; a step that succeeds
+        // but ends outside the workspace is undone from a snapshot.
+        let before = self.plant.snapshot();
+        match self.plant.step(&torque, &disturbance, h) {
+            Ok(()) => {
+                match outside_workspace(&self.plant.config().robot.geometry, &self.plant.pose()) {
+                    // Implausible inputs (absurd torques or disturbance): the
+                    // rigid-cable model does not hold outside the frame.
+                    Some(j) => {
+                        let message = format!(
+                        "t = {}: the platform would leave the workspace (pose[{}] = {}): implausible inputs (torque = {:?}, wrench_disturbance = {:?})",
+                        self.plant.time(),
+                        j + 1,
+                        self.plant.pose()[j],
+                        torque.as_slice(),
+                        disturbance.as_slice()
+                    );
+                        self.plant.restore(&before);
+                        Ok(StepOutcome::Discard(message))
+                    }
+                    None => Ok(StepOutcome::Ok),
                 }
-            },
+            }
             Err(e @ PlantError::NonFiniteInput { .. }) => Ok(StepOutcome::Discard(e.to_string())),
             Err(e @ PlantError::Integration(_)) => Ok(StepOutcome::Discard(e.to_string())),
             Err(e) => Err(model_error(e)),

@@ -3,12 +3,13 @@
 //! ```text
 //! offset  size  content
 //! 0       8     magic  b"RFMI2ST\0"
-//! 8       4     format version, u32 little-endian (currently 1)
+//! 8       4     format version, u32 little-endian (currently 2)
 //! 12      4     GUID length n, u32 little-endian
 //! 16      n     the model GUID, UTF-8
 //! 16+n    8     payload length m, u64 little-endian
 //! 24+n    m     payload: postcard encoding of the instance core (state,
-//!               values, model, times, dirty flag); f64 as their 8 raw bytes
+//!               values, model, times, dirty flags); f64 as their 8 raw bytes
+//! Version 2 added the flag of the outputs without direct feedthrough.
 //! ```
 //! A buffer with another magic, version or GUID, a wrong length or a payload
 //! that does not decode is refused.
@@ -17,7 +18,7 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 
 pub const MAGIC: &[u8; 8] = b"RFMI2ST\0";
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
 
 pub(crate) fn encode<T: Serialize>(guid: &str, value: &T) -> Result<Vec<u8>, String> {
     let payload = postcard::to_allocvec(value).map_err(|e| e.to_string())?;

@@ -31,6 +31,10 @@ pub(crate) struct Core<M> {
     pub last_successful_time: f64,
     /// Inputs or parameters were set since the outputs were last calculated.
     pub dirty: bool,
+    /// While `dirty`: the outputs without direct feedthrough are current
+    /// anyway (only inputs were set since, or the model wrote them through
+    /// [`CoSimModel::calculate_state_outputs`]).
+    pub state_outputs_current: bool,
 }
 
 impl<M: CoSimModel> Core<M> {
@@ -44,6 +48,7 @@ impl<M: CoSimModel> Core<M> {
             time: 0.0,
             last_successful_time: 0.0,
             dirty: true,
+            state_outputs_current: false,
         }
     }
 }
@@ -180,6 +185,7 @@ impl<M: CoSimModel> Instance<M> {
         }
         self.core.state = ModelState::InitializationMode;
         self.core.dirty = true;
+        self.core.state_outputs_current = false;
         OK
     }
 
@@ -196,6 +202,7 @@ impl<M: CoSimModel> Instance<M> {
                 self.core.model = Some(model);
                 self.core.values = values;
                 self.core.dirty = false;
+                self.core.state_outputs_current = true;
                 self.core.state = ModelState::StepComplete;
                 OK
             }
@@ -276,6 +283,7 @@ impl<M: CoSimModel> Instance<M> {
                 match model.calculate_outputs(&mut self.core.values, &mut logger) {
                     Ok(()) => {
                         self.core.dirty = false;
+                        self.core.state_outputs_current = true;
                         Ok(())
                     }
                     Err(e) => Err(self.model_failed(call, &e)),
@@ -283,6 +291,41 @@ impl<M: CoSimModel> Instance<M> {
             }
             // stepFailed, terminated, error: the last valid values stand.
             _ => Ok(()),
+        }
+    }
+
+    /// Before a get of `vrs`: when they are all outputs without direct
+    /// feedthrough, only those need to be current (a master reads the
+    /// plant's pose before it sets the new torques); otherwise everything.
+    fn refresh_for(&mut self, call: Call, vrs: &[u32]) -> Res<()> {
+        if !self.core.dirty {
+            return Ok(());
+        }
+        let state_only = self.core.state == ModelState::StepComplete
+            && vrs.iter().all(|&vr| {
+                self.table.get(vr).is_some_and(|v| {
+                    v.causality == Causality::Output
+                        && v.depends_on.as_ref().is_some_and(|d| d.is_empty())
+                })
+            });
+        if !state_only {
+            return self.refresh(call);
+        }
+        if self.core.state_outputs_current {
+            return Ok(());
+        }
+        let Some(model) = self.core.model.as_mut() else {
+            return Err(self.fail(&format!("{}: internal error: no model", call.name())));
+        };
+        let mut logger = Logger { log: &self.log };
+        match model.calculate_state_outputs(&mut self.core.values, &mut logger) {
+            Ok(true) => {
+                self.core.state_outputs_current = true;
+                Ok(())
+            }
+            // The model computes all its outputs at once.
+            Ok(false) => self.refresh(call),
+            Err(e) => Err(self.model_failed(call, &e)),
         }
     }
 
@@ -300,7 +343,7 @@ impl<M: CoSimModel> Instance<M> {
         if vrs.is_empty() {
             return OK;
         }
-        if let Err(s) = self.refresh(call) {
+        if let Err(s) = self.refresh_for(call, vrs) {
             return s;
         }
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
@@ -314,15 +357,17 @@ impl<M: CoSimModel> Instance<M> {
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
         // Read into a scratch buffer and copy only when every value is
-        // finite: a NaN must never reach the importer's buffer.
-        let mut scratch = vec![0.0; out.len()];
-        let status = self.get(
-            Call::GetReal,
-            VarType::Real,
-            vrs,
-            &mut scratch,
-            Values::real,
-        );
+        // finite: a NaN must never reach the importer's buffer. On the stack
+        // for the usual sizes (a heap buffer per call was measurable).
+        let mut stack = [0.0; 128];
+        let mut heap = Vec::new();
+        let scratch: &mut [f64] = if out.len() <= stack.len() {
+            &mut stack[..out.len()]
+        } else {
+            heap.resize(out.len(), 0.0);
+            &mut heap
+        };
+        let status = self.get(Call::GetReal, VarType::Real, vrs, scratch, Values::real);
         if status != OK {
             return status;
         }
@@ -334,7 +379,7 @@ impl<M: CoSimModel> Instance<M> {
                 ));
             }
         }
-        out.copy_from_slice(&scratch);
+        out.copy_from_slice(scratch);
         OK
     }
 
@@ -446,6 +491,11 @@ impl<M: CoSimModel> Instance<M> {
             write(&mut self.core.values, vr, x);
         }
         self.core.dirty = true;
+        // Inputs do not change the outputs without direct feedthrough;
+        // parameters (and anything before the model exists) may.
+        if tunable || self.core.state != ModelState::StepComplete {
+            self.core.state_outputs_current = false;
+        }
         if let (Some(old), Some(model)) = (old, self.core.model.as_ref()) {
             let mut candidate = model.clone();
             match candidate.tunable_changed(&self.core.values) {
@@ -555,6 +605,7 @@ impl<M: CoSimModel> Instance<M> {
                 }
                 // Outputs are brought up to date by the next get (`refresh`).
                 self.core.dirty = true;
+                self.core.state_outputs_current = false;
                 self.core.time = t + h;
                 self.core.last_successful_time = t + h;
                 if let StepOutcome::Warning(why) = o {

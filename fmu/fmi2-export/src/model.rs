@@ -213,6 +213,22 @@ pub trait CoSimModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'sta
         log: &mut Logger,
     ) -> Result<(), ModelError>;
 
+    /// Write only the outputs declared without direct feedthrough
+    /// ([`crate::Var::no_feedthrough`]), which depend on the state alone.
+    /// Called instead of [`CoSimModel::calculate_outputs`] when a get asks
+    /// for nothing else (a master reads a plant's state before it sets the
+    /// new inputs; the feedthrough outputs are calculated later, once, for
+    /// those inputs). Return `Ok(false)` (the default) to have the layer call
+    /// `calculate_outputs` instead.
+    fn calculate_state_outputs(
+        &mut self,
+        values: &mut Values,
+        log: &mut Logger,
+    ) -> Result<bool, ModelError> {
+        let _ = (values, log);
+        Ok(false)
+    }
+
     /// True when [`CoSimModel::do_step`] leaves the model and `values`
     /// unchanged whenever it returns `Discard` or `Err`. The layer then steps
     /// in place instead of on copies, which saves two clones per step.
