@@ -10,6 +10,7 @@
 use std::time::Instant;
 
 use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
+use cogiro_cosim::VarRef;
 
 fn main() {
     let runs: usize = std::env::args()
@@ -29,28 +30,39 @@ fn main() {
             std::process::exit(1);
         }
     }
-    let mut walls = Vec::new();
-    let mut sim = 0.0;
-    for k in 0..runs {
-        let start = Instant::now();
-        let res = scenario::run(&s).expect("Case B runs");
-        let wall = start.elapsed().as_secs_f64();
-        sim = res.summary.stop - res.summary.start;
+    let configurations = [
+        ("plant solver 1 (Dormand-Prince 5(4), default)", None),
+        ("plant solver 2 (RK3, 1 ms substeps)", Some("2")),
+    ];
+    for (label, solver) in configurations {
+        let mut s = s.clone();
+        if let Some(v) = solver {
+            s.sets.push((VarRef::new("plant", "solver"), v.to_string()));
+        }
+        let mut walls = Vec::new();
+        let mut sim = 0.0;
+        for k in 0..runs {
+            let start = Instant::now();
+            let res = scenario::run(&s).expect("Case B runs");
+            let wall = start.elapsed().as_secs_f64();
+            sim = res.summary.stop - res.summary.start;
+            println!(
+                "case_b, {label}, run {}: {sim:.3} s simulated ({} points) in {wall:.3} s wall: {:.1}x real time (stepping alone {:.1}x); max position error {:.4} mm",
+                k + 1,
+                res.summary.points,
+                sim / wall,
+                res.summary.real_time_factor,
+                res.summary.max_position_error_mm,
+            );
+            walls.push(wall);
+        }
+        walls.sort_by(f64::total_cmp);
+        let best = walls[0];
+        let median = walls[walls.len() / 2];
         println!(
-            "case_b run {}: {sim:.3} s simulated ({} points) in {wall:.3} s wall: {:.1}x real time (stepping alone {:.1}x)",
-            k + 1,
-            res.summary.points,
-            sim / wall,
-            res.summary.real_time_factor
+            "case_b, {label}: best {best:.3} s ({:.1}x real time), median {median:.3} s ({:.1}x); target >= 500x",
+            sim / best,
+            sim / median
         );
-        walls.push(wall);
     }
-    walls.sort_by(f64::total_cmp);
-    let best = walls[0];
-    let median = walls[walls.len() / 2];
-    println!(
-        "case_b: best {best:.3} s ({:.1}x real time), median {median:.3} s ({:.1}x); target >= 500x",
-        sim / best,
-        sim / median
-    );
 }

@@ -103,6 +103,12 @@ impl Recorder {
     }
 
     /// Append a row (`time` first); its length must equal `columns().len()`.
+    /// Makes room for `rows` more rows (a run knows its length: growing the
+    /// buffer by doubling copied up to 100 MB per run).
+    pub fn reserve_rows(&mut self, rows: usize) {
+        self.data.reserve(rows.saturating_mul(self.columns.len()));
+    }
+
     pub fn push_row(&mut self, row: &[f64]) {
         assert_eq!(row.len(), self.columns.len(), "row length != column count");
         self.data.extend_from_slice(row);

@@ -817,6 +817,8 @@ impl System {
         } else {
             ratio.ceil() as usize
         };
+        // One row per recorded step, and the forced last one.
+        self.recorder.reserve_rows(total / self.record_every + 1);
         observer(
             self,
             StepInfo {
