@@ -335,7 +335,7 @@ impl<M: CoSimModel> Instance<M> {
         ty: VarType,
         vrs: &[u32],
         out: &mut [T],
-        read: impl Fn(&Values, u32) -> T,
+        read: impl Fn(&Values, usize) -> T,
     ) -> fmi2Status {
         if let Err(s) = self.check(call) {
             return s;
@@ -347,10 +347,20 @@ impl<M: CoSimModel> Instance<M> {
             return s;
         }
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.variable(call, vr, ty) {
-                return s;
+            // The value store's compact slot answers "known and of this
+            // type?"; the full table entry is only needed for the message.
+            match self.core.values.slot(vr) {
+                Some(slot) if slot.ty == ty => *o = read(&self.core.values, slot.index),
+                _ => {
+                    return match self.variable(call, vr, ty) {
+                        Err(s) => s,
+                        Ok(_) => self.fail(&format!(
+                            "{}: internal error: vr {vr} has no {ty} slot",
+                            call.name()
+                        )),
+                    }
+                }
             }
-            *o = read(&self.core.values, vr);
         }
         OK
     }
@@ -367,7 +377,9 @@ impl<M: CoSimModel> Instance<M> {
             heap.resize(out.len(), 0.0);
             &mut heap
         };
-        let status = self.get(Call::GetReal, VarType::Real, vrs, scratch, Values::real);
+        let status = self.get(Call::GetReal, VarType::Real, vrs, scratch, |v, i| {
+            v.reals[i]
+        });
         if status != OK {
             return status;
         }
@@ -384,18 +396,14 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        self.get(
-            Call::GetInteger,
-            VarType::Integer,
-            vrs,
-            out,
-            Values::integer,
-        )
+        self.get(Call::GetInteger, VarType::Integer, vrs, out, |v, i| {
+            v.integers[i]
+        })
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        self.get(Call::GetBoolean, VarType::Boolean, vrs, out, |v, vr| {
-            i32::from(v.boolean(vr))
+        self.get(Call::GetBoolean, VarType::Boolean, vrs, out, |v, i| {
+            i32::from(v.booleans[i])
         })
     }
 
