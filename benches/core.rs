@@ -84,6 +84,15 @@ fn bench(c: &mut Criterion) {
                 .unwrap()
         })
     });
+    let mut config = plant.config().clone();
+    config.solver = Solver::Kutta3 { max_step: 1e-3 };
+    let mut rk3 = Plant::new(config).unwrap();
+    c.bench_function("plant_step_1ms_at_rest_rk3", |b| {
+        b.iter(|| {
+            rk3.step(black_box(&holding), &Vector6::zeros(), 1e-3)
+                .unwrap()
+        })
+    });
 }
 
 criterion_group!(benches, bench);
