@@ -1,7 +1,7 @@
 //! The closed loop of the core library alone, with the exchange an FMI
 //! master performs at each communication point t_k: read the plant's pose
 //! and rates, compute the controller's torques from them (direct
-//! feedthrough), then advance both over [t_k, t_k + h] with those inputs held.
+//! feedthrough), then advance both over \[t_k, t_k + h\] with those inputs held.
 //!
 //! The co-simulation through the two FMUs must reproduce this exactly; it is
 //! the reference the FMI tests compare against.
@@ -25,7 +25,7 @@ pub struct ClosedLoop {
 /// Everything one communication point shows.
 #[derive(Clone, Copy, Debug)]
 pub struct Sample {
-    /// t_k [s].
+    /// t_k \[s\].
     pub time: f64,
     /// Controller outputs at t_k.
     pub control: ControlOutput,
@@ -45,7 +45,7 @@ pub enum ClosedLoopError {
 }
 
 impl ClosedLoop {
-    /// Builds both sides at `start_time` [s].
+    /// Builds both sides at `start_time` \[s\].
     pub fn new(
         plant: PlantConfig,
         controller: ControllerConfig,

@@ -8,7 +8,7 @@
 //! - u_s = -K1 s - K2 |s|^rho sign(s) (51);
 //! - F_ext = Phi(x, x_dot, v) chi_hat + u_s (49);
 //! - the platform part w = Phi_p chi_hat_p + u_s is distributed on the cables
-//!   (-J^T t = w, t in [t_min, t_max]) and the torques are
+//!   (-J^T t = w, t in \[t_min, t_max\]) and the torques are
 //!   Gamma = R t - Phi_a chi_hat_a, so that -J^T R^-1 Gamma = F_ext;
 //! - chi_hat_dot = -beta gamma Lambda Phi^T (|e_dot|^(gamma - 1) o s), the
 //!   corrected eq. (52).
@@ -34,7 +34,7 @@ pub struct ControllerConfig {
     pub model: RobotParameters,
     /// beta, gamma, rho, K1, K2, Lambda.
     pub gains: ControllerGains,
-    /// Initial estimate of chi = [chi_p; I_a; F_v; F_c].
+    /// Initial estimate of chi = \[chi_p; I_a; F_v; F_c\].
     pub chi_hat_start: ParameterVector,
     /// The reference trajectory.
     pub trajectory: TrajectorySpec,
@@ -69,15 +69,15 @@ fn invalid(name: impl Into<String>, value: f64, reason: &'static str) -> Control
 /// Result of one control update.
 #[derive(Clone, Copy, Debug)]
 pub struct ControlOutput {
-    /// Motor torques Gamma, positive when winding in [N m].
+    /// Motor torques Gamma, positive when winding in \[N m\].
     pub torque: CableVector,
-    /// Cable tensions the torques are meant to produce [N].
+    /// Cable tensions the torques are meant to produce \[N\].
     pub tension_command: CableVector,
     /// Desired pose, rates and accelerations.
     pub desired: TrajectorySample,
-    /// e = x - x_d [m, rad].
+    /// e = x - x_d \[m, rad\].
     pub tracking_error: Vector6<f64>,
-    /// e_dot [m/s, rad/s].
+    /// e_dot \[m/s, rad/s\].
     pub error_rate: Vector6<f64>,
     /// s of eq. (36).
     pub sliding_variable: Vector6<f64>,
@@ -85,7 +85,7 @@ pub struct ControlOutput {
     pub chi_hat_rate: ParameterVector,
     /// Whether the platform wrench was feasible within the tension limits.
     pub tension_status: TensionStatus,
-    /// |W t - w| of the distribution [N, N m]: 0 when feasible.
+    /// |W t - w| of the distribution \[N, N m\]: 0 when feasible.
     pub wrench_residual: f64,
 }
 
@@ -200,7 +200,7 @@ impl AdaptiveNtsm {
         Ok(())
     }
 
-    /// One control update at time `t` [s] from the measured pose and rates.
+    /// One control update at time `t` \[s\] from the measured pose and rates.
     pub fn compute(&self, t: f64, pose: &Vector6<f64>, velocity: &Vector6<f64>) -> ControlOutput {
         let ControllerGains {
             beta,
@@ -291,7 +291,7 @@ impl AdaptiveNtsm {
         }
     }
 
-    /// Integrates the adaptation law over `h` [s] (explicit Euler with the rate
+    /// Integrates the adaptation law over `h` \[s\] (explicit Euler with the rate
     /// of the last update, i.e. the inputs held over the step).
     pub fn advance(&mut self, output: &ControlOutput, h: f64) {
         self.chi_hat += output.chi_hat_rate * h;
@@ -419,7 +419,7 @@ pub fn validate_known_model(model: &RobotParameters) -> Result<(), ControlError>
     Ok(())
 }
 
-/// Motor torques that hold the platform `platform` at rest at `pose` [N m],
+/// Motor torques that hold the platform `platform` at rest at `pose` \[N m\],
 /// with the tensions of the feasible-polygon centroid (friction is zero at rest).
 pub fn holding_torques(
     model: &RobotParameters,

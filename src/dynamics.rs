@@ -3,7 +3,7 @@
 //!
 //! Conventions (derived in docs/model.md, they differ from the printed paper):
 //! - Generalised forces are in Euler-rate coordinates: a base-frame wrench
-//!   [f; n] (n about the platform origin) acts as E^T [f; n], E = diag(I, T).
+//!   \[f; n\] (n about the platform origin) acts as E^T \[f; n\], E = diag(I, T).
 //! - Cable tensions t >= 0 pull the platform towards the exit points, giving
 //!   the generalised force -J^T t.
 //! - The motor torque Gamma_i is positive when it winds cable i in. The winch
@@ -14,7 +14,7 @@
 //! - sigma(q_dot) = tanh(q_dot / friction_speed), a smooth Coulomb sign.
 //!
 //! With these, Phi(x, x_dot, x_ddot) chi = F_ext + F_d where
-//! Phi = [Phi_p | +J^T R^-1 Phi_a] and F_ext = -J^T R^-1 Gamma, and the
+//! Phi = \[Phi_p | +J^T R^-1 Phi_a\] and F_ext = -J^T R^-1 Gamma, and the
 //! equivalent inertia A_eq = A + J^T R^-1 I_a R^-1 J is positive definite.
 
 use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector6};
@@ -36,8 +36,8 @@ pub fn smooth_sign(speed: f64, friction_speed: f64) -> f64 {
     (speed / friction_speed).tanh()
 }
 
-/// Maps a base-frame wrench [f; n] (n about the platform origin) [N, N m]
-/// to the generalised force E^T [f; n] conjugate to x_dot.
+/// Maps a base-frame wrench \[f; n\] (n about the platform origin) \[N, N m\]
+/// to the generalised force E^T \[f; n\] conjugate to x_dot.
 pub fn generalised_force(cables: &CableState, wrench: &Vector6<f64>) -> Vector6<f64> {
     let (f, n) = split(wrench);
     let n = cables.euler_rate.transpose() * n;
@@ -49,7 +49,7 @@ pub fn generalised_force(cables: &CableState, wrench: &Vector6<f64>) -> Vector6<
 struct FrameMotion {
     omega: Vector3<f64>,
     alpha: Vector3<f64>,
-    /// Acceleration of the origin minus gravity, p_ddot - g [m/s^2].
+    /// Acceleration of the origin minus gravity, p_ddot - g \[m/s^2\].
     accel_minus_g: Vector3<f64>,
 }
 
@@ -76,7 +76,7 @@ impl FrameMotion {
 /// Phi_p(x, x_dot, x_ddot): generalised platform force = Phi_p chi_p, eq. (14).
 ///
 /// Newton-Euler about the platform origin in R_b, linear in
-/// chi_p = [XX XY XZ YY YZ ZZ MX MY MZ M]:
+/// chi_p = \[XX XY XZ YY YZ ZZ MX MY MZ M\]:
 /// f = M (a - g) + alpha x (R MS) + omega x (omega x R MS),
 /// n = R (I_p alpha_p + omega_p x I_p omega_p) + (R MS) x (a - g).
 pub fn platform_regressor(
@@ -134,7 +134,7 @@ pub fn platform_force(
 }
 
 /// Platform inertia matrix A(x) of eq. (12) in Euler-rate coordinates:
-/// E^T [[M I, -[R MS]x], [[R MS]x, R I_p R^T]] E.
+/// E^T [[M I, -\[R MS\]x], [\[R MS\]x, R I_p R^T]] E.
 pub fn platform_mass_matrix(params: &InertialParameters, cables: &CableState) -> Matrix6<f64> {
     let r = &cables.rotation;
     let t = &cables.euler_rate;
@@ -154,9 +154,9 @@ pub fn platform_mass_matrix(params: &InertialParameters, cables: &CableState) ->
 /// Winch speeds and accelerations from the platform motion, eqs. (8)-(9).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WinchMotion {
-    /// q_dot = R^-1 J x_dot [rad/s].
+    /// q_dot = R^-1 J x_dot \[rad/s\].
     pub speed: CableVector,
-    /// q_ddot = R^-1 (J x_ddot + J_dot x_dot) [rad/s^2].
+    /// q_ddot = R^-1 (J x_ddot + J_dot x_dot) \[rad/s^2\].
     pub acceleration: CableVector,
     /// sigma(q_dot), the smooth Coulomb sign.
     pub friction_sign: CableVector,
@@ -180,7 +180,7 @@ impl WinchMotion {
         }
     }
 
-    /// Phi_a chi_a = I_a q_ddot + F_v q_dot + F_c sigma(q_dot) [N m], per winch:
+    /// Phi_a chi_a = I_a q_ddot + F_v q_dot + F_c sigma(q_dot) \[N m\], per winch:
     /// the torque the motor must add to R t to produce this motion, eq. (17).
     pub fn winch_torque(&self, winches: &WinchParameters) -> CableVector {
         winches.inertia.component_mul(&self.acceleration)
@@ -195,7 +195,7 @@ fn project_torque(cables: &CableState, ratio: &CableVector, torque: &CableVector
 }
 
 /// Phi(x, x_dot, x_ddot) of eq. (24), 6 x 34, with the corrected winch sign:
-/// Phi = [Phi_p | J^T R^-1 diag(q_ddot) | J^T R^-1 diag(q_dot) | J^T R^-1 diag(sigma)].
+/// Phi = \[Phi_p | J^T R^-1 diag(q_ddot) | J^T R^-1 diag(q_dot) | J^T R^-1 diag(sigma)\].
 pub fn regressor(
     robot: &RobotParameters,
     cables: &CableState,
@@ -227,7 +227,7 @@ pub fn regressor(
     phi
 }
 
-/// Stacks chi = [chi_p; I_a; F_v; F_c] (34 parameters) from the two halves.
+/// Stacks chi = \[chi_p; I_a; F_v; F_c\] (34 parameters) from the two halves.
 pub fn parameter_vector(
     platform: &InertialParameters,
     winches: &WinchParameters,
@@ -260,7 +260,7 @@ pub fn split_parameter_vector(
 /// A_eq x_ddot + C_eq x_dot + Q_eq + F_eq = F_ext + F_d.
 #[derive(Clone, Copy, Debug)]
 pub struct OperationalSpaceModel {
-    /// A_eq = A + J^T R^-1 I_a R^-1 J [kg, kg m, kg m^2].
+    /// A_eq = A + J^T R^-1 I_a R^-1 J \[kg, kg m, kg m^2\].
     pub inertia: Matrix6<f64>,
     /// C_eq x_dot = C x_dot + J^T R^-1 I_a R^-1 J_dot x_dot.
     pub coriolis: Vector6<f64>,
@@ -320,9 +320,9 @@ impl OperationalSpaceModel {
 /// Result of the forward dynamics.
 #[derive(Clone, Copy, Debug)]
 pub struct ForwardDynamics {
-    /// x_ddot [m/s^2, rad/s^2].
+    /// x_ddot \[m/s^2, rad/s^2\].
     pub acceleration: Vector6<f64>,
-    /// Cable tensions t [N]; negative means the rigid-cable model asks a cable to push.
+    /// Cable tensions t \[N\]; negative means the rigid-cable model asks a cable to push.
     pub tensions: CableVector,
 }
 
@@ -402,8 +402,8 @@ fn solve_spd(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
 }
 
 /// Platform acceleration x_ddot of the rigid-cable robot for motor torques
-/// `torque` [N m] and a disturbance wrench `disturbance` = [f; n] in R_b
-/// (n about the platform origin) [N, N m]; also returns J_dot x_dot, which
+/// `torque` \[N m\] and a disturbance wrench `disturbance` = \[f; n\] in R_b
+/// (n about the platform origin) \[N, N m\]; also returns J_dot x_dot, which
 /// the cable tensions need. The integrator's right-hand side: one
 /// Newton-Euler pass for C_eq x_dot + Q_eq, one J_dot x_dot, one Cholesky.
 #[allow(clippy::too_many_arguments)]
@@ -456,8 +456,8 @@ fn acceleration_and_winch_motion(
 }
 
 /// Forward dynamics of the rigid-cable robot: platform acceleration and cable
-/// tensions for motor torques `torque` [N m] and a disturbance wrench
-/// `disturbance` = [f; n] in R_b (n about the platform origin) [N, N m].
+/// tensions for motor torques `torque` \[N m\] and a disturbance wrench
+/// `disturbance` = \[f; n\] in R_b (n about the platform origin) \[N, N m\].
 #[allow(clippy::too_many_arguments)]
 pub fn forward_dynamics(
     robot: &RobotParameters,

@@ -1,6 +1,6 @@
 //! Kinematics of the platform and its cables, eqs. (1)-(9).
 //!
-//! The pose is x = [x y z phi theta psi] [m, rad] with the rotation
+//! The pose is x = \[x y z phi theta psi\] \[m, rad\] with the rotation
 //! R = Rot(x, phi) Rot(y, theta) Rot(z, psi) of eq. (1). Its time derivative
 //! x_dot holds Euler-angle rates, which are not the angular velocity: the
 //! angular velocity in the base frame is omega = T(phi, theta) [phi_dot
@@ -11,7 +11,7 @@ use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 
 use crate::preset::{CableVector, Geometry, CABLES};
 
-/// Sines and cosines of the Euler angles [phi theta psi], computed once per
+/// Sines and cosines of the Euler angles \[phi theta psi\], computed once per
 /// pose: every matrix below is built from them (the trigonometric calls were
 /// a fifth of a plant right-hand side when each function made its own).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,7 +31,7 @@ pub struct EulerTrig {
 }
 
 impl EulerTrig {
-    /// Sines and cosines of `angles` = [phi theta psi] [rad].
+    /// Sines and cosines of `angles` = \[phi theta psi\] \[rad\].
     pub fn new(angles: &Vector3<f64>) -> Self {
         let (sf, cf) = angles[0].sin_cos();
         let (st, ct) = angles[1].sin_cos();
@@ -69,7 +69,7 @@ impl EulerTrig {
         )
     }
 
-    /// T(phi, theta) with omega = T [phi_dot theta_dot psi_dot], omega in the base frame.
+    /// T(phi, theta) with omega = T \[phi_dot theta_dot psi_dot\], omega in the base frame.
     ///
     /// Columns: e_x, Rot(x, phi) e_y, Rot(x, phi) Rot(y, theta) e_z. Singular when
     /// cos(theta) = 0 (gimbal lock), far outside CoGiRo's workspace.
@@ -78,7 +78,7 @@ impl EulerTrig {
         Matrix3::new(1.0, 0.0, st, 0.0, cf, -sf * ct, 0.0, sf, cf * ct)
     }
 
-    /// T_dot(phi, theta) [phi_dot theta_dot psi_dot]: the part of the angular
+    /// T_dot(phi, theta) \[phi_dot theta_dot psi_dot\]: the part of the angular
     /// acceleration alpha = T phi_ddot + T_dot phi_dot that the rates alone give.
     pub fn rate_bias(&self, rates: &Vector3<f64>) -> Vector3<f64> {
         let Self { sf, cf, st, ct, .. } = *self;
@@ -94,17 +94,17 @@ impl EulerTrig {
     }
 }
 
-/// Rotation matrix R_b^p of eq. (1)-(2) from the Euler angles [phi theta psi] [rad].
+/// Rotation matrix R_b^p of eq. (1)-(2) from the Euler angles \[phi theta psi\] \[rad\].
 pub fn rotation(angles: &Vector3<f64>) -> Matrix3<f64> {
     EulerTrig::new(angles).rotation()
 }
 
-/// T(phi, theta) with omega = T [phi_dot theta_dot psi_dot] (see [`EulerTrig::rate_matrix`]).
+/// T(phi, theta) with omega = T \[phi_dot theta_dot psi_dot\] (see [`EulerTrig::rate_matrix`]).
 pub fn euler_rate_matrix(angles: &Vector3<f64>) -> Matrix3<f64> {
     EulerTrig::new(angles).rate_matrix()
 }
 
-/// T_dot(phi, theta) [phi_dot theta_dot psi_dot] (see [`EulerTrig::rate_bias`]).
+/// T_dot(phi, theta) \[phi_dot theta_dot psi_dot\] (see [`EulerTrig::rate_bias`]).
 pub fn euler_rate_bias(angles: &Vector3<f64>, rates: &Vector3<f64>) -> Vector3<f64> {
     EulerTrig::new(angles).rate_bias(rates)
 }
@@ -131,18 +131,18 @@ pub struct CableState {
     pub rotation: Matrix3<f64>,
     /// T with omega = T phi_dot.
     pub euler_rate: Matrix3<f64>,
-    /// R b_i: platform attach points relative to the platform origin, in R_b [m].
+    /// R b_i: platform attach points relative to the platform origin, in R_b \[m\].
     pub lever_arms: [Vector3<f64>; CABLES],
     /// Unit vectors u_i / l_i from the base exit point A_i to the platform point B_i.
     pub unit_vectors: [Vector3<f64>; CABLES],
-    /// Cable lengths l_i, eq. (7) [m].
+    /// Cable lengths l_i, eq. (7) \[m\].
     pub lengths: CableVector,
     /// Jacobian J (8 x 6) with L_dot = J x_dot, eq. (8).
     pub jacobian: SMatrix<f64, CABLES, 6>,
 }
 
 impl CableState {
-    /// Cable vectors, lengths and Jacobian at `pose` [m, rad].
+    /// Cable vectors, lengths and Jacobian at `pose` \[m, rad\].
     pub fn new(geometry: &Geometry, pose: &Vector6<f64>) -> Self {
         let (position, angles) = split(pose);
         let trig = EulerTrig::new(&angles);
@@ -180,17 +180,17 @@ impl CableState {
         }
     }
 
-    /// Angular velocity omega in R_b [rad/s] from the pose rates x_dot.
+    /// Angular velocity omega in R_b \[rad/s\] from the pose rates x_dot.
     pub fn angular_velocity(&self, velocity: &Vector6<f64>) -> Vector3<f64> {
         self.euler_rate * velocity.fixed_rows::<3>(3)
     }
 
-    /// Cable speeds L_dot = J x_dot [m/s].
+    /// Cable speeds L_dot = J x_dot \[m/s\].
     pub fn cable_speeds(&self, velocity: &Vector6<f64>) -> CableVector {
         self.jacobian * velocity
     }
 
-    /// J_dot x_dot of eq. (9) [m/s^2]: the cable accelerations at x_ddot = 0.
+    /// J_dot x_dot of eq. (9) \[m/s^2\]: the cable accelerations at x_ddot = 0.
     pub fn jacobian_rate_times_velocity(&self, velocity: &Vector6<f64>) -> CableVector {
         let p_dot = velocity.fixed_rows::<3>(0).into_owned();
         let rates = velocity.fixed_rows::<3>(3).into_owned();
@@ -217,7 +217,7 @@ impl CableState {
     }
 }
 
-/// Winch angles q = R^-1 L [rad], eq. (4), from cable lengths and ratios.
+/// Winch angles q = R^-1 L \[rad\], eq. (4), from cable lengths and ratios.
 pub fn winch_angles(lengths: &CableVector, ratio: &CableVector) -> CableVector {
     lengths.component_div(ratio)
 }

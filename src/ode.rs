@@ -32,7 +32,7 @@ pub enum IntegrationError<E> {
     /// The right-hand side refused the state.
     #[error("right-hand side failed at t = {time}: {source}")]
     RightHandSide {
-        /// Time of the failed evaluation [s].
+        /// Time of the failed evaluation \[s\].
         time: f64,
         /// What the right-hand side said.
         source: E,
@@ -40,15 +40,15 @@ pub enum IntegrationError<E> {
     /// The step size fell below the resolution of the time axis.
     #[error("step size underflow at t = {time} (h = {step:e})")]
     StepSizeUnderflow {
-        /// Time reached [s].
+        /// Time reached \[s\].
         time: f64,
-        /// Last step tried [s].
+        /// Last step tried \[s\].
         step: f64,
     },
     /// The state became NaN or infinite.
     #[error("state is not finite at t = {time}")]
     NotFinite {
-        /// Time reached [s].
+        /// Time reached \[s\].
         time: f64,
     },
 }

@@ -1,7 +1,7 @@
 //! The CoGiRo plant: rigid cables, winches with inertia and friction, a
 //! payload that can be attached and released, integrated with error control.
 //!
-//! The state is [x; x_dot] (12). Over one step the motor torques and the
+//! The state is \[x; x_dot\] (12). Over one step the motor torques and the
 //! disturbance are held constant (zero-order hold, as an FMI master gives
 //! them). The integration stops exactly at the payload attach and release
 //! instants, where the platform's inertial parameters switch.
@@ -15,7 +15,7 @@ use crate::kinematics::{orientation_margin, winch_angles, CableState};
 use crate::ode::{integrate_from, integrate_kutta3, IntegrationError, Statistics, Tolerance};
 use crate::preset::{CableVector, InertialParameters, RobotParameters};
 
-/// State of the integrator: [x; x_dot].
+/// State of the integrator: \[x; x_dot\].
 pub type PlantState = SVector<f64, 12>;
 
 /// When the payload is on the platform.
@@ -23,9 +23,9 @@ pub type PlantState = SVector<f64, 12>;
 pub struct PayloadSchedule {
     /// Whether a payload is attached at all (false: the paper's Case A).
     pub enabled: bool,
-    /// Attach instant [s]: from then on the platform has chi_PL.
+    /// Attach instant \[s\]: from then on the platform has chi_PL.
     pub attach_time: f64,
-    /// Release instant [s]: from then on the platform is back to chi_PNL.
+    /// Release instant \[s\]: from then on the platform is back to chi_PNL.
     pub release_time: f64,
 }
 
@@ -39,9 +39,9 @@ pub struct PlantConfig {
     pub robot: RobotParameters,
     /// Payload attach/release schedule.
     pub payload: PayloadSchedule,
-    /// Initial pose [m, rad].
+    /// Initial pose \[m, rad\].
     pub pose_start: Vector6<f64>,
-    /// Initial pose rates [m/s, rad/s].
+    /// Initial pose rates \[m/s, rad/s\].
     pub velocity_start: Vector6<f64>,
     /// Error tolerances of the integrator (used by [`Solver::DormandPrince`]).
     pub tolerance: Tolerance,
@@ -56,17 +56,17 @@ pub enum Solver {
     /// communication step, about seven right-hand sides per millisecond.
     DormandPrince,
     /// Kutta's third-order Runge-Kutta in equal substeps of at most
-    /// `max_step` [s]: three right-hand sides per substep (two when the
+    /// `max_step` \[s\]: three right-hand sides per substep (two when the
     /// master read the outputs first), no error control. `max_step` must be
     /// inside the stability limit that [`Plant::new`] checks (see
     /// [`kutta3_step_limit`]).
     Kutta3 {
-        /// Largest substep [s].
+        /// Largest substep \[s\].
         max_step: f64,
     },
 }
 
-/// Largest substep [s] [`Solver::Kutta3`] accepts for `robot`: 2.5 times the
+/// Largest substep \[s\] [`Solver::Kutta3`] accepts for `robot`: 2.5 times the
 /// fastest winch time constant near rest, I_a / (F_c / friction_speed + F_v)
 /// (the smooth Coulomb friction's slope at q_dot = 0 is F_c / friction_speed).
 /// The platform's share of the inertia only makes the real time constants
@@ -94,7 +94,7 @@ pub enum PlantError {
     /// The orientation is too close to the Euler-angle singularity.
     #[error("orientation theta = {theta} rad is too close to the Euler-angle singularity (|cos theta| < {MIN_ORIENTATION_MARGIN})")]
     NearSingularOrientation {
-        /// Pitch angle reached [rad].
+        /// Pitch angle reached \[rad\].
         theta: f64,
     },
     /// The dynamics could not be evaluated.
@@ -106,9 +106,9 @@ pub enum PlantError {
     /// The fixed-step solver's substep is outside its stability limit.
     #[error("max_step = {value} s is above the stability limit {limit:.3e} s of the fixed-step solver (2.5 x the fastest winch time constant I_a / (F_c / friction_speed + F_v)): lower max_step or use the error-controlled solver")]
     UnstableStep {
-        /// The substep asked for [s].
+        /// The substep asked for \[s\].
         value: f64,
-        /// The limit [s].
+        /// The limit \[s\].
         limit: f64,
     },
     /// An input is not finite.
@@ -124,21 +124,21 @@ pub enum PlantError {
 /// What the plant shows the outside world at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlantOutputs {
-    /// x [m, rad].
+    /// x \[m, rad\].
     pub pose: Vector6<f64>,
-    /// x_dot [m/s, rad/s].
+    /// x_dot \[m/s, rad/s\].
     pub velocity: Vector6<f64>,
-    /// x_ddot [m/s^2, rad/s^2].
+    /// x_ddot \[m/s^2, rad/s^2\].
     pub acceleration: Vector6<f64>,
-    /// Cable tensions t [N].
+    /// Cable tensions t \[N\].
     pub tensions: CableVector,
-    /// Cable lengths L [m].
+    /// Cable lengths L \[m\].
     pub cable_lengths: CableVector,
-    /// Cable speeds L_dot [m/s].
+    /// Cable speeds L_dot \[m/s\].
     pub cable_speeds: CableVector,
-    /// Winch angles q = L / r [rad].
+    /// Winch angles q = L / r \[rad\].
     pub winch_angles: CableVector,
-    /// Winch speeds q_dot [rad/s].
+    /// Winch speeds q_dot \[rad/s\].
     pub winch_speeds: CableVector,
     /// Number of cables whose rigid-cable tension is negative (they would go slack).
     pub slack_cables: u32,
@@ -156,17 +156,17 @@ pub struct PlantSnapshot {
 /// The part of [`PlantOutputs`] that the state alone determines.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct KinematicOutputs {
-    /// x [m, rad].
+    /// x \[m, rad\].
     pub pose: Vector6<f64>,
-    /// x_dot [m/s, rad/s].
+    /// x_dot \[m/s, rad/s\].
     pub velocity: Vector6<f64>,
-    /// Cable lengths L [m].
+    /// Cable lengths L \[m\].
     pub cable_lengths: CableVector,
-    /// Cable speeds L_dot [m/s].
+    /// Cable speeds L_dot \[m/s\].
     pub cable_speeds: CableVector,
-    /// Winch angles q = L / r [rad].
+    /// Winch angles q = L / r \[rad\].
     pub winch_angles: CableVector,
-    /// Winch speeds q_dot [rad/s].
+    /// Winch speeds q_dot \[rad/s\].
     pub winch_speeds: CableVector,
 }
 
@@ -176,7 +176,7 @@ pub struct Plant {
     config: PlantConfig,
     time: f64,
     state: PlantState,
-    /// Step the error control proposes next [s].
+    /// Step the error control proposes next \[s\].
     step_hint: f64,
     stats: Statistics,
     /// The state derivative [`Plant::outputs`] computed last: the first stage
@@ -376,22 +376,22 @@ impl Plant {
         &self.config
     }
 
-    /// Current time [s].
+    /// Current time \[s\].
     pub fn time(&self) -> f64 {
         self.time
     }
 
-    /// Sets the current time [s] (the master's start time).
+    /// Sets the current time \[s\] (the master's start time).
     pub fn set_time(&mut self, t: f64) {
         self.time = t;
     }
 
-    /// Pose [m, rad].
+    /// Pose \[m, rad\].
     pub fn pose(&self) -> Vector6<f64> {
         self.state.fixed_rows::<6>(0).into_owned()
     }
 
-    /// Pose rates [m/s, rad/s].
+    /// Pose rates \[m/s, rad/s\].
     pub fn velocity(&self) -> Vector6<f64> {
         self.state.fixed_rows::<6>(6).into_owned()
     }
@@ -415,7 +415,7 @@ impl Plant {
         }
     }
 
-    /// Outputs at the current time for the inputs `torque` [N m] and `disturbance` [N, N m].
+    /// Outputs at the current time for the inputs `torque` \[N m\] and `disturbance` \[N, N m\].
     pub fn outputs(
         &self,
         torque: &CableVector,
@@ -496,7 +496,7 @@ impl Plant {
         self.stats = snapshot.stats;
     }
 
-    /// Advances from the current time by `h` [s] with the inputs held constant.
+    /// Advances from the current time by `h` \[s\] with the inputs held constant.
     /// On error the plant is left unchanged.
     pub fn step(
         &mut self,

@@ -13,7 +13,7 @@ pub const CABLES: usize = 8;
 pub const DOF: usize = 6;
 /// Number of platform inertial parameters, eq. (13).
 pub const PLATFORM_PARAMETERS: usize = 10;
-/// Number of dynamic parameters chi = [chi_p; I_a; F_v; F_c] (10 + 3 * 8).
+/// Number of dynamic parameters chi = \[chi_p; I_a; F_v; F_c\] (10 + 3 * 8).
 pub const PARAMETERS: usize = PLATFORM_PARAMETERS + 3 * CABLES;
 
 /// Vector of the 8 cable (or winch) quantities.
@@ -24,17 +24,17 @@ pub type ParameterVector = SVector<f64, PARAMETERS>;
 /// Cable attach points (Table 1).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Geometry {
-    /// Exit points A_i of the cables on the base, in the base frame R_b [m].
+    /// Exit points A_i of the cables on the base, in the base frame R_b \[m\].
     pub base_points: [Vector3<f64>; CABLES],
-    /// Attach points B_i on the platform, in the platform frame R_p [m].
+    /// Attach points B_i on the platform, in the platform frame R_p \[m\].
     pub platform_points: [Vector3<f64>; CABLES],
 }
 
 /// Platform inertial parameters in the order of eq. (13):
-/// chi_p = [XX XY XZ YY YZ ZZ MX MY MZ M].
+/// chi_p = \[XX XY XZ YY YZ ZZ MX MY MZ M\].
 ///
 /// The inertia tensor is taken about the origin of R_p and expressed in R_p
-/// [kg m^2]; MS = M S is the first moment [kg m]; M is the mass [kg].
+/// \[kg m^2\]; MS = M S is the first moment \[kg m\]; M is the mass \[kg\].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InertialParameters(pub SVector<f64, PLATFORM_PARAMETERS>);
 
@@ -57,18 +57,18 @@ impl InertialParameters {
         Self(SVector::from([xx, xy, xz, yy, yz, zz, mx, my, mz, m]))
     }
 
-    /// Inertia tensor I_p about the platform origin, in R_p [kg m^2].
+    /// Inertia tensor I_p about the platform origin, in R_p \[kg m^2\].
     pub fn inertia(&self) -> nalgebra::Matrix3<f64> {
         let c = &self.0;
         nalgebra::Matrix3::new(c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5])
     }
 
-    /// First moment MS = M S in R_p [kg m].
+    /// First moment MS = M S in R_p \[kg m\].
     pub fn first_moment(&self) -> Vector3<f64> {
         Vector3::new(self.0[6], self.0[7], self.0[8])
     }
 
-    /// Mass M [kg].
+    /// Mass M \[kg\].
     pub fn mass(&self) -> f64 {
         self.0[9]
     }
@@ -77,22 +77,22 @@ impl InertialParameters {
 /// Winch parameters, one entry per cable (Table 3).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WinchParameters {
-    /// Inertia of motor, drum and other rotating parts, I_a [kg m^2].
+    /// Inertia of motor, drum and other rotating parts, I_a \[kg m^2\].
     pub inertia: CableVector,
-    /// Viscous friction coefficient F_v [N m s / rad].
+    /// Viscous friction coefficient F_v \[N m s / rad\].
     pub viscous: CableVector,
-    /// Coulomb (dry) friction torque F_c [N m].
+    /// Coulomb (dry) friction torque F_c \[N m\].
     pub coulomb: CableVector,
-    /// Transmission ratio r = l / q from winch angle to cable length [m/rad].
+    /// Transmission ratio r = l / q from winch angle to cable length \[m/rad\].
     pub ratio: CableVector,
 }
 
-/// Admissible cable tensions t_min <= t <= t_max [N].
+/// Admissible cable tensions t_min <= t <= t_max \[N\].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TensionLimits {
-    /// Lower limit t_min [N].
+    /// Lower limit t_min \[N\].
     pub min: f64,
-    /// Upper limit t_max [N].
+    /// Upper limit t_max \[N\].
     pub max: f64,
 }
 
@@ -109,9 +109,9 @@ pub struct RobotParameters {
     pub winches: WinchParameters,
     /// Tension limits.
     pub tension_limits: TensionLimits,
-    /// Gravity acceleration vector in R_b [m/s^2] (-9.81 along z).
+    /// Gravity acceleration vector in R_b \[m/s^2\] (-9.81 along z).
     pub gravity: Vector3<f64>,
-    /// Width of the smooth Coulomb friction sign, in winch speed [rad/s]:
+    /// Width of the smooth Coulomb friction sign, in winch speed \[rad/s\]:
     /// sign(q_dot) is replaced by tanh(q_dot / friction_speed). See docs/model.md.
     pub friction_speed: f64,
 }
@@ -119,15 +119,15 @@ pub struct RobotParameters {
 /// Gains of the adaptive non-singular terminal sliding mode controller (Table 6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ControllerGains {
-    /// beta > 0 of the sliding surface (36) [s^gamma / m^(gamma-1), per DOF unit].
+    /// beta > 0 of the sliding surface (36) \[s^gamma / m^(gamma-1), per DOF unit\].
     pub beta: f64,
     /// gamma in (1, 2) of the sliding surface (36).
     pub gamma: f64,
     /// rho in (0, 1) of the reaching law (51).
     pub rho: f64,
-    /// K1 = diag(k1) of the reaching law [N/m or N m/rad].
+    /// K1 = diag(k1) of the reaching law \[N/m or N m/rad\].
     pub k1: Vector6<f64>,
-    /// K2 = diag(k2) of the reaching law [N/m^rho or N m/rad^rho].
+    /// K2 = diag(k2) of the reaching law \[N/m^rho or N m/rad^rho\].
     pub k2: Vector6<f64>,
     /// Adaptation gains Lambda = diag(lambda), in the order of chi.
     pub lambda: ParameterVector,
@@ -136,11 +136,11 @@ pub struct ControllerGains {
 /// Trajectory specification (Tables 4 and 5).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrajectorySpec {
-    /// Poses x_0 .. x_11 [m, rad] visited in order, at rest at each one.
+    /// Poses x_0 .. x_11 \[m, rad\] visited in order, at rest at each one.
     pub poses: Vec<Vector6<f64>>,
-    /// Maximum velocity per DOF, K_v [m/s, rad/s].
+    /// Maximum velocity per DOF, K_v \[m/s, rad/s\].
     pub max_velocity: Vector6<f64>,
-    /// Maximum acceleration per DOF, K_a [m/s^2, rad/s^2].
+    /// Maximum acceleration per DOF, K_a \[m/s^2, rad/s^2\].
     pub max_acceleration: Vector6<f64>,
 }
 
@@ -193,10 +193,10 @@ pub fn cogiro_winches() -> WinchParameters {
     }
 }
 
-/// Default width of the smooth Coulomb sign [rad/s] (about 1.1 mm/s of cable).
+/// Default width of the smooth Coulomb sign \[rad/s\] (about 1.1 mm/s of cable).
 pub const DEFAULT_FRICTION_SPEED: f64 = 0.05;
 
-/// The plant's parameters: Tables 1-3, t in [0, 5000] N, g = 9.81 m/s^2 along -z.
+/// The plant's parameters: Tables 1-3, t in \[0, 5000\] N, g = 9.81 m/s^2 along -z.
 pub fn cogiro_robot() -> RobotParameters {
     RobotParameters {
         geometry: cogiro_geometry(),

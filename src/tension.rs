@@ -3,8 +3,8 @@
 //! # Problem
 //!
 //! The wrench matrix W = -J^T (6 x 8, see `kinematics::CableState::wrench_matrix`)
-//! maps cable tensions t [N] to the generalised force w = W t on the platform
-//! [N, N m per rad of Euler angle]. Every solution of W t = w is
+//! maps cable tensions t \[N\] to the generalised force w = W t on the platform
+//! \[N, N m per rad of Euler angle\]. Every solution of W t = w is
 //!
 //! ```text
 //! t = t_p + N lambda,   t_p = W^+ w,   lambda in R^2,
@@ -38,7 +38,7 @@
 //!    vertex), or, if the area is below [`DEGENERATE_AREA`] times its squared
 //!    diameter, the midpoint of its two farthest vertices (the midpoint of a
 //!    segment, the point itself for a point).
-//! 5. t = t_p + N lambda, clamped into [t_min, t_max] (the clamp only removes
+//! 5. t = t_p + N lambda, clamped into \[t_min, t_max\] (the clamp only removes
 //!    the tolerance of step 3 and rounding).
 //!
 //! The area centroid is affine-equivariant, so the tensions do not depend on
@@ -122,14 +122,14 @@ pub enum TensionStatus {
 /// Result of a tension distribution. Always finite.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TensionSolution {
-    /// Cable tensions t [N], always within [t_min, t_max] (when the limits are valid).
+    /// Cable tensions t \[N\], always within \[t_min, t_max\] (when the limits are valid).
     pub tensions: CableVector,
     /// See [`TensionStatus`].
     pub status: TensionStatus,
-    /// |W t - w| (Euclidean) [N, N m]; `f64::INFINITY` when W or w is not finite.
+    /// |W t - w| (Euclidean) \[N, N m\]; `f64::INFINITY` when W or w is not finite.
     pub wrench_residual: f64,
     /// Null-space coordinates lambda of t = t_p + N lambda in the basis used
-    /// [N per unit of the basis vectors]; zero unless Feasible or Saturated.
+    /// \[N per unit of the basis vectors\]; zero unless Feasible or Saturated.
     pub lambda: Vector2<f64>,
 }
 
@@ -149,9 +149,9 @@ pub enum TensionError {
     /// t_min > t_max or a limit is not finite.
     #[error("invalid tension limits: min {min} N, max {max} N")]
     InvalidLimits {
-        /// t_min [N].
+        /// t_min \[N\].
         min: f64,
-        /// t_max [N].
+        /// t_max \[N\].
         max: f64,
     },
     /// W is rank-deficient (singular pose).
@@ -183,7 +183,7 @@ fn all_finite<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> bool {
 /// Householder QR factorisation W^T = Q R: Q = H_0 H_1 ... H_5 (8 x 8,
 /// orthogonal), R (8 x 6) upper triangular. Then W = R^T Q^T, so
 ///
-/// * t_p = W^+ w = Q [R_6^-T w; 0; 0] (R_6 the top 6 x 6 block),
+/// * t_p = W^+ w = Q \[R_6^-T w; 0; 0\] (R_6 the top 6 x 6 block),
 /// * the last two columns of Q are an orthonormal basis of ker W.
 ///
 /// W W^T = R_6^T R_6, so |R_kk| are the diagonal of the Cholesky factor of
@@ -280,7 +280,7 @@ impl Householder {
         y
     }
 
-    /// t_p = W^+ w and the basis N = [Q e_7, Q e_8] in one pass over Q.
+    /// t_p = W^+ w and the basis N = \[Q e_7, Q e_8\] in one pass over Q.
     fn particular_and_basis(&self, wrench: &Vector6<f64>) -> (CableVector, NullSpaceBasis) {
         let mut x = [[0.0; CABLES]; 3];
         x[0] = self.forward(wrench);
@@ -291,7 +291,7 @@ impl Householder {
         (CableVector::from(x[0]), basis)
     }
 
-    /// t_p = W^+ w = Q [y; 0; 0].
+    /// t_p = W^+ w = Q \[y; 0; 0\].
     fn particular(&self, wrench: &Vector6<f64>) -> CableVector {
         let mut x = [self.forward(wrench)];
         self.apply_q(&mut x);
@@ -309,7 +309,7 @@ impl Householder {
     }
 }
 
-/// The minimum-norm solution t_p = W^+ w = W^T (W W^T)^-1 w of W t = w [N],
+/// The minimum-norm solution t_p = W^+ w = W^T (W W^T)^-1 w of W t = w \[N\],
 /// computed from a Householder QR of W^T.
 pub fn particular_solution(
     wrench_matrix: &WrenchMatrix,
@@ -345,7 +345,7 @@ pub struct FeasiblePolygon {
 }
 
 impl FeasiblePolygon {
-    /// The axis-aligned box [lo_x, hi_x] x [lo_y, hi_y] (empty if lo > hi).
+    /// The axis-aligned box \[lo_x, hi_x\] x \[lo_y, hi_y\] (empty if lo > hi).
     pub fn from_box(lo: Vector2<f64>, hi: Vector2<f64>) -> Self {
         let mut vertices = [Vector2::zeros(); POLYGON_CAPACITY];
         if lo.x.is_nan()
@@ -469,7 +469,7 @@ impl FeasiblePolygon {
     }
 }
 
-/// Tension scale used by the tolerances [N].
+/// Tension scale used by the tolerances \[N\].
 fn tension_scale(tp: &CableVector, limits: &TensionLimits) -> f64 {
     limits
         .min
@@ -480,7 +480,7 @@ fn tension_scale(tp: &CableVector, limits: &TensionLimits) -> f64 {
 }
 
 /// The feasible polygon {lambda : t_min <= t_p + N lambda <= t_max}, each
-/// bound relaxed by `tolerance` [N]. Empty when infeasible. `N` must have
+/// bound relaxed by `tolerance` \[N\]. Empty when infeasible. `N` must have
 /// full column rank (else the result is empty).
 pub fn feasible_polygon(
     particular: &CableVector,
@@ -647,8 +647,8 @@ fn solve(
 /// Tension distribution of eq. (25) by the feasible-polygon centroid method
 /// (module docs), with the null-space basis of [`null_space_basis`].
 ///
-/// `wrench_matrix` is W = -J^T, `wrench` the generalised force w [N, N m]
-/// the cables must produce (W t = w), `limits` the admissible tensions [N].
+/// `wrench_matrix` is W = -J^T, `wrench` the generalised force w \[N, N m\]
+/// the cables must produce (W t = w), `limits` the admissible tensions \[N\].
 /// Never panics, never returns NaN; allocation-free.
 pub fn distribute(
     wrench_matrix: &WrenchMatrix,
@@ -705,7 +705,7 @@ pub fn distribute_with_basis(
 /// ```
 ///
 /// solved by the Clarabel interior-point solver in the scaled variable
-/// s = (t - t_mid) / h, h = (t_max - t_min) / 2, so that s is in [-1, 1].
+/// s = (t - t_mid) / h, h = (t_max - t_min) / 2, so that s is in \[-1, 1\].
 /// `Ok(Some(t))` for a feasible wrench, `Ok(None)` when the solver certifies
 /// infeasibility, `Err` for bad input or a solver failure.
 pub fn general_qp(

@@ -1,6 +1,6 @@
 //! Point-to-point reference trajectory through the poses of Table 4.
 //!
-//! Consecutive poses x_k, x_{k+1} [m, rad] are joined by a rest-to-rest
+//! Consecutive poses x_k, x_{k+1} \[m, rad\] are joined by a rest-to-rest
 //! quintic segment
 //!
 //! ```text
@@ -33,9 +33,9 @@ use thiserror::Error;
 
 use crate::preset::TrajectorySpec;
 
-/// Peak of s'(tau) on [0, 1]: s'(1/2) = 15/8.
+/// Peak of s'(tau) on \[0, 1\]: s'(1/2) = 15/8.
 pub const PEAK_VELOCITY_FACTOR: f64 = 15.0 / 8.0;
-/// Peak of |s''(tau)| on [0, 1]: 10 / sqrt(3), at tau = 1/2 -+ sqrt(3)/6.
+/// Peak of |s''(tau)| on \[0, 1\]: 10 / sqrt(3), at tau = 1/2 -+ sqrt(3)/6.
 pub const PEAK_ACCELERATION_FACTOR: f64 = 5.773_502_691_896_258; // 10 / sqrt(3)
 
 /// Why a [`TrajectorySpec`] cannot be turned into a [`Trajectory`].
@@ -52,7 +52,7 @@ pub enum TrajectoryError {
     InvalidVelocityLimit {
         /// DOF index 0..6 (x y z phi theta psi).
         dof: usize,
-        /// The offending value [m/s or rad/s].
+        /// The offending value \[m/s or rad/s\].
         value: f64,
     },
     /// An acceleration limit is not finite and positive.
@@ -60,7 +60,7 @@ pub enum TrajectoryError {
     InvalidAccelerationLimit {
         /// DOF index 0..6 (x y z phi theta psi).
         dof: usize,
-        /// The offending value [m/s^2 or rad/s^2].
+        /// The offending value \[m/s^2 or rad/s^2\].
         value: f64,
     },
 }
@@ -68,26 +68,26 @@ pub enum TrajectoryError {
 /// Reference pose, pose rate and pose acceleration at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrajectorySample {
-    /// x [m, rad].
+    /// x \[m, rad\].
     pub position: Vector6<f64>,
-    /// x_dot [m/s, rad/s] (Euler-angle rates, not the angular velocity).
+    /// x_dot \[m/s, rad/s\] (Euler-angle rates, not the angular velocity).
     pub velocity: Vector6<f64>,
-    /// x_ddot [m/s^2, rad/s^2].
+    /// x_ddot \[m/s^2, rad/s^2\].
     pub acceleration: Vector6<f64>,
 }
 
 /// The whole multi-segment trajectory, built once, sampled without allocation.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Trajectory {
-    /// The poses x_0 .. x_{n-1} [m, rad].
+    /// The poses x_0 .. x_{n-1} \[m, rad\].
     poses: Vec<Vector6<f64>>,
-    /// T_k of segment k, from pose k to pose k+1 [s].
+    /// T_k of segment k, from pose k to pose k+1 \[s\].
     durations: Vec<f64>,
-    /// arrival[k] = time at which pose k is reached [s]; arrival[0] = 0.
+    /// arrival\[k\] = time at which pose k is reached \[s\]; arrival\[0\] = 0.
     arrival: Vec<f64>,
 }
 
-/// s, s' and s'' of the quintic rest-to-rest profile at tau in [0, 1].
+/// s, s' and s'' of the quintic rest-to-rest profile at tau in \[0, 1\].
 fn profile(tau: f64) -> (f64, f64, f64) {
     let t2 = tau * tau;
     let t3 = t2 * tau;
@@ -97,7 +97,7 @@ fn profile(tau: f64) -> (f64, f64, f64) {
     (s, ds, dds)
 }
 
-/// Smallest duration [s] of a rest-to-rest quintic for the step `dq` [m, rad]
+/// Smallest duration \[s\] of a rest-to-rest quintic for the step `dq` \[m, rad\]
 /// within the velocity and acceleration limits (all DOFs synchronised).
 pub fn minimal_duration(
     dq: &Vector6<f64>,
@@ -156,28 +156,28 @@ impl Trajectory {
         })
     }
 
-    /// Total duration [s]: arrival time of the last pose.
+    /// Total duration \[s\]: arrival time of the last pose.
     pub fn duration(&self) -> f64 {
         self.arrival[self.arrival.len() - 1]
     }
 
-    /// Time [s] at which pose `pose_index` is reached (0 for pose 0). Indices
+    /// Time \[s\] at which pose `pose_index` is reached (0 for pose 0). Indices
     /// past the last pose give the total duration.
     pub fn arrival_time(&self, pose_index: usize) -> f64 {
         self.arrival[pose_index.min(self.arrival.len() - 1)]
     }
 
-    /// Durations T_k [s] of the segments (segment k joins pose k and pose k+1).
+    /// Durations T_k \[s\] of the segments (segment k joins pose k and pose k+1).
     pub fn segment_durations(&self) -> &[f64] {
         &self.durations
     }
 
-    /// The poses the trajectory visits [m, rad].
+    /// The poses the trajectory visits \[m, rad\].
     pub fn poses(&self) -> &[Vector6<f64>] {
         &self.poses
     }
 
-    /// Reference at time `t` [s]. Before 0 (and for a NaN `t`) it holds x_0,
+    /// Reference at time `t` \[s\]. Before 0 (and for a NaN `t`) it holds x_0,
     /// after [`Self::duration`] the last pose, at rest. Allocation-free.
     pub fn sample(&self, t: f64) -> TrajectorySample {
         let at_rest = |position: Vector6<f64>| TrajectorySample {

@@ -30,7 +30,7 @@ fn six(range: f64) -> impl Strategy<Value = Vector6<f64>> {
 
 /// Newton-Euler written about the centre of mass, independently of the
 /// regressor's origin-based form: F = M a_G, N_G = I_G alpha + omega x I_G omega,
-/// with I_G = I_p + M [S]x [S]x (the parallel-axis theorem of section 2.2).
+/// with I_G = I_p + M \[S\]x \[S\]x (the parallel-axis theorem of section 2.2).
 fn newton_euler_about_com(
     params: &InertialParameters,
     pose: &Vector6<f64>,

@@ -7,7 +7,7 @@ use nalgebra::SVector;
 
 type V2 = SVector<f64, 2>;
 
-/// Undamped oscillator y'' = -w^2 y as [y, y']: y(t) = cos(w t) from [1, 0].
+/// Undamped oscillator y'' = -w^2 y as \[y, y'\]: y(t) = cos(w t) from \[1, 0\].
 fn oscillator(w: f64) -> impl FnMut(f64, &V2) -> Result<V2, ()> {
     move |_t, y| Ok(V2::new(y[1], -w * w * y[0]))
 }

@@ -59,7 +59,7 @@ fn wrench_matrix(pose: &Vector6<f64>) -> WrenchMatrix {
     CableState::new(&cogiro_geometry(), pose).wrench_matrix()
 }
 
-/// W at x0 built by hand from Table 1: row i of J is [u_i^T, (b_i x u_i)^T] (R = T = I).
+/// W at x0 built by hand from Table 1: row i of J is \[u_i^T, (b_i x u_i)^T\] (R = T = I).
 fn hand_wrench_matrix_x0() -> WrenchMatrix {
     let g = cogiro_geometry();
     let p = x0().fixed_rows::<3>(0).into_owned();
@@ -76,7 +76,7 @@ fn hand_wrench_matrix_x0() -> WrenchMatrix {
     w
 }
 
-/// Basis of ker W by an independent method: W = [W_d W_c], N = [-W_d^-1 W_c; I_2].
+/// Basis of ker W by an independent method: W = \[W_d W_c\], N = \[-W_d^-1 W_c; I_2\].
 fn eliminated_basis(w: &WrenchMatrix) -> NullSpaceBasis {
     let wd = w.fixed_columns::<6>(0).into_owned();
     let wc = w.fixed_columns::<2>(6).into_owned();
@@ -189,7 +189,7 @@ fn tensions_independent_of_null_space_basis() {
     assert!(checked > 250, "too few feasible cases: {checked}");
 }
 
-/// Random full-rank 6 x m matrix with entries in [-1, 1].
+/// Random full-rank 6 x m matrix with entries in \[-1, 1\].
 fn random_matrix(rng: &mut Rng, m: usize) -> DMatrix<f64> {
     DMatrix::from_fn(6, m, |_, _| rng.uniform(-1.0, 1.0))
 }

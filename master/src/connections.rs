@@ -121,7 +121,7 @@ pub(crate) fn strip_comment(line: &str) -> &str {
     }
 }
 
-/// Split `name[1,2]` into (`name`, [1, 2]); `None` for a name without a trailing index.
+/// Split `name[1,2]` into (`name`, \[1, 2\]); `None` for a name without a trailing index.
 pub fn split_index(name: &str) -> Option<(&str, Vec<i64>)> {
     let open = name.rfind('[')?;
     let inner = name.strip_suffix(']')?.get(open + 1..)?;

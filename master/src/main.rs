@@ -1,4 +1,7 @@
 //! `cosim`: command-line front end of the co-simulation master.
+// The doc comments of the argument structs are the `--help` text, written for
+// a terminal (`[s]`, `<case>`), not for rustdoc.
+#![allow(rustdoc::broken_intra_doc_links, rustdoc::invalid_html_tags)]
 
 use std::io::IsTerminal;
 use std::path::PathBuf;

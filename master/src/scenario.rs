@@ -161,9 +161,9 @@ pub fn workspace_path(rel: &str) -> PathBuf {
 pub struct Scenario {
     pub case: Case,
     pub preset: GainPreset,
-    /// Communication step [s] (default 1e-3).
+    /// Communication step \[s\] (default 1e-3).
     pub step: f64,
-    /// Stop time [s]; `None` = controller's `trajectory_duration` + 2 s.
+    /// Stop time \[s\]; `None` = controller's `trajectory_duration` + 2 s.
     pub stop: Option<f64>,
     /// Plant FMU (default `build/fmus/cogiro_plant.fmu`).
     pub plant_fmu: PathBuf,
@@ -206,7 +206,7 @@ pub struct RunResult {
     pub info: RunInfo,
     /// The figures of merit.
     pub summary: Summary,
-    /// Controller's `arrival_time[1..12]` [s] (arrival at x0 .. x11).
+    /// Controller's `arrival_time[1..12]` \[s\] (arrival at x0 .. x11).
     pub arrival_times: Vec<f64>,
 }
 

@@ -2,10 +2,10 @@
 //!
 //! Definitions (every communication point counts, time first):
 //! - **position error** `|e_p|`: Euclidean norm of `controller.tracking_error[1..3]`
-//!   (x, y, z of e = x - x_d) at each point; max and RMS over all points [mm];
+//!   (x, y, z of e = x - x_d) at each point; max and RMS over all points \[mm\];
 //! - **orientation error**: the largest `|controller.tracking_error[4..6]|` (the
-//!   three angle errors) over all points [deg];
-//! - **tension range**: min and max of every `plant.tension[i]` over all points [N];
+//!   three angle errors) over all points \[deg\];
+//! - **tension range**: min and max of every `plant.tension[i]` over all points \[N\];
 //! - **time at the limits**: each point stands for the interval up to the next one
 //!   (sample and hold); the time at the lower (upper) limit is the total length of
 //!   the intervals where some plant tension is `<= t_min + 1 N` (`>= t_max - 1 N`);
@@ -27,11 +27,11 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::recorder::Recorder;
 
-/// Error threshold of the recovery time [m].
+/// Error threshold of the recovery time \[m\].
 pub const RECOVERY_THRESHOLD: f64 = 1e-3;
-/// Length of the window after a load change [s].
+/// Length of the window after a load change \[s\].
 pub const LOAD_CHANGE_WINDOW: f64 = 2.0;
-/// Distance from a tension limit that counts as "at the limit" [N].
+/// Distance from a tension limit that counts as "at the limit" \[N\].
 pub const LIMIT_BAND: f64 = 1.0;
 
 /// What the summary needs besides the recorded series.
@@ -41,21 +41,21 @@ pub struct RunInfo {
     pub case: String,
     /// Gain preset label (`paper`, `tuned`, or a file stem).
     pub preset: String,
-    /// Communication step [s].
+    /// Communication step \[s\].
     pub step: f64,
-    /// Start and stop time [s].
+    /// Start and stop time \[s\].
     pub start: f64,
     pub stop: f64,
-    /// Controller's tension limits [N].
+    /// Controller's tension limits \[N\].
     pub t_min: f64,
     pub t_max: f64,
     /// Plant's payload schedule.
     pub payload_enabled: bool,
     pub payload_attach_time: f64,
     pub payload_release_time: f64,
-    /// Controller's `trajectory_duration` [s].
+    /// Controller's `trajectory_duration` \[s\].
     pub trajectory_duration: f64,
-    /// Wall-clock time of the run [s] (0 if unknown).
+    /// Wall-clock time of the run \[s\] (0 if unknown).
     pub wall_time: f64,
 }
 
@@ -64,15 +64,15 @@ pub struct RunInfo {
 pub struct LoadChange {
     /// `attach` or `release`.
     pub kind: String,
-    /// Instant of the change [s].
+    /// Instant of the change \[s\].
     pub time: f64,
-    /// End of the window examined [s].
+    /// End of the window examined \[s\].
     pub window_end: f64,
-    /// Peak position error in the window [mm] and when it occurred [s].
+    /// Peak position error in the window \[mm\] and when it occurred \[s\].
     pub peak_error_mm: f64,
     pub peak_time: f64,
     /// Time from the change until the error is below 1 mm for good within the
-    /// window [s]; `None` if it is not back below 1 mm at the window's end.
+    /// window \[s\]; `None` if it is not back below 1 mm at the window's end.
     pub recovery_time: Option<f64>,
 }
 
@@ -108,7 +108,7 @@ pub struct Summary {
     /// Points with `plant.slack_cables > 0`.
     pub slack_steps: usize,
     /// Mean of |t_i(t_k+1) - t_i(t_k)| over the cables and the recorded
-    /// steps [N]: a chattering measure (a smooth run moves its tensions by a
+    /// steps \[N\]: a chattering measure (a smooth run moves its tensions by a
     /// small fraction of a newton per millisecond).
     pub mean_tension_change_n: f64,
     /// Non-finite values in the recorded columns (all columns).

@@ -40,7 +40,7 @@ pub const DEFAULT_ESTIMATE_FACTOR: f64 = 0.8;
 
 /// `tension_status` values.
 pub mod status {
-    /// The platform wrench is feasible within [t_min, t_max].
+    /// The platform wrench is feasible within \[t_min, t_max\].
     pub const FEASIBLE: i32 = 0;
     /// Not feasible: the tensions are saturated inside the limits.
     pub const SATURATED: i32 = 1;

@@ -46,13 +46,13 @@ pub fn units() -> Vec<UnitDefinition> {
 /// Which physical quantity a 6-vector over the pose DOFs holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PoseQuantity {
-    /// x y z [m], phi theta psi [rad].
+    /// x y z \[m\], phi theta psi \[rad\].
     Pose,
     /// Their time derivatives.
     Rate,
     /// Their second time derivatives.
     Acceleration,
-    /// A generalised force: force [N], torque [N.m].
+    /// A generalised force: force \[N\], torque \[N.m\].
     Wrench,
     /// No unit (e.g. the sliding variable, which mixes units).
     None,
@@ -122,7 +122,7 @@ pub fn add_dof_array(
     }
 }
 
-/// Unit of each entry of chi = [XX XY XZ YY YZ ZZ MX MY MZ M, Ia[8], Fv[8], Fc[8]].
+/// Unit of each entry of chi = [XX XY XZ YY YZ ZZ MX MY MZ M, Ia\[8\], Fv\[8\], Fc\[8\]].
 pub fn parameter_unit(i: usize) -> &'static str {
     match i {
         0..=5 => "kg.m2",
@@ -180,15 +180,15 @@ pub fn add_parameter_array(
 /// Value references of the geometry parameters.
 #[derive(Clone, Copy, Debug)]
 pub struct GeometryVrs {
-    /// `base_point[i,k]`: exit point A_i on the frame, R_b [m].
+    /// `base_point[i,k]`: exit point A_i on the frame, R_b \[m\].
     pub base_point: VrRange,
-    /// `platform_point[i,k]`: attach point B_i on the platform, R_p [m].
+    /// `platform_point[i,k]`: attach point B_i on the platform, R_p \[m\].
     pub platform_point: VrRange,
-    /// `r[i]`: winch transmission ratio [m/rad].
+    /// `r[i]`: winch transmission ratio \[m/rad\].
     pub ratio: VrRange,
-    /// `g`: gravity acceleration along -z [m/s2].
+    /// `g`: gravity acceleration along -z \[m/s2\].
     pub gravity: u32,
-    /// `friction_speed`: width of the smooth Coulomb sign [rad/s].
+    /// `friction_speed`: width of the smooth Coulomb sign \[rad/s\].
     pub friction_speed: u32,
 }
 

@@ -30,14 +30,14 @@ pub const MODEL_IDENTIFIER: &str = "cogiro_plant";
 
 /// Default relative tolerance of the plant's integrator.
 pub const DEFAULT_TOLERANCE: f64 = 1e-8;
-/// Default absolute tolerance of the plant's integrator [m, rad, m/s, rad/s].
+/// Default absolute tolerance of the plant's integrator \[m, rad, m/s, rad/s\].
 pub const DEFAULT_ABSOLUTE_TOLERANCE: f64 = 1e-9;
 
 /// `solver` = 1: Dormand-Prince 5(4) with error control (the default).
 pub const SOLVER_DORMAND_PRINCE: i32 = 1;
 /// `solver` = 2: Kutta's third-order Runge-Kutta in fixed substeps.
 pub const SOLVER_KUTTA3: i32 = 2;
-/// Default `max_step` of the fixed-step solver [s].
+/// Default `max_step` of the fixed-step solver \[s\].
 pub const DEFAULT_MAX_STEP: f64 = 1e-3;
 
 /// Value references of the plant's variables.

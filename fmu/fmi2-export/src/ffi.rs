@@ -3,12 +3,12 @@
 //! generates in the FMU crate.
 //!
 //! Each function (1) checks the component pointer, (2) runs its body inside
-//! [`guard!`] (a panic becomes `fmi2Error` — `fmi2Fatal` or NULL for the
+//! `guard!` (a panic becomes `fmi2Error` — `fmi2Fatal` or NULL for the
 //! instance-less calls — plus a log message, and never unwinds into C),
 //! (3) turns the importer's pointers into slices and references with the
-//! checking helpers [`slice`], [`slice_mut`] and [`out`] (a NULL pointer is
+//! checking helpers `slice`, `slice_mut` and `out` (a NULL pointer is
 //! logged and refused with `fmi2Error`), and (4) calls the safe
-//! [`Instance`] method, where the state mask is checked.
+//! `Instance` method, where the state mask is checked.
 //!
 //! # Safety (common to every function here)
 //! The caller is an FMI 2.0 importer keeping to the standard's contract:

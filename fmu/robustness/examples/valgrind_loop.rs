@@ -4,7 +4,7 @@
 //! serialize / deserialize / set / free, a refused call (logging), reset,
 //! terminate, free.
 //!
-//! Usage: valgrind_loop [seconds]   (FMUs from build/fmus or $COGIRO_FMU_DIR)
+//! Usage: valgrind_loop \[seconds\]   (FMUs from build/fmus or $COGIRO_FMU_DIR)
 
 use fmi::fmi2::instance::Common;
 use fmu_robustness::*;

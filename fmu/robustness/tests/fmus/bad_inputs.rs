@@ -150,7 +150,7 @@ fn absurd_controller_inputs_never_give_nan() {
 }
 
 /// A wrench the cables cannot produce: the controller saturates the
-/// tensions inside [t_min, t_max], reports it in tension_status and logs a warning.
+/// tensions inside \[t_min, t_max\], reports it in tension_status and logs a warning.
 #[test]
 fn infeasible_wrench_is_saturated_reported_and_warned() {
     let fmu = controller();
