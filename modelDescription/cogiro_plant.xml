@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo cable-driven parallel robot (plant)" guid="{f1653fcc-e20f-59d9-24d0-5cb2a435b9b6}" description="CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo cable-driven parallel robot (plant)" guid="{d64690d6-c320-df2c-c442-3d7320497781}" description="CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="cogiro_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -640,7 +640,7 @@
     <ScalarVariable name="solver" valueReference="193" description="Integrator: 1 = Dormand-Prince 5(4) with error control (tolerance, absolute_tolerance); 2 = Kutta's 3rd-order Runge-Kutta in fixed substeps of at most max_step (faster, no error control)" causality="parameter" variability="fixed">
       <Integer start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="max_step" valueReference="194" description="Largest substep of the fixed-step integrator (solver = 2); must be inside its stability limit, about 1.3 ms for Table 3's winches" causality="parameter" variability="fixed">
+    <ScalarVariable name="max_step" valueReference="194" description="Largest substep of the fixed-step integrator (solver = 2): from 1e-6 s up to its stability limit, about 1.3 ms for Table 3's winches" causality="parameter" variability="fixed">
       <Real start="0.001" unit="s" min="0.0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -234,6 +234,14 @@ where
     // relative slack of 1e-6: t1 - t0 of a 1 ms communication step late in a
     // run differs from 1 ms by round-off, which must not double the work.
     let substeps = (span / max_step * (1.0 - 1e-6)).ceil().max(1.0);
+    // A guard for direct callers (the plant refuses max_step < 1 us): more
+    // substeps than this is a step size that cannot be meant.
+    if substeps.is_nan() || substeps > 1e9 {
+        return Err(IntegrationError::StepSizeUnderflow {
+            time: t0,
+            step: max_step,
+        });
+    }
     let h = span / substeps;
     let mut y = *y0;
     for k in 0..substeps as u64 {

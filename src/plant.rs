@@ -66,6 +66,9 @@ pub enum Solver {
     },
 }
 
+/// Smallest `max_step` \[s\] [`Plant::new`] accepts for [`Solver::Kutta3`].
+pub const MIN_MAX_STEP: f64 = 1e-6;
+
 /// Largest substep \[s\] [`Solver::Kutta3`] accepts for `robot`: 2.5 times the
 /// fastest winch time constant near rest, I_a / (F_c / friction_speed + F_v)
 /// (the smooth Coulomb friction's slope at q_dot = 0 is F_c / friction_speed).
@@ -306,11 +309,13 @@ impl Plant {
             }
         }
         if let Solver::Kutta3 { max_step } = config.solver {
-            if !(max_step > 0.0 && max_step.is_finite()) {
+            // Below a microsecond the fixed-step solver would take a million
+            // substeps per millisecond: the error-controlled one is the tool.
+            if !(max_step >= MIN_MAX_STEP && max_step.is_finite()) {
                 return Err(ControlError::InvalidParameter {
                     name: "max_step".into(),
                     value: max_step,
-                    reason: "must be > 0 and finite",
+                    reason: "must be finite and >= 1e-6 s",
                 }
                 .into());
             }

@@ -189,7 +189,11 @@ fn fixed_step_solver_refuses_an_unstable_substep() {
         err.contains("max_step") && err.contains("stability limit"),
         "{err}"
     );
-    config.solver = Solver::Kutta3 { max_step: 0.0 };
-    let err = cogiro::plant::Plant::new(config).unwrap_err().to_string();
-    assert!(err.contains("max_step"), "{err}");
+    for tiny in [0.0, 1e-9, f64::NAN] {
+        config.solver = Solver::Kutta3 { max_step: tiny };
+        let err = cogiro::plant::Plant::new(config.clone())
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("max_step"), "{err}");
+    }
 }

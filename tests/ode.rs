@@ -157,3 +157,19 @@ fn kutta3_reports_a_blow_up() {
     );
     assert!(r.is_err(), "{r:?}");
 }
+
+#[test]
+fn kutta3_refuses_an_absurd_number_of_substeps() {
+    let mut stats = Statistics::default();
+    let r = integrate_kutta3(
+        oscillator(1.0),
+        0.0,
+        1.0,
+        &V2::new(1.0, 0.0),
+        None,
+        1e-12,
+        &mut stats,
+    );
+    assert!(r.is_err(), "{r:?}");
+    assert_eq!(stats.accepted, 0);
+}

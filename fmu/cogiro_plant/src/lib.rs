@@ -295,7 +295,7 @@ fn build_layout() -> (VariableTable, Vrs) {
             .start(DEFAULT_MAX_STEP)
             .min(0.0)
             .unit("s")
-            .description("Largest substep of the fixed-step integrator (solver = 2); must be inside its stability limit, about 1.3 ms for Table 3's winches"),
+            .description("Largest substep of the fixed-step integrator (solver = 2): from 1e-6 s up to its stability limit, about 1.3 ms for Table 3's winches"),
     );
     let vrs = Vrs {
         torque,

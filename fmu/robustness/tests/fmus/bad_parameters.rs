@@ -232,6 +232,7 @@ fn bad_solver_choices_are_refused_with_a_message() {
         (3, 1e-3, &["solver", "3"]),
         // Above RK3's stability limit for Table 3's winches (1.3 ms).
         (2, 5e-3, &["max_step", "0.005", "stability limit"]),
+        (2, 1e-9, &["max_step", "1e-6"]),
     ];
     for &(choice, step, words) in cases {
         let i = RawInstance::new(&fmu, &b);
