@@ -174,6 +174,10 @@ pub struct KinematicOutputs {
 }
 
 /// The plant: configuration, time and state.
+///
+/// `Send` but not `Sync`: [`Plant::outputs`] keeps the derivative it computed
+/// in a `Cell` for the next step. Give each thread its own plant (clones are
+/// cheap: fixed-size data).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plant {
     config: PlantConfig,

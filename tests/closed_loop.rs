@@ -197,3 +197,12 @@ fn fixed_step_solver_refuses_an_unstable_substep() {
         assert!(err.contains("max_step"), "{err}");
     }
 }
+
+#[test]
+fn plant_and_controller_can_move_to_another_thread() {
+    // Compile-time check: a sweep gives each thread its own plant.
+    fn send<T: Send>() {}
+    send::<cogiro::plant::Plant>();
+    send::<cogiro::control::AdaptiveNtsm>();
+    send::<ClosedLoop>();
+}
