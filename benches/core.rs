@@ -53,7 +53,7 @@ fn bench(c: &mut Criterion) {
     c.bench_function("controller_update", |b| {
         b.iter(|| {
             let out = controller.compute(black_box(t), black_box(&pose), black_box(&velocity));
-            controller.advance(&out, 1e-3);
+            controller.advance(&out, 1e-3).unwrap();
             t += 1e-6;
             out.torque
         })

@@ -10,6 +10,10 @@ cd "$here"
 need=()
 dpkg -s libclang-dev >/dev/null 2>&1 || need+=(libclang-dev)
 command -v valgrind >/dev/null 2>&1 || need+=(valgrind)
+# Debian's own python3 needs python3-venv for `python3 -m venv`; the C
+# compiler builds the variadic test logger of the export layer (cc crate).
+python3 -c 'import ensurepip' >/dev/null 2>&1 || need+=(python3-venv)
+command -v cc >/dev/null 2>&1 || need+=(build-essential)
 if [ ${#need[@]} -gt 0 ]; then
   echo "setup: installing ${need[*]}"
   if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi

@@ -87,7 +87,7 @@ impl ClosedLoop {
     pub fn advance(&mut self, sample: &Sample, h: f64) -> Result<(), ClosedLoopError> {
         self.plant
             .step(&sample.control.torque, &Vector6::zeros(), h)?;
-        self.controller.advance(&sample.control, h);
+        self.controller.advance(&sample.control, h)?;
         self.steps += 1;
         Ok(())
     }

@@ -56,6 +56,9 @@ pub enum ControlError {
     /// The trajectory specification is invalid.
     #[error("trajectory: {0}")]
     Trajectory(#[from] TrajectoryError),
+    /// The adaptation would make the parameter estimate infinite or NaN.
+    #[error("the parameter estimate diverged (not finite)")]
+    EstimateDiverged,
 }
 
 fn invalid(name: impl Into<String>, value: f64, reason: &'static str) -> ControlError {
@@ -100,7 +103,8 @@ fn signed_power(x: f64, p: f64) -> f64 {
 }
 
 /// `x^p` for x >= 0, with a square root for the common p = 1/2 (gamma = 1.5
-/// gives it in the law): `powf` was a quarter of a controller update.
+/// gives it in the law): `powf` was 4.5 % of a whole Case B run in a profile,
+/// about a quarter of the controller's share.
 #[inline]
 fn power(x: f64, p: f64) -> f64 {
     if p == 0.5 {
@@ -292,9 +296,15 @@ impl AdaptiveNtsm {
     }
 
     /// Integrates the adaptation law over `h` \[s\] (explicit Euler with the rate
-    /// of the last update, i.e. the inputs held over the step).
-    pub fn advance(&mut self, output: &ControlOutput, h: f64) {
-        self.chi_hat += output.chi_hat_rate * h;
+    /// of the last update, i.e. the inputs held over the step). A step that
+    /// would make the estimate non-finite is refused and changes nothing.
+    pub fn advance(&mut self, output: &ControlOutput, h: f64) -> Result<(), ControlError> {
+        let next = self.chi_hat + output.chi_hat_rate * h;
+        if !next.iter().all(|v| v.is_finite()) {
+            return Err(ControlError::EstimateDiverged);
+        }
+        self.chi_hat = next;
+        Ok(())
     }
 }
 

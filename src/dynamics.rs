@@ -354,7 +354,7 @@ fn equivalent_inertia(
 /// (reads the lower triangle); None when A is not positive definite.
 ///
 /// Written out for the fixed size: nalgebra's generic `cholesky().solve()`
-/// took a fifth of the plant's right-hand side.
+/// was 20 % of a whole Case B closed-loop run in a profile.
 // Index loops read like the textbook algorithm here.
 #[allow(clippy::needless_range_loop)]
 fn solve_spd(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
@@ -403,9 +403,9 @@ fn solve_spd(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
 
 /// Platform acceleration x_ddot of the rigid-cable robot for motor torques
 /// `torque` \[N m\] and a disturbance wrench `disturbance` = \[f; n\] in R_b
-/// (n about the platform origin) \[N, N m\]; also returns J_dot x_dot, which
-/// the cable tensions need. The integrator's right-hand side: one
-/// Newton-Euler pass for C_eq x_dot + Q_eq, one J_dot x_dot, one Cholesky.
+/// (n about the platform origin) \[N, N m\]. The integrator's right-hand
+/// side: one Newton-Euler pass for C_eq x_dot + Q_eq, one J_dot x_dot, one
+/// Cholesky.
 #[allow(clippy::too_many_arguments)]
 pub fn forward_acceleration(
     robot: &RobotParameters,
@@ -414,9 +414,9 @@ pub fn forward_acceleration(
     velocity: &Vector6<f64>,
     torque: &CableVector,
     disturbance: &Vector6<f64>,
-) -> Result<(Vector6<f64>, CableVector), DynamicsError> {
+) -> Result<Vector6<f64>, DynamicsError> {
     acceleration_and_winch_motion(robot, platform, cables, velocity, torque, disturbance)
-        .map(|(acceleration, jdot_xdot, _)| (acceleration, jdot_xdot))
+        .map(|(acceleration, _, _)| acceleration)
 }
 
 /// [`forward_acceleration`], also returning the winch motion at x_ddot = 0

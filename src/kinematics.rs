@@ -4,7 +4,7 @@
 //! R = Rot(x, phi) Rot(y, theta) Rot(z, psi) of eq. (1). Its time derivative
 //! x_dot holds Euler-angle rates, which are not the angular velocity: the
 //! angular velocity in the base frame is omega = T(phi, theta) [phi_dot
-//! theta_dot psi_dot] (see [`euler_rate_matrix`]). The Jacobian therefore maps
+//! theta_dot psi_dot] (see [`EulerTrig::rate_matrix`]). The Jacobian therefore maps
 //! x_dot, not the twist, to cable speeds: L_dot = J x_dot.
 
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
@@ -12,8 +12,8 @@ use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 use crate::preset::{CableVector, Geometry, CABLES};
 
 /// Sines and cosines of the Euler angles \[phi theta psi\], computed once per
-/// pose: every matrix below is built from them (the trigonometric calls were
-/// a fifth of a plant right-hand side when each function made its own).
+/// pose: every matrix below is built from them (with ten calls per plant
+/// right-hand side, `sin_cos`/`cos` were 7 % of a whole Case B run in a profile).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EulerTrig {
     /// sin(phi).
@@ -97,16 +97,6 @@ impl EulerTrig {
 /// Rotation matrix R_b^p of eq. (1)-(2) from the Euler angles \[phi theta psi\] \[rad\].
 pub fn rotation(angles: &Vector3<f64>) -> Matrix3<f64> {
     EulerTrig::new(angles).rotation()
-}
-
-/// T(phi, theta) with omega = T \[phi_dot theta_dot psi_dot\] (see [`EulerTrig::rate_matrix`]).
-pub fn euler_rate_matrix(angles: &Vector3<f64>) -> Matrix3<f64> {
-    EulerTrig::new(angles).rate_matrix()
-}
-
-/// T_dot(phi, theta) \[phi_dot theta_dot psi_dot\] (see [`EulerTrig::rate_bias`]).
-pub fn euler_rate_bias(angles: &Vector3<f64>, rates: &Vector3<f64>) -> Vector3<f64> {
-    EulerTrig::new(angles).rate_bias(rates)
 }
 
 /// Distance of the orientation from the Euler-angle singularity: |cos(theta)|.

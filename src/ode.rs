@@ -85,6 +85,13 @@ const E5: f64 = -17253.0 / 339200.0;
 const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
 
+/// The right-hand side with its errors tagged with the time of the evaluation.
+fn tag_time<const N: usize, E>(
+    mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+) -> impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>> {
+    move |t, y| f(t, y).map_err(|source| IntegrationError::RightHandSide { time: t, source })
+}
+
 /// Integrates y' = f(t, y) from `t0` to `t1` and returns y(t1).
 ///
 /// `step` is the initial step guess; on return it holds the step the error
@@ -110,7 +117,7 @@ where
 /// result to be the same as [`integrate`]'s.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate_from<const N: usize, E, F>(
-    mut f: F,
+    f: F,
     t0: f64,
     t1: f64,
     y0: &SVector<f64, N>,
@@ -122,9 +129,7 @@ pub fn integrate_from<const N: usize, E, F>(
 where
     F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
 {
-    let mut rhs = |t: f64, y: &SVector<f64, N>| {
-        f(t, y).map_err(|source| IntegrationError::RightHandSide { time: t, source })
-    };
+    let mut rhs = tag_time(f);
     let span = t1 - t0;
     let mut t = t0;
     let mut y = *y0;
@@ -212,7 +217,7 @@ where
 /// reaches |h lambda| = 2.51 on the negative real axis.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate_kutta3<const N: usize, E, F>(
-    mut f: F,
+    f: F,
     t0: f64,
     t1: f64,
     y0: &SVector<f64, N>,
@@ -223,9 +228,7 @@ pub fn integrate_kutta3<const N: usize, E, F>(
 where
     F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
 {
-    let mut rhs = |t: f64, y: &SVector<f64, N>| {
-        f(t, y).map_err(|source| IntegrationError::RightHandSide { time: t, source })
-    };
+    let mut rhs = tag_time(f);
     let span = t1 - t0;
     if span <= 0.0 {
         return Ok(*y0);

@@ -127,22 +127,13 @@ pub enum PlantError {
 /// What the plant shows the outside world at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlantOutputs {
-    /// x \[m, rad\].
-    pub pose: Vector6<f64>,
-    /// x_dot \[m/s, rad/s\].
-    pub velocity: Vector6<f64>,
+    /// Pose, rates, cable and winch positions and speeds: what the state
+    /// alone determines.
+    pub kinematic: KinematicOutputs,
     /// x_ddot \[m/s^2, rad/s^2\].
     pub acceleration: Vector6<f64>,
     /// Cable tensions t \[N\].
     pub tensions: CableVector,
-    /// Cable lengths L \[m\].
-    pub cable_lengths: CableVector,
-    /// Cable speeds L_dot \[m/s\].
-    pub cable_speeds: CableVector,
-    /// Winch angles q = L / r \[rad\].
-    pub winch_angles: CableVector,
-    /// Winch speeds q_dot \[rad/s\].
-    pub winch_speeds: CableVector,
     /// Number of cables whose rigid-cable tension is negative (they would go slack).
     pub slack_cables: u32,
 }
@@ -156,7 +147,7 @@ pub struct PlantSnapshot {
     stats: Statistics,
 }
 
-/// The part of [`PlantOutputs`] that the state alone determines.
+/// The part of [`PlantOutputs`] that the state alone determines (no input).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct KinematicOutputs {
     /// x \[m, rad\].
@@ -235,6 +226,14 @@ impl DerivativeMemo {
             })
             .map(|e| e.derivative)
     }
+}
+
+/// d/dt \[x; x_dot\] = \[x_dot; x_ddot\].
+fn state_derivative(velocity: &Vector6<f64>, acceleration: &Vector6<f64>) -> PlantState {
+    let mut dy = PlantState::zeros();
+    dy.fixed_rows_mut::<6>(0).copy_from(velocity);
+    dy.fixed_rows_mut::<6>(6).copy_from(acceleration);
+    dy
 }
 
 fn check_inertial(name: &str, p: &InertialParameters) -> Result<(), ControlError> {
@@ -432,31 +431,27 @@ impl Plant {
     ) -> Result<PlantOutputs, PlantError> {
         let robot = &self.config.robot;
         let (cables, kinematic) = self.kinematics();
-        let velocity = kinematic.velocity;
         let platform = self.platform_at(self.time);
-        let dynamics = forward_dynamics(robot, platform, &cables, &velocity, torque, disturbance)?;
-        let mut derivative = PlantState::zeros();
-        derivative.fixed_rows_mut::<6>(0).copy_from(&velocity);
-        derivative
-            .fixed_rows_mut::<6>(6)
-            .copy_from(&dynamics.acceleration);
+        let dynamics = forward_dynamics(
+            robot,
+            platform,
+            &cables,
+            &kinematic.velocity,
+            torque,
+            disturbance,
+        )?;
         self.derivative_memo.0.set(Some(Evaluated {
             time: self.time,
             state: self.state,
             torque: *torque,
             disturbance: *disturbance,
             platform: *platform,
-            derivative,
+            derivative: state_derivative(&kinematic.velocity, &dynamics.acceleration),
         }));
         Ok(PlantOutputs {
-            pose: kinematic.pose,
-            velocity,
+            kinematic,
             acceleration: dynamics.acceleration,
             tensions: dynamics.tensions,
-            cable_lengths: kinematic.cable_lengths,
-            cable_speeds: kinematic.cable_speeds,
-            winch_angles: kinematic.winch_angles,
-            winch_speeds: kinematic.winch_speeds,
             slack_cables: dynamics.tensions.iter().filter(|&&t| t < 0.0).count() as u32,
         })
     }
@@ -554,11 +549,12 @@ impl Plant {
             let rhs = |_t: f64, y: &PlantState| -> Result<PlantState, PlantError> {
                 let pose = y.fixed_rows::<6>(0).into_owned();
                 let velocity = y.fixed_rows::<6>(6).into_owned();
-                if orientation_margin(&pose) < MIN_ORIENTATION_MARGIN {
+                let cables = CableState::new(&robot.geometry, &pose);
+                // |cos theta| from the cables' sines and cosines (one cos less).
+                if cables.trig.ct.abs() < MIN_ORIENTATION_MARGIN {
                     return Err(PlantError::NearSingularOrientation { theta: pose[4] });
                 }
-                let cables = CableState::new(&robot.geometry, &pose);
-                let (acceleration, _) = forward_acceleration(
+                let acceleration = forward_acceleration(
                     robot,
                     &platform,
                     &cables,
@@ -566,19 +562,14 @@ impl Plant {
                     torque,
                     disturbance,
                 )?;
-                let mut dy = PlantState::zeros();
-                dy.fixed_rows_mut::<6>(0).copy_from(&velocity);
-                dy.fixed_rows_mut::<6>(6).copy_from(&acceleration);
-                Ok(dy)
+                Ok(state_derivative(&velocity, &acceleration))
             };
             // Same evaluation as in `outputs` (same function, same
-            // arguments), so reusing it changes no bit of the result.
-            let start = if t == self.time {
-                self.derivative_memo
-                    .get(t, &state, torque, disturbance, &platform)
-            } else {
-                None
-            };
+            // arguments), so reusing it changes no bit of the result; the
+            // memo's key (time and state) fails after a payload cut.
+            let start = self
+                .derivative_memo
+                .get(t, &state, torque, disturbance, &platform);
             let integrated = match self.config.solver {
                 Solver::DormandPrince => integrate_from(
                     rhs,

@@ -68,10 +68,7 @@
 //! No heap allocation (fixed-size `nalgebra` types and arrays only; checked
 //! by a counting global allocator in `tests/tension_alloc.rs`, which sees 0
 //! allocations in 1000 feasible and saturated calls). `benches/tension.rs`
-//! measured medians of 0.73 us at x0 with the static wrench, 0.77 us along
-//! the Table 4 poses and 0.82 us for a saturated wrench on the 2-core
-//! development machine under load (the QR is about 0.4 us of it, the polygon
-//! and its centroid about 0.3 us); the general QP takes about 47 us.
+//! times it; the measured figures are in the README (Benchmarks).
 
 use nalgebra::{DMatrix, DVector, Matrix2, SMatrix, Vector2, Vector6};
 use thiserror::Error;

@@ -139,7 +139,7 @@ fn controller_update_does_not_allocate() {
         let t = k as f64 * 0.1;
         let pose = poses[k % poses.len()] + Vector6::repeat(1e-3);
         let out = controller.compute(t, &pose, &Vector6::repeat(0.01));
-        controller.advance(&out, 1e-3);
+        controller.advance(&out, 1e-3).unwrap();
     }
     assert_eq!(
         allocations() - before,

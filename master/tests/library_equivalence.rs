@@ -150,7 +150,7 @@ fn compare(
     let (mut max_pos, mut max_ang, mut max_torque, mut exact) = (0.0f64, 0.0f64, 0.0f64, 0);
     for (k, row) in rec.rows().enumerate() {
         let sample = cl.sample(h).unwrap();
-        let d = Vector6::from_fn(|i, _| (row[pose_cols[i]] - sample.plant.pose[i]).abs());
+        let d = Vector6::from_fn(|i, _| (row[pose_cols[i]] - sample.plant.kinematic.pose[i]).abs());
         max_pos = max_pos.max(d.fixed_rows::<3>(0).amax());
         max_ang = max_ang.max(d.fixed_rows::<3>(3).amax());
         exact += usize::from(d.amax() == 0.0);

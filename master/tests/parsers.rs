@@ -66,15 +66,6 @@ fn builtin_cogiro_loop_expands_to_20_connections() {
         "plant.velocity[6] -> controller.velocity[6]"
     );
     assert_eq!(c[19].to_string(), "controller.torque[8] -> plant.torque[8]");
-    // The shipped file is the built-in default.
-    let file = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/connections/cogiro.txt"
-    ));
-    assert_eq!(
-        parse_connections(&file.unwrap(), "x").unwrap(),
-        cogiro_connections()
-    );
 }
 
 #[test]

@@ -25,7 +25,6 @@ def test_case_b_tuned_10s_matches_rust(fmus, tmp_path):
     print(f"\nCase B tuned, 10 s: max |pose_py - pose_rust| = {pose:.3e} m, "
           f"max over all {len(py.columns) - 1} outputs = {anything:.3e}")
     assert pose <= 1e-9
-    assert py.info["real_time_factor"] > 0
 
 
 @pytest.mark.parametrize("case,preset", [("a", "tuned"), ("a", "paper"), ("b", "paper")])

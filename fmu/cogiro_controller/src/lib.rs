@@ -587,13 +587,9 @@ impl CoSimModel for ControllerFmu {
                 Err(Refusal::Singular(m)) => return Err(ModelError::new(m)),
             },
         };
-        let next = self.controller.chi_hat() + out.chi_hat_rate * h;
-        if !next.iter().all(|v| v.is_finite()) {
-            return Err(ModelError::new(
-                "the parameter estimate diverged (not finite)",
-            ));
-        }
-        self.controller.advance(&out, h);
+        self.controller
+            .advance(&out, h)
+            .map_err(|e| ModelError::new(e.to_string()))?;
         self.time = t + h;
         self.last = None;
         Ok(StepOutcome::Ok)

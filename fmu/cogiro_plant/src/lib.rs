@@ -11,6 +11,7 @@ use cogiro::control::{holding_torques, outside_workspace};
 use cogiro::ode::Tolerance;
 use cogiro::plant::{
     KinematicOutputs, PayloadSchedule, Plant, PlantConfig, PlantError, PlantOutputs, Solver,
+    MIN_MAX_STEP,
 };
 use cogiro::preset::{cogiro_robot, cogiro_trajectory, InertialParameters, CABLES};
 use cogiro::trajectory::Trajectory;
@@ -358,6 +359,17 @@ pub fn config_from_values(values: &Values) -> Result<PlantConfig, ModelError> {
     robot.winches.viscous = read_cable_vector(values, r.fv);
     robot.winches.coulomb = read_cable_vector(values, r.fc);
     read_robot_model(values, &r.geometry, &mut robot);
+    // max_step is checked whichever solver is chosen, so that a bad value
+    // does not lie in wait for a later switch of `solver`; the core checks
+    // it again, with the stability limit, for the fixed-step solver.
+    let max_step = values.real(r.max_step);
+    if !(max_step >= MIN_MAX_STEP && max_step.is_finite()) {
+        return Err(ModelError::bad_value(
+            "max_step",
+            max_step,
+            "must be finite and >= 1e-6 s",
+        ));
+    }
     Ok(PlantConfig {
         robot,
         payload: PayloadSchedule {
@@ -372,19 +384,8 @@ pub fn config_from_values(values: &Values) -> Result<PlantConfig, ModelError> {
             absolute: values.real(r.absolute_tolerance),
         },
         solver: match values.integer(r.solver) {
-            // max_step is checked whichever solver is chosen, so that a bad
-            // value does not lie in wait for a later switch of `solver`.
-            _ if !(values.real(r.max_step) > 0.0 && values.real(r.max_step).is_finite()) => {
-                return Err(ModelError::bad_value(
-                    "max_step",
-                    values.real(r.max_step),
-                    "must be > 0 and finite",
-                ))
-            }
             SOLVER_DORMAND_PRINCE => Solver::DormandPrince,
-            SOLVER_KUTTA3 => Solver::Kutta3 {
-                max_step: values.real(r.max_step),
-            },
+            SOLVER_KUTTA3 => Solver::Kutta3 { max_step },
             other => {
                 return Err(ModelError::bad_value(
                     "solver",
@@ -407,18 +408,7 @@ fn inputs(values: &Values) -> (cogiro::preset::CableVector, Vector6<f64>) {
 impl PlantFmu {
     fn write(values: &mut Values, o: &PlantOutputs, attached: bool) {
         let r = vrs();
-        Self::write_kinematic(
-            values,
-            &KinematicOutputs {
-                pose: o.pose,
-                velocity: o.velocity,
-                cable_lengths: o.cable_lengths,
-                cable_speeds: o.cable_speeds,
-                winch_angles: o.winch_angles,
-                winch_speeds: o.winch_speeds,
-            },
-            attached,
-        );
+        Self::write_kinematic(values, &o.kinematic, attached);
         values.set_reals(r.acceleration.start, o.acceleration.as_slice());
         values.set_reals(r.tension.start, o.tensions.as_slice());
         values.set_integer(r.slack_cables, o.slack_cables as i32);

@@ -385,10 +385,9 @@ impl<M: CoSimModel> Instance<M> {
         }
         for (&vr, x) in vrs.iter().zip(scratch.iter()) {
             if !x.is_finite() {
-                let name = self.table.get(vr).map_or("?", |v| v.name.as_str());
-                return self.fail(&format!(
-                    "fmi2GetReal: variable '{name}' (vr {vr}) is {x}, not a finite number"
-                ));
+                // `get` found every vr in the table.
+                let var = self.table.get(vr).map_or_else(String::new, describe);
+                return self.fail(&format!("fmi2GetReal: {var} is {x}, not a finite number"));
             }
         }
         out.copy_from_slice(scratch);

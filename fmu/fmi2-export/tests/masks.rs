@@ -195,7 +195,6 @@ fn call(f: &Fmu<Faulty>, name: &str, state: fmi2FMUstate, bytes: &[u8]) -> fmi2S
 #[test]
 fn every_function_in_every_state() {
     let (donor, mut state, bytes) = donor();
-    let mut checked = 0;
     for &(name, legal) in EXPECTED {
         for st in STATES.chars() {
             let f = drive(st);
@@ -215,10 +214,8 @@ fn every_function_in_every_state() {
                     f.messages()
                 );
             }
-            checked += 1;
         }
     }
-    assert_eq!(checked, EXPECTED.len() * STATES.len());
     assert_eq!(donor.free_state(&mut state), fmi2OK);
 }
 

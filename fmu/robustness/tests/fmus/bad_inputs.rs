@@ -120,12 +120,8 @@ fn absurd_controller_inputs_never_give_nan() {
         ("pose[1]", 1e300),
     ] {
         let i = RawInstance::ready(&fmu, &b);
-        let last = i.reals(&torque);
         assert!(i.do_step(0.0, 0.01).is_success());
-        let last = {
-            let _ = last;
-            i.reals(&torque)
-        };
+        let last = i.reals(&torque);
         assert_eq!(i.set_reals(&[fmu.vr(name)], &[value]), Status::Ok);
         let (gs, now) = i.get_reals(&torque);
         assert!(
