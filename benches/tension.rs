@@ -1,7 +1,7 @@
 //! Timing of the feasible-polygon tension distribution.
 //!
 //! `cargo bench -p cogiro --bench tension`: `distribute` at x0 with the static
-//! wrench of the 79 kg platform, the same along the 12 poses of Table 4, with
+//! wrench of the 79 kg platform (and `distribute_from_jacobian`), the same along the 12 poses of Table 4, with
 //! a 10 % perturbed wrench, an infeasible (saturated) wrench, and the general
 //! QP for comparison.
 
@@ -10,7 +10,8 @@ use std::hint::black_box;
 use cogiro::kinematics::CableState;
 use cogiro::preset::{cogiro_geometry, cogiro_trajectory, TensionLimits};
 use cogiro::tension::{
-    distribute, feasible_polygon, general_qp, null_space_basis, particular_solution,
+    distribute, distribute_from_jacobian, feasible_polygon, general_qp, null_space_basis,
+    particular_solution,
 };
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{DMatrix, DVector, Vector6};
@@ -33,6 +34,10 @@ fn bench(c: &mut Criterion) {
 
     c.bench_function("distribute/x0_static", |b| {
         b.iter(|| distribute(black_box(&w0), black_box(&weight), black_box(&limits)))
+    });
+    let j0 = CableState::new(&geometry, &x0).jacobian;
+    c.bench_function("distribute_from_jacobian/x0_static", |b| {
+        b.iter(|| distribute_from_jacobian(black_box(&j0), black_box(&weight), black_box(&limits)))
     });
     c.bench_function("distribute/table4_poses_perturbed (per call)", |b| {
         let mut k = 0;

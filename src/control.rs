@@ -22,7 +22,7 @@ use crate::preset::{
     CableVector, ControllerGains, ParameterVector, RobotParameters, TrajectorySpec, CABLES,
     PLATFORM_PARAMETERS,
 };
-use crate::tension::{distribute, TensionStatus};
+use crate::tension::{distribute_from_jacobian, TensionStatus};
 use crate::trajectory::{Trajectory, TrajectoryError, TrajectorySample};
 
 /// Everything the controller is configured with.
@@ -260,11 +260,8 @@ impl AdaptiveNtsm {
             + fc.component_mul(&winch.friction_sign);
 
         let platform_wrench = phi_p * chi_p + u_s;
-        let solution = distribute(
-            &cables.wrench_matrix(),
-            &platform_wrench,
-            &model.tension_limits,
-        );
+        let solution =
+            distribute_from_jacobian(&cables.jacobian, &platform_wrench, &model.tension_limits);
         let torque = ratio.component_mul(&solution.tensions) - winch_torque;
 
         // chi_hat_dot = -beta gamma Lambda Phi^T y with y = |e_dot|^(gamma-1) o s.
@@ -439,7 +436,7 @@ pub fn holding_torques(
     let cables = CableState::new(&model.geometry, pose);
     let zero = Vector6::zeros();
     let weight = crate::dynamics::platform_force(platform, &cables, &zero, &zero, &model.gravity);
-    let solution = distribute(&cables.wrench_matrix(), &weight, &model.tension_limits);
+    let solution = distribute_from_jacobian(&cables.jacobian, &weight, &model.tension_limits);
     (
         model.winches.ratio.component_mul(&solution.tensions),
         solution,

@@ -19,7 +19,7 @@
 //! "A versatile tension distribution algorithm for n-DOF parallel robots
 //! driven by n+2 cables", IEEE T-RO 31(6), 2015.
 //!
-//! # Algorithm ([`distribute`], [`distribute_with_basis`])
+//! # Algorithm ([`distribute`], [`distribute_from_jacobian`], [`distribute_with_basis`])
 //!
 //! 1. Householder QR of W^T = Q R (8 x 8 orthogonal Q): t_p = W^+ w and an
 //!    orthonormal N (last two columns of Q) from one factorisation
@@ -33,7 +33,9 @@
 //!    polygon never has more than 4 + 16 = 20 vertices; they live in a fixed
 //!    array ([`FeasiblePolygon`]). Each bound is relaxed by
 //!    [`FEASIBILITY_TOLERANCE`] times the tension scale so that a polygon that
-//!    degenerates to a segment or a point is not lost to rounding.
+//!    degenerates to a segment or a point is not lost to rounding. A clip
+//!    that would cut nothing returns its input unchanged, so it is skipped
+//!    after a cheaper test of the vertices (most of the 16 cut nothing).
 //! 4. The **area centroid** of the polygon (shoelace formula about its first
 //!    vertex), or, if the area is below [`DEGENERATE_AREA`] times its squared
 //!    diameter, the midpoint of its two farthest vertices (the midpoint of a
@@ -177,6 +179,39 @@ fn all_finite<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> bool {
     m.iter().all(|v| v.is_finite())
 }
 
+/// The rows of W, i.e. the columns of W^T, as plain arrays: the layout the
+/// Householder QR works in (row j of W is -(column j of J), contiguous in
+/// the column-major J of `kinematics::CableState`).
+type WrenchRows = [[f64; CABLES]; DOF];
+
+fn rows_of(wrench_matrix: &WrenchMatrix) -> WrenchRows {
+    std::array::from_fn(|j| std::array::from_fn(|i| wrench_matrix[(j, i)]))
+}
+
+fn rows_of_jacobian(jacobian: &SMatrix<f64, CABLES, DOF>) -> WrenchRows {
+    std::array::from_fn(|j| std::array::from_fn(|i| -jacobian[(i, j)]))
+}
+
+/// W t from the rows of W.
+fn wrench_of(rows: &WrenchRows, tensions: &CableVector) -> Vector6<f64> {
+    Vector6::from_fn(|j, _| {
+        rows[j]
+            .iter()
+            .zip(tensions.iter())
+            .fold(0.0, |sum, (w, t)| sum + w * t)
+    })
+}
+
+/// |W t - w|, `f64::INFINITY` when not finite.
+fn residual(rows: &WrenchRows, tensions: &CableVector, wrench: &Vector6<f64>) -> f64 {
+    let residual = (wrench_of(rows, tensions) - wrench).norm();
+    if residual.is_finite() {
+        residual
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// Householder QR factorisation W^T = Q R: Q = H_0 H_1 ... H_5 (8 x 8,
 /// orthogonal), R (8 x 6) upper triangular. Then W = R^T Q^T, so
 ///
@@ -185,6 +220,10 @@ fn all_finite<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> bool {
 ///
 /// W W^T = R_6^T R_6, so |R_kk| are the diagonal of the Cholesky factor of
 /// W W^T, which is what [`SINGULAR_RATIO`] tests. Plain arrays, no heap.
+///
+/// Each reflector is a separate monomorphised step (`const K`): the loops
+/// over entries K..8 then have constant bounds, which the compiler unrolls
+/// (with a run-time k they cost three times as many instructions).
 struct Householder {
     /// Reflector k: H_k = I - beta_k v_k v_k^T, v_k zero above entry k.
     v: [[f64; CABLES]; DOF],
@@ -194,74 +233,87 @@ struct Householder {
 }
 
 impl Householder {
-    /// Factorises W^T, or `Singular` when W is (numerically) rank-deficient.
-    fn new(w: &WrenchMatrix) -> Result<Self, TensionError> {
-        // a[j] = column j of W^T = row j of W.
-        let mut a = [[0.0; CABLES]; DOF];
-        for (j, col) in a.iter_mut().enumerate() {
-            for (i, x) in col.iter_mut().enumerate() {
-                *x = w[(j, i)];
-            }
-        }
-        let mut v = [[0.0; CABLES]; DOF];
-        let mut beta = [0.0; DOF];
-        let mut r = [[0.0; DOF]; DOF];
-        for k in 0..DOF {
-            let norm = a[k][k..].iter().map(|x| x * x).sum::<f64>().sqrt();
-            // Reflect onto -sign(a_kk) |a_k| e_k to avoid cancellation.
-            let alpha = if a[k][k] >= 0.0 { -norm } else { norm };
-            let mut vk = [0.0; CABLES];
-            vk[k..].copy_from_slice(&a[k][k..]);
-            vk[k] -= alpha;
-            let vv: f64 = vk[k..].iter().map(|x| x * x).sum();
-            let b = if vv > 0.0 { 2.0 / vv } else { 0.0 };
-            r[k][k] = alpha;
-            // All dot products v_k . a_j at once (independent accumulators).
-            let mut dots = [0.0; DOF];
-            for i in k..CABLES {
-                for j in k + 1..DOF {
-                    dots[j] += vk[i] * a[j][i];
-                }
-            }
-            for j in k + 1..DOF {
-                let s = b * dots[j];
-                for i in k..CABLES {
-                    a[j][i] -= s * vk[i];
-                }
-                r[k][j] = a[j][k];
-            }
-            v[k] = vk;
-            beta[k] = b;
-        }
+    /// Factorises W^T (given as the rows of W), or `Singular` when W is
+    /// (numerically) rank-deficient.
+    fn new(mut a: WrenchRows) -> Result<Self, TensionError> {
+        let mut qr = Self {
+            v: [[0.0; CABLES]; DOF],
+            beta: [0.0; DOF],
+            r: [[0.0; DOF]; DOF],
+        };
+        qr.reflect::<0>(&mut a);
+        qr.reflect::<1>(&mut a);
+        qr.reflect::<2>(&mut a);
+        qr.reflect::<3>(&mut a);
+        qr.reflect::<4>(&mut a);
+        qr.reflect::<5>(&mut a);
         let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
-        for (k, row) in r.iter().enumerate() {
+        for (k, row) in qr.r.iter().enumerate() {
             lo = lo.min(row[k].abs());
             hi = hi.max(row[k].abs());
         }
         if hi <= 0.0 || lo < SINGULAR_RATIO * hi {
             return Err(TensionError::Singular);
         }
-        Ok(Self { v, beta, r })
+        Ok(qr)
     }
 
-    /// x_c <- Q x_c = H_0 (H_1 (... H_5 x_c)) for every column c (the
-    /// columns are processed together so their dot products overlap).
-    fn apply_q<const K: usize>(&self, x: &mut [[f64; CABLES]; K]) {
-        for k in (0..DOF).rev() {
-            let vk = &self.v[k];
-            let mut dots = [0.0; K];
-            for i in k..CABLES {
-                for c in 0..K {
-                    dots[c] += vk[i] * x[c][i];
-                }
-            }
-            for c in 0..K {
-                let s = self.beta[k] * dots[c];
-                for i in k..CABLES {
-                    x[c][i] -= s * vk[i];
-                }
+    /// Reflector K: zeroes column K of `a` (= a\[K\]) below its diagonal and
+    /// applies H_K to the columns on its right; stores v_K, beta_K and row K of R.
+    fn reflect<const K: usize>(&mut self, a: &mut WrenchRows) {
+        let norm = a[K][K..].iter().map(|x| x * x).sum::<f64>().sqrt();
+        // Reflect onto -sign(a_KK) |a_K| e_K to avoid cancellation.
+        let alpha = if a[K][K] >= 0.0 { -norm } else { norm };
+        let mut vk = [0.0; CABLES];
+        vk[K..].copy_from_slice(&a[K][K..]);
+        vk[K] -= alpha;
+        let vv: f64 = vk[K..].iter().map(|x| x * x).sum();
+        let b = if vv > 0.0 { 2.0 / vv } else { 0.0 };
+        self.r[K][K] = alpha;
+        // All dot products v_K . a_j at once (independent accumulators).
+        let mut dots = [0.0; DOF];
+        for i in K..CABLES {
+            for j in K + 1..DOF {
+                dots[j] += vk[i] * a[j][i];
             }
         }
+        for j in K + 1..DOF {
+            let s = b * dots[j];
+            for i in K..CABLES {
+                a[j][i] -= s * vk[i];
+            }
+            self.r[K][j] = a[j][K];
+        }
+        self.v[K] = vk;
+        self.beta[K] = b;
+    }
+
+    /// x_c <- H_K x_c for every column c (processed together so that their
+    /// dot products overlap).
+    fn apply_reflector<const K: usize, const C: usize>(&self, x: &mut [[f64; CABLES]; C]) {
+        let vk = &self.v[K];
+        let mut dots = [0.0; C];
+        for i in K..CABLES {
+            for c in 0..C {
+                dots[c] += vk[i] * x[c][i];
+            }
+        }
+        for c in 0..C {
+            let s = self.beta[K] * dots[c];
+            for i in K..CABLES {
+                x[c][i] -= s * vk[i];
+            }
+        }
+    }
+
+    /// x_c <- Q x_c = H_0 (H_1 (... H_5 x_c)) for every column c.
+    fn apply_q<const C: usize>(&self, x: &mut [[f64; CABLES]; C]) {
+        self.apply_reflector::<5, C>(x);
+        self.apply_reflector::<4, C>(x);
+        self.apply_reflector::<3, C>(x);
+        self.apply_reflector::<2, C>(x);
+        self.apply_reflector::<1, C>(x);
+        self.apply_reflector::<0, C>(x);
     }
 
     /// y with R_6^T y = w (forward substitution), padded with two zeros.
@@ -315,7 +367,7 @@ pub fn particular_solution(
     if !all_finite(wrench_matrix) || !all_finite(wrench) {
         return Err(TensionError::NonFinite);
     }
-    Ok(Householder::new(wrench_matrix)?.particular(wrench))
+    Ok(Householder::new(rows_of(wrench_matrix))?.particular(wrench))
 }
 
 /// An orthonormal 8 x 2 basis N of ker W (W N = 0 to about 1e-16 |W|): the
@@ -330,7 +382,7 @@ pub fn null_space_basis(wrench_matrix: &WrenchMatrix) -> Result<NullSpaceBasis, 
     if !all_finite(wrench_matrix) {
         return Err(TensionError::NonFinite);
     }
-    Ok(Householder::new(wrench_matrix)?.null_basis())
+    Ok(Householder::new(rows_of(wrench_matrix))?.null_basis())
 }
 
 /// A convex polygon in the lambda plane with at most [`POLYGON_CAPACITY`]
@@ -342,6 +394,12 @@ pub struct FeasiblePolygon {
 }
 
 impl FeasiblePolygon {
+    /// No vertex.
+    const EMPTY: Self = Self {
+        vertices: [Vector2::new(0.0, 0.0); POLYGON_CAPACITY],
+        len: 0,
+    };
+
     /// The axis-aligned box \[lo_x, hi_x\] x \[lo_y, hi_y\] (empty if lo > hi).
     pub fn from_box(lo: Vector2<f64>, hi: Vector2<f64>) -> Self {
         let mut vertices = [Vector2::zeros(); POLYGON_CAPACITY];
@@ -377,36 +435,53 @@ impl FeasiblePolygon {
         input.clip_into(a, c, self);
     }
 
+    /// Whether some vertex violates a . lambda <= upper, and whether some
+    /// violates -a . lambda <= lower: exactly when [`Self::clip_into`] by
+    /// (a, upper), resp. (-a, lower), would change the polygon (it tests
+    /// a . v - c <= 0, which is a . v <= c, and (-a) . v = -(a . v) exactly).
+    // `!(d <= c)` on purpose: a NaN must count as a cut, as in `clip_into`.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    fn crosses(&self, a: &Vector2<f64>, upper: f64, lower: f64) -> (bool, bool) {
+        let (mut above, mut below) = (false, false);
+        for v in self.vertices() {
+            let d = a.dot(v);
+            above |= !(d <= upper);
+            below |= !(-d <= lower);
+        }
+        (above, below)
+    }
+
     /// Writes into `out` the part of `self` where a . lambda <= c.
     fn clip_into(&self, a: &Vector2<f64>, c: f64, out: &mut Self) {
-        out.len = 0;
         let n = self.len;
-        if n == 0 {
-            return;
-        }
+        // The count lives in a local (not in `out`) so that it stays in a register.
+        let mut len = 0;
         let mut push = |v: Vector2<f64>| {
             // Exact arithmetic never exceeds 4 + 16 vertices; rounding on
             // nearly collinear vertices could, so extra ones are dropped.
-            if out.len < POLYGON_CAPACITY {
-                out.vertices[out.len] = v;
-                out.len += 1;
+            if len < POLYGON_CAPACITY {
+                out.vertices[len] = v;
+                len += 1;
             }
         };
-        let mut prev = self.vertices[n - 1];
-        let mut d_prev = a.dot(&prev) - c;
-        for &cur in &self.vertices[..n] {
-            let d_cur = a.dot(&cur) - c;
-            if d_cur <= 0.0 {
-                if d_prev > 0.0 {
+        if n > 0 {
+            let mut prev = self.vertices[n - 1];
+            let mut d_prev = a.dot(&prev) - c;
+            for &cur in &self.vertices[..n] {
+                let d_cur = a.dot(&cur) - c;
+                if d_cur <= 0.0 {
+                    if d_prev > 0.0 {
+                        push(prev + (cur - prev) * (d_prev / (d_prev - d_cur)));
+                    }
+                    push(cur);
+                } else if d_prev <= 0.0 {
                     push(prev + (cur - prev) * (d_prev / (d_prev - d_cur)));
                 }
-                push(cur);
-            } else if d_prev <= 0.0 {
-                push(prev + (cur - prev) * (d_prev / (d_prev - d_cur)));
+                prev = cur;
+                d_prev = d_cur;
             }
-            prev = cur;
-            d_prev = d_cur;
         }
+        out.len = len;
     }
 
     /// Signed area (positive for counter-clockwise vertices), shoelace formula.
@@ -503,18 +578,33 @@ pub fn feasible_polygon(
     }
     // Enlarge a little so that rounding in the box never cuts the polygon.
     let pad = (hi - lo) * 1e-3 + Vector2::repeat(f64::MIN_POSITIVE);
-    // Double buffer: clip `polygon` into `scratch` and back, no copies.
-    let mut polygon = FeasiblePolygon::from_box(lo - pad, hi + pad);
-    let mut scratch = polygon;
+    // Double buffer: clip `polygon` into `scratch`, then swap the references.
+    let (mut first, mut second) = (
+        FeasiblePolygon::from_box(lo - pad, hi + pad),
+        FeasiblePolygon::EMPTY,
+    );
+    let (mut polygon, mut scratch) = (&mut first, &mut second);
     for i in 0..CABLES {
         let n = Vector2::new(null_basis[(i, 0)], null_basis[(i, 1)]);
-        polygon.clip_into(&n, limits.max + tolerance - particular[i], &mut scratch);
-        scratch.clip_into(&(-n), particular[i] - limits.min + tolerance, &mut polygon);
+        // Cable i: n . lambda <= t_max - t_p,i and -n . lambda <= t_p,i - t_min
+        // (relaxed). Most cables cut nothing, and a clip that cuts nothing
+        // returns its input unchanged: test first, clip only when needed.
+        let upper = limits.max + tolerance - particular[i];
+        let lower = particular[i] - limits.min + tolerance;
+        let (cuts_upper, cuts_lower) = polygon.crosses(&n, upper, lower);
+        if cuts_upper {
+            polygon.clip_into(&n, upper, scratch);
+            std::mem::swap(&mut polygon, &mut scratch);
+        }
+        if cuts_lower {
+            polygon.clip_into(&(-n), lower, scratch);
+            std::mem::swap(&mut polygon, &mut scratch);
+        }
         if polygon.is_empty() {
             break;
         }
     }
-    polygon
+    *polygon
 }
 
 /// Sum of squared bound violations f(lambda), its gradient and (generalised) Hessian.
@@ -596,7 +686,7 @@ fn clamp(t: &CableVector, limits: &TensionLimits) -> CableVector {
 }
 
 fn fallback(
-    wrench_matrix: &WrenchMatrix,
+    rows: &WrenchRows,
     wrench: &Vector6<f64>,
     limits: &TensionLimits,
     status: TensionStatus,
@@ -606,21 +696,16 @@ fn fallback(
     } else {
         CableVector::zeros()
     };
-    let residual = (wrench_matrix * tensions - wrench).norm();
     TensionSolution {
         tensions,
         status,
-        wrench_residual: if residual.is_finite() {
-            residual
-        } else {
-            f64::INFINITY
-        },
+        wrench_residual: residual(rows, &tensions, wrench),
         lambda: Vector2::zeros(),
     }
 }
 
 fn solve(
-    wrench_matrix: &WrenchMatrix,
+    rows: &WrenchRows,
     wrench: &Vector6<f64>,
     tp: &CableVector,
     basis: &NullSpaceBasis,
@@ -636,7 +721,7 @@ fn solve(
     TensionSolution {
         tensions,
         status,
-        wrench_residual: (wrench_matrix * tensions - wrench).norm(),
+        wrench_residual: residual(rows, &tensions, wrench),
         lambda,
     }
 }
@@ -652,14 +737,33 @@ pub fn distribute(
     wrench: &Vector6<f64>,
     limits: &TensionLimits,
 ) -> TensionSolution {
-    if !limits_valid(limits) || !all_finite(wrench_matrix) || !all_finite(wrench) {
-        return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
+    distribute_rows(rows_of(wrench_matrix), wrench, limits)
+}
+
+/// [`distribute`] for W = -J^T given by the cable Jacobian J (8 x 6, as in
+/// `kinematics::CableState`), without forming W: the same result, bit for bit.
+pub fn distribute_from_jacobian(
+    jacobian: &SMatrix<f64, CABLES, DOF>,
+    wrench: &Vector6<f64>,
+    limits: &TensionLimits,
+) -> TensionSolution {
+    distribute_rows(rows_of_jacobian(jacobian), wrench, limits)
+}
+
+fn distribute_rows(
+    rows: WrenchRows,
+    wrench: &Vector6<f64>,
+    limits: &TensionLimits,
+) -> TensionSolution {
+    if !limits_valid(limits) || !rows.iter().flatten().all(|v| v.is_finite()) || !all_finite(wrench)
+    {
+        return fallback(&rows, wrench, limits, TensionStatus::InvalidInput);
     }
-    let Ok(qr) = Householder::new(wrench_matrix) else {
-        return fallback(wrench_matrix, wrench, limits, TensionStatus::Singular);
+    let Ok(qr) = Householder::new(rows) else {
+        return fallback(&rows, wrench, limits, TensionStatus::Singular);
     };
     let (tp, basis) = qr.particular_and_basis(wrench);
-    solve(wrench_matrix, wrench, &tp, &basis, limits)
+    solve(&rows, wrench, &tp, &basis, limits)
 }
 
 /// As [`distribute`] with a caller-supplied basis N of ker W (any full-rank
@@ -672,14 +776,15 @@ pub fn distribute_with_basis(
     null_basis: &NullSpaceBasis,
     limits: &TensionLimits,
 ) -> TensionSolution {
+    let rows = rows_of(wrench_matrix);
     if !limits_valid(limits) || !all_finite(wrench_matrix) || !all_finite(wrench) {
-        return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
+        return fallback(&rows, wrench, limits, TensionStatus::InvalidInput);
     }
-    let Ok(qr) = Householder::new(wrench_matrix) else {
-        return fallback(wrench_matrix, wrench, limits, TensionStatus::Singular);
+    let Ok(qr) = Householder::new(rows) else {
+        return fallback(&rows, wrench, limits, TensionStatus::Singular);
     };
     if !all_finite(null_basis) {
-        return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
+        return fallback(&rows, wrench, limits, TensionStatus::InvalidInput);
     }
     let gram = null_basis.transpose() * null_basis;
     let det = gram.determinant();
@@ -688,10 +793,10 @@ pub fn distribute_with_basis(
         || det <= 1e-20 * gram.trace() * gram.trace()
         || residual > 1e-8 * wrench_matrix.norm() * null_basis.norm()
     {
-        return fallback(wrench_matrix, wrench, limits, TensionStatus::InvalidInput);
+        return fallback(&rows, wrench, limits, TensionStatus::InvalidInput);
     }
     let tp = qr.particular(wrench);
-    solve(wrench_matrix, wrench, &tp, null_basis, limits)
+    solve(&rows, wrench, &tp, null_basis, limits)
 }
 
 /// General tension distribution for any number of cables m >= n (the

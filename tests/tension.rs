@@ -4,9 +4,9 @@
 use cogiro::kinematics::CableState;
 use cogiro::preset::{cogiro_geometry, CableVector, TensionLimits, CABLES};
 use cogiro::tension::{
-    distribute, distribute_with_basis, feasible_polygon, general_qp, null_space_basis,
-    particular_solution, FeasiblePolygon, NullSpaceBasis, TensionError, TensionStatus,
-    WrenchMatrix,
+    distribute, distribute_from_jacobian, distribute_with_basis, feasible_polygon, general_qp,
+    null_space_basis, particular_solution, FeasiblePolygon, NullSpaceBasis, TensionError,
+    TensionStatus, WrenchMatrix,
 };
 use nalgebra::{DMatrix, DVector, Matrix2, SMatrix, Vector2, Vector6};
 use proptest::prelude::*;
@@ -623,4 +623,93 @@ fn static_matrix_helpers_are_consistent() {
     let projected = n * (n.transpose() * e);
     assert!((projected - e).amax() < 1e-10);
     let _: SMatrix<f64, 8, 2> = n;
+}
+
+/// Random wrenches at random poses: half of them feasible (around the
+/// static weight), half far too large (saturated).
+fn random_cases(count: usize) -> Vec<(Vector6<f64>, Vector6<f64>)> {
+    let mut rng = Rng(17);
+    (0..count)
+        .map(|k| {
+            let pose = rng.pose();
+            let scale = if k % 2 == 0 { 300.0 } else { 2.0e4 };
+            (pose, static_wrench() + rng.unit6() * scale)
+        })
+        .collect()
+}
+
+#[test]
+fn distribute_from_jacobian_is_distribute_of_minus_j_transpose() {
+    let limits = TensionLimits {
+        min: 50.0,
+        max: 3000.0,
+    };
+    let mut statuses = Vec::new();
+    for (pose, wrench) in random_cases(400) {
+        let cables = CableState::new(&cogiro_geometry(), &pose);
+        let w = -cables.jacobian.transpose();
+        let expected = distribute(&w, &wrench, &limits);
+        let got = distribute_from_jacobian(&cables.jacobian, &wrench, &limits);
+        assert_eq!(got, expected, "pose {pose:?}, wrench {wrench:?}");
+        statuses.push(got.status);
+    }
+    // Both branches were exercised.
+    assert!(statuses.contains(&TensionStatus::Feasible));
+    assert!(statuses.contains(&TensionStatus::Saturated));
+    // Invalid input is reported the same way.
+    let mut jacobian = CableState::new(&cogiro_geometry(), &x0()).jacobian;
+    jacobian[(3, 2)] = f64::NAN;
+    let got = distribute_from_jacobian(&jacobian, &static_wrench(), &limits);
+    assert_eq!(got.status, TensionStatus::InvalidInput);
+    assert_eq!(
+        got,
+        distribute(&-jacobian.transpose(), &static_wrench(), &limits)
+    );
+}
+
+/// The polygon of `feasible_polygon` (which skips the clips that cut
+/// nothing) against the plain Sutherland-Hodgman reference: a huge box
+/// clipped by all 16 half-planes in turn.
+#[test]
+fn feasible_polygon_matches_clipping_by_every_half_plane() {
+    let limits = TensionLimits {
+        min: 50.0,
+        max: 3000.0,
+    };
+    let mut compared = 0;
+    for (pose, wrench) in random_cases(400) {
+        let w = wrench_matrix(&pose);
+        let n = null_space_basis(&w).unwrap();
+        let tp = particular_solution(&w, &wrench).unwrap();
+        let polygon = feasible_polygon(&tp, &n, &limits, 0.0);
+        let big = 1.0e3 * (limits.max + tp.amax());
+        let mut reference = FeasiblePolygon::from_box(Vector2::repeat(-big), Vector2::repeat(big));
+        for i in 0..CABLES {
+            let ni = Vector2::new(n[(i, 0)], n[(i, 1)]);
+            reference.clip(&ni, limits.max - tp[i]);
+            reference.clip(&-ni, tp[i] - limits.min);
+        }
+        assert_eq!(polygon.is_empty(), reference.is_empty(), "pose {pose:?}");
+        if polygon.is_empty() {
+            continue;
+        }
+        compared += 1;
+        let size = limits.max;
+        // The same vertex set (up to duplicates and rounding)...
+        for (a, b) in [(&polygon, &reference), (&reference, &polygon)] {
+            for v in a.vertices() {
+                let nearest = b
+                    .vertices()
+                    .iter()
+                    .map(|u| (u - v).norm())
+                    .fold(f64::INFINITY, f64::min);
+                assert!(nearest < 1e-9 * size, "vertex {v:?} missing ({nearest})");
+            }
+        }
+        // ... hence the same area and centroid.
+        assert!((polygon.area() - reference.area()).abs() < 1e-9 * size * size);
+        let (c, r) = (polygon.centroid().unwrap(), reference.centroid().unwrap());
+        assert!((c - r).norm() < 1e-9 * size, "centroid {c:?} vs {r:?}");
+    }
+    assert!(compared > 100, "only {compared} feasible cases");
 }
