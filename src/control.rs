@@ -13,7 +13,7 @@
 //! - chi_hat_dot = -beta gamma Lambda Phi^T (|e_dot|^(gamma - 1) o s), the
 //!   corrected eq. (52).
 
-use nalgebra::Vector6;
+use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{platform_regressor, WinchMotion};
@@ -114,6 +114,21 @@ fn power(x: f64, p: f64) -> f64 {
     }
 }
 
+/// A^T x, each entry summed in the order of the rows: bit for bit
+/// `a.transpose() * x` (nalgebra's product accumulates column by column),
+/// without forming the transpose.
+fn transpose_times<const R: usize, const C: usize>(
+    a: &SMatrix<f64, R, C>,
+    x: &SVector<f64, R>,
+) -> SVector<f64, C> {
+    SVector::from_fn(|k, _| {
+        a.column(k)
+            .iter()
+            .zip(x.iter())
+            .fold(0.0, |sum, (a, x)| sum + a * x)
+    })
+}
+
 /// The adaptive NTSM controller: configuration, trajectory and the estimate chi_hat.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AdaptiveNtsm {
@@ -206,6 +221,36 @@ impl AdaptiveNtsm {
 
     /// One control update at time `t` \[s\] from the measured pose and rates.
     pub fn compute(&self, t: f64, pose: &Vector6<f64>, velocity: &Vector6<f64>) -> ControlOutput {
+        let cables = CableState::new(&self.config.model.geometry, pose);
+        self.compute_with(t, pose, velocity, &cables)
+    }
+
+    /// [`Self::compute`] for a pose inside the workspace, else `Err(j)` with
+    /// the position coordinate at fault, exactly as [`outside_workspace`]
+    /// (whose platform points the update computes anyway: the test reuses them).
+    pub fn compute_in_workspace(
+        &self,
+        t: f64,
+        pose: &Vector6<f64>,
+        velocity: &Vector6<f64>,
+    ) -> Result<ControlOutput, usize> {
+        let geometry = &self.config.model.geometry;
+        let cables = CableState::new(geometry, pose);
+        let position = pose.fixed_rows::<3>(0).into_owned();
+        match attach_points_outside(geometry, &position, &cables.lever_arms) {
+            Some(j) => Err(j),
+            None => Ok(self.compute_with(t, pose, velocity, &cables)),
+        }
+    }
+
+    /// The update with `cables` = `CableState::new(geometry, pose)`.
+    fn compute_with(
+        &self,
+        t: f64,
+        pose: &Vector6<f64>,
+        velocity: &Vector6<f64>,
+        cables: &CableState,
+    ) -> ControlOutput {
         let ControllerGains {
             beta,
             gamma,
@@ -237,8 +282,7 @@ impl AdaptiveNtsm {
         });
         let u_s = Vector6::from_fn(|i, _| -k1[i] * s[i] - k2[i] * signed_power(s[i], *rho));
 
-        let cables = CableState::new(&model.geometry, pose);
-        let phi_p = platform_regressor(&cables, velocity, &v, &model.gravity);
+        let phi_p = platform_regressor(cables, velocity, &v, &model.gravity);
         let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
         let ratio = &model.winches.ratio;
         let winch = WinchMotion::new(
@@ -266,18 +310,18 @@ impl AdaptiveNtsm {
 
         // chi_hat_dot = -beta gamma Lambda Phi^T y with y = |e_dot|^(gamma-1) o s.
         let y = rate_power.component_mul(&s);
-        let mut rate = ParameterVector::zeros();
-        rate.fixed_rows_mut::<PLATFORM_PARAMETERS>(0)
-            .copy_from(&(phi_p.transpose() * y));
+        let phi_p_t_y = transpose_times(&phi_p, &y);
         // Winch columns of Phi are J_i^T / r_i times q_ddot_i, q_dot_i, sigma_i.
         let z = (cables.jacobian * y).component_div(ratio);
-        rate.fixed_rows_mut::<CABLES>(PLATFORM_PARAMETERS)
-            .copy_from(&z.component_mul(&winch.acceleration));
-        rate.fixed_rows_mut::<CABLES>(PLATFORM_PARAMETERS + CABLES)
-            .copy_from(&z.component_mul(&winch.speed));
-        rate.fixed_rows_mut::<CABLES>(PLATFORM_PARAMETERS + 2 * CABLES)
-            .copy_from(&z.component_mul(&winch.friction_sign));
-        let chi_hat_rate = -rate.component_mul(lambda) * (beta * gamma);
+        let mut rate = ParameterVector::zeros();
+        rate.fixed_rows_mut::<PLATFORM_PARAMETERS>(0)
+            .copy_from(&phi_p_t_y);
+        for i in 0..CABLES {
+            rate[PLATFORM_PARAMETERS + i] = z[i] * winch.acceleration[i];
+            rate[PLATFORM_PARAMETERS + CABLES + i] = z[i] * winch.speed[i];
+            rate[PLATFORM_PARAMETERS + 2 * CABLES + i] = z[i] * winch.friction_sign[i];
+        }
+        let chi_hat_rate = rate.zip_map(lambda, |r, l| -(r * l) * (beta * gamma));
 
         ControlOutput {
             torque,
@@ -296,8 +340,17 @@ impl AdaptiveNtsm {
     /// of the last update, i.e. the inputs held over the step). A step that
     /// would make the estimate non-finite is refused and changes nothing.
     pub fn advance(&mut self, output: &ControlOutput, h: f64) -> Result<(), ControlError> {
-        let next = self.chi_hat + output.chi_hat_rate * h;
-        if !next.iter().all(|v| v.is_finite()) {
+        // On the slices: the same sums, but nalgebra's generic 34-element
+        // expression cost several times more instructions.
+        let mut next = self.chi_hat;
+        for (c, rate) in next
+            .as_mut_slice()
+            .iter_mut()
+            .zip(output.chi_hat_rate.as_slice())
+        {
+            *c += rate * h;
+        }
+        if !next.as_slice().iter().all(|v| v.is_finite()) {
             return Err(ControlError::EstimateDiverged);
         }
         self.chi_hat = next;
@@ -364,14 +417,25 @@ pub fn validate_trajectory(
 /// beyond the extent of the cable exit points, z below the floor (z = 0 of
 /// the base frame) or above the highest exit point, or not finite.
 pub fn outside_workspace(geometry: &crate::preset::Geometry, pose: &Vector6<f64>) -> Option<usize> {
+    let (position, angles) = crate::kinematics::split(pose);
+    let rotation = crate::kinematics::rotation(&angles);
+    let lever_arms = geometry.platform_points.map(|b| rotation * b);
+    attach_points_outside(geometry, &position, &lever_arms)
+}
+
+/// [`outside_workspace`] from the platform origin p \[m\] and the lever arms
+/// R b_i \[m\] (as in `CableState::lever_arms`): attach points B_i = p + R b_i.
+fn attach_points_outside(
+    geometry: &crate::preset::Geometry,
+    position: &Vector3<f64>,
+    lever_arms: &[Vector3<f64>; CABLES],
+) -> Option<usize> {
     let base = &geometry.base_points;
     let mut lower = base.iter().fold(base[0], |m, p| m.inf(p));
     let upper = base.iter().fold(base[0], |m, p| m.sup(p));
     lower[2] = lower[2].min(0.0);
-    let (position, angles) = crate::kinematics::split(pose);
-    let rotation = crate::kinematics::rotation(&angles);
-    for b in &geometry.platform_points {
-        let point = position + rotation * b;
+    for lever in lever_arms {
+        let point = position + lever;
         for j in 0..3 {
             if !(point[j] >= lower[j] && point[j] <= upper[j]) {
                 return Some(j);
@@ -441,4 +505,67 @@ pub fn holding_torques(
         model.winches.ratio.component_mul(&solution.tensions),
         solution,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::parameter_vector;
+    use crate::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory};
+
+    #[test]
+    fn transpose_times_is_the_product_with_the_transpose_bit_for_bit() {
+        let a = SMatrix::<f64, 6, 10>::from_fn(|i, j| ((i * 10 + j) as f64 * 0.37).sin() * 1e3);
+        let x = SVector::<f64, 6>::from_fn(|i, _| 1.0 / (i as f64 + 0.3) - 0.9);
+        assert_eq!(transpose_times(&a, &x), a.transpose() * x);
+    }
+
+    #[test]
+    fn compute_in_workspace_is_compute_or_the_workspace_refusal() {
+        let robot = cogiro_robot();
+        let controller = AdaptiveNtsm::new(ControllerConfig {
+            model: robot.clone(),
+            gains: cogiro_paper_gains(),
+            chi_hat_start: parameter_vector(&robot.platform, &robot.winches) * 0.8,
+            trajectory: cogiro_trajectory(),
+        })
+        .unwrap();
+        let x0 = cogiro_trajectory().poses[0];
+        let velocity = Vector6::new(0.01, -0.02, 0.03, 0.001, 0.002, -0.003);
+        let (mut inside, mut outside) = (0, 0);
+        for k in 0..200 {
+            // Poses from well inside to far outside the frame, every coordinate.
+            let f = k as f64;
+            let offset = Vector6::new(
+                4.0 * (0.7 * f).sin(),
+                3.0 * (1.3 * f).sin(),
+                2.0 * (0.9 * f).sin(),
+                0.2 * (1.1 * f).sin(),
+                0.2 * (0.5 * f).sin(),
+                0.2 * (1.7 * f).sin(),
+            );
+            let pose = x0 + offset;
+            let t = 0.05 * f;
+            match (
+                controller.compute_in_workspace(t, &pose, &velocity),
+                outside_workspace(&robot.geometry, &pose),
+            ) {
+                (Ok(out), None) => {
+                    let expected = controller.compute(t, &pose, &velocity);
+                    assert_eq!(out.torque, expected.torque);
+                    assert_eq!(out.chi_hat_rate, expected.chi_hat_rate);
+                    inside += 1;
+                }
+                (Err(j), Some(expected)) => {
+                    assert_eq!(j, expected);
+                    outside += 1;
+                }
+                (got, expected) => panic!("pose {pose:?}: {:?} vs {expected:?}", got.err()),
+            }
+        }
+        assert!(
+            inside > 20 && outside > 20,
+            "{inside} inside, {outside} outside"
+        );
+    }
 }

@@ -8,7 +8,7 @@
 
 use std::sync::OnceLock;
 
-use cogiro::control::{outside_workspace, AdaptiveNtsm, ControlOutput, ControllerConfig};
+use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
 use cogiro::dynamics::parameter_vector;
 use cogiro::kinematics::orientation_margin;
 use cogiro::plant::MIN_ORIENTATION_MARGIN;
@@ -402,6 +402,12 @@ pub struct ControllerFmu {
     /// part of the serialized state (it is recomputed identically).
     #[serde(skip)]
     last: Option<(f64, [u64; 12], ControlOutput)>,
+    /// Whether the calculated parameters (fixed once the model is built)
+    /// are in the values already: they are written by the first output
+    /// calculation, not at every step. Not serialized: a restored state
+    /// writes them once more.
+    #[serde(skip)]
+    calculated_parameters_written: bool,
 }
 
 fn input_bits(values: &Values) -> [u64; 12] {
@@ -416,6 +422,22 @@ fn input_bits(values: &Values) -> [u64; 12] {
         bits[i] = v.to_bits();
     }
     bits
+}
+
+/// The cached update `last`, if it was computed at `t` from exactly these
+/// inputs (a function of the field, not of the model, so that the model's
+/// controller can be advanced while it is borrowed).
+fn cached<'a>(
+    last: &'a Option<(f64, [u64; 12], ControlOutput)>,
+    values: &Values,
+    t: f64,
+) -> Option<&'a ControlOutput> {
+    match last {
+        Some((time, bits, out)) if time.to_bits() == t.to_bits() && *bits == input_bits(values) => {
+            Some(out)
+        }
+        _ => None,
+    }
 }
 
 fn status_code(status: TensionStatus) -> i32 {
@@ -441,15 +463,16 @@ impl ControllerFmu {
         self.update_at(values, self.time)
     }
 
-    /// The cached update, if it was computed at `t` from exactly these inputs.
-    fn cached(&self, values: &Values, t: f64) -> Option<ControlOutput> {
-        match &self.last {
-            Some((time, bits, out))
-                if time.to_bits() == t.to_bits() && *bits == input_bits(values) =>
-            {
-                Some(*out)
-            }
-            _ => None,
+    /// trajectory_duration and arrival_time.
+    fn write_calculated_parameters(&self, values: &mut Values) {
+        let r = vrs();
+        let trajectory = self.controller.trajectory();
+        values.set_real(r.trajectory_duration, trajectory.duration());
+        for k in 0..TRAJECTORY_POSES {
+            values.set_real(
+                r.arrival_time.vr(k),
+                trajectory.arrival_time(k.min(trajectory.poses().len() - 1)),
+            );
         }
     }
 
@@ -469,21 +492,24 @@ impl ControllerFmu {
                 pose[4]
             )));
         }
-        if let Some(j) = outside_workspace(&self.controller.config().model.geometry, &pose) {
-            return Err(Refusal::Implausible(format!(
-                "input pose[{}] = {} is outside the workspace (a cable attach point leaves the frame)",
-                j + 1,
-                pose[j]
-            )));
-        }
-        let out = self.controller.compute(time, &pose, &velocity);
-        let finite = out
-            .torque
-            .iter()
-            .chain(out.tension_command.iter())
-            .chain(out.sliding_variable.iter())
-            .chain(out.chi_hat_rate.iter())
-            .all(|v| v.is_finite());
+        let out = self
+            .controller
+            .compute_in_workspace(time, &pose, &velocity)
+            .map_err(|j| {
+                Refusal::Implausible(format!(
+                    "input pose[{}] = {} is outside the workspace (a cable attach point leaves the frame)",
+                    j + 1,
+                    pose[j]
+                ))
+            })?;
+        let finite = [
+            out.torque.as_slice(),
+            out.tension_command.as_slice(),
+            out.sliding_variable.as_slice(),
+            out.chi_hat_rate.as_slice(),
+        ]
+        .iter()
+        .all(|values| values.iter().all(|v| v.is_finite()));
         if !finite {
             return Err(Refusal::Implausible(format!(
                 "the measured pose {:?} and velocity {:?} give a non-finite control (implausible inputs)",
@@ -524,6 +550,7 @@ impl CoSimModel for ControllerFmu {
             time: start_time,
             saturation_reported: false,
             last: None,
+            calculated_parameters_written: false,
         })
     }
 
@@ -533,13 +560,9 @@ impl CoSimModel for ControllerFmu {
         log: &mut Logger,
     ) -> Result<(), ModelError> {
         let r = vrs();
-        let trajectory = self.controller.trajectory();
-        values.set_real(r.trajectory_duration, trajectory.duration());
-        for k in 0..TRAJECTORY_POSES {
-            values.set_real(
-                r.arrival_time.vr(k),
-                trajectory.arrival_time(k.min(trajectory.poses().len() - 1)),
-            );
+        if !self.calculated_parameters_written {
+            self.write_calculated_parameters(values);
+            self.calculated_parameters_written = true;
         }
         values.set_reals(r.chi_hat.start, self.controller.chi_hat().as_slice());
         let out = match self.update(values) {
@@ -579,16 +602,20 @@ impl CoSimModel for ControllerFmu {
     ) -> Result<StepOutcome, ModelError> {
         // The step uses the outputs of the last get when the inputs and the
         // time are the same (the usual master sequence), else recomputes.
-        let out = match self.cached(values, t) {
+        let fresh;
+        let out = match cached(&self.last, values, t) {
             Some(out) => out,
             None => match self.update_at(values, t) {
-                Ok(out) => out,
+                Ok(out) => {
+                    fresh = out;
+                    &fresh
+                }
                 Err(Refusal::Implausible(m)) => return Ok(StepOutcome::Discard(m)),
                 Err(Refusal::Singular(m)) => return Err(ModelError::new(m)),
             },
         };
         self.controller
-            .advance(&out, h)
+            .advance(out, h)
             .map_err(|e| ModelError::new(e.to_string()))?;
         self.time = t + h;
         self.last = None;
