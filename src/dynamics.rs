@@ -19,7 +19,7 @@
 
 use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector6};
 
-use crate::kinematics::{split, CableState};
+use crate::kinematics::{split, AngularRates, CableState};
 use crate::preset::{
     CableVector, InertialParameters, ParameterVector, RobotParameters, WinchParameters, CABLES,
     PARAMETERS, PLATFORM_PARAMETERS,
@@ -40,7 +40,7 @@ pub fn smooth_sign(speed: f64, friction_speed: f64) -> f64 {
 /// to the generalised force E^T \[f; n\] conjugate to x_dot.
 pub fn generalised_force(cables: &CableState, wrench: &Vector6<f64>) -> Vector6<f64> {
     let (f, n) = split(wrench);
-    let n = cables.euler_rate.transpose() * n;
+    let n = cables.trig.rate_transpose_times(&n);
     Vector6::new(f[0], f[1], f[2], n[0], n[1], n[2])
 }
 
@@ -70,6 +70,71 @@ impl FrameMotion {
             alpha,
             accel_minus_g,
         }
+    }
+
+    /// The motion at x_ddot = 0 (the bias terms of the forward dynamics),
+    /// from the angular rates the right-hand side computed already.
+    fn at_rest(rates: &AngularRates, gravity: &Vector3<f64>) -> Self {
+        Self {
+            omega: rates.omega,
+            alpha: rates.alpha_bias,
+            accel_minus_g: Vector3::zeros() - gravity,
+        }
+    }
+}
+
+/// The platform's inertial parameters turned into R_b at one pose, computed
+/// once per right-hand side for both the Newton-Euler terms and A(x).
+#[derive(Clone, Copy, Debug)]
+struct RotatedInertia {
+    /// M \[kg\].
+    mass: f64,
+    /// R MS \[kg m\].
+    first_moment: Vector3<f64>,
+    /// R I_p R^T about the platform origin \[kg m^2\].
+    inertia: Matrix3<f64>,
+}
+
+impl RotatedInertia {
+    fn new(params: &InertialParameters, cables: &CableState) -> Self {
+        let r = &cables.rotation;
+        Self {
+            mass: params.mass(),
+            first_moment: r * params.first_moment(),
+            inertia: r * params.inertia() * r.transpose(),
+        }
+    }
+
+    /// Phi_p chi_p for the frame motion `m`: f = M (a - g) + alpha x R MS +
+    /// omega x (omega x R MS), n = I alpha + omega x I omega + R MS x (a - g),
+    /// the moment in Euler-rate coordinates.
+    fn newton_euler(&self, cables: &CableState, m: &FrameMotion) -> Vector6<f64> {
+        let (ms, inertia) = (&self.first_moment, &self.inertia);
+        let f = m.accel_minus_g * self.mass + m.alpha.cross(ms) + m.omega.cross(&m.omega.cross(ms));
+        let n =
+            inertia * m.alpha + m.omega.cross(&(inertia * m.omega)) + ms.cross(&m.accel_minus_g);
+        let n = cables.trig.rate_transpose_times(&n);
+        Vector6::new(f[0], f[1], f[2], n[0], n[1], n[2])
+    }
+
+    /// The lower triangle of A(x), eq. (12) (the upper triangle is zero):
+    /// E^T [[M I, -\[R MS\]x], [\[R MS\]x, R I_p R^T]] E, E = diag(I, T).
+    fn mass_matrix_lower(&self, cables: &CableState) -> Matrix6<f64> {
+        let t = &cables.euler_rate;
+        let tt = t.transpose();
+        let coupling = tt * self.first_moment.cross_matrix();
+        let rotational = tt * self.inertia * t;
+        let mut a = Matrix6::zeros();
+        for j in 0..3 {
+            a[(j, j)] = self.mass;
+            for i in 0..3 {
+                a[(3 + i, j)] = coupling[(i, j)];
+            }
+            for i in j..3 {
+                a[(3 + i, 3 + j)] = rotational[(i, j)];
+            }
+        }
+        a
     }
 }
 
@@ -122,32 +187,17 @@ pub fn platform_force(
     acceleration: &Vector6<f64>,
     gravity: &Vector3<f64>,
 ) -> Vector6<f64> {
-    let m = FrameMotion::new(cables, velocity, acceleration, gravity);
-    let r = &cables.rotation;
-    let ms = r * params.first_moment();
-    let inertia = r * params.inertia() * r.transpose();
-    let f =
-        m.accel_minus_g * params.mass() + m.alpha.cross(&ms) + m.omega.cross(&m.omega.cross(&ms));
-    let n = inertia * m.alpha + m.omega.cross(&(inertia * m.omega)) + ms.cross(&m.accel_minus_g);
-    let n = cables.euler_rate.transpose() * n;
-    Vector6::new(f[0], f[1], f[2], n[0], n[1], n[2])
+    RotatedInertia::new(params, cables).newton_euler(
+        cables,
+        &FrameMotion::new(cables, velocity, acceleration, gravity),
+    )
 }
 
 /// Platform inertia matrix A(x) of eq. (12) in Euler-rate coordinates:
 /// E^T [[M I, -\[R MS\]x], [\[R MS\]x, R I_p R^T]] E.
 pub fn platform_mass_matrix(params: &InertialParameters, cables: &CableState) -> Matrix6<f64> {
-    let r = &cables.rotation;
-    let t = &cables.euler_rate;
-    let ms_x = (r * params.first_moment()).cross_matrix();
-    let inertia = r * params.inertia() * r.transpose();
-    let mut a = Matrix6::zeros();
-    a.fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&(Matrix3::identity() * params.mass()));
-    a.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-ms_x * t));
-    a.fixed_view_mut::<3, 3>(3, 0)
-        .copy_from(&(t.transpose() * ms_x));
-    a.fixed_view_mut::<3, 3>(3, 3)
-        .copy_from(&(t.transpose() * inertia * t));
+    let mut a = RotatedInertia::new(params, cables).mass_matrix_lower(cables);
+    a.fill_upper_triangle_with_lower_triangle();
     a
 }
 
@@ -280,8 +330,8 @@ impl OperationalSpaceModel {
         cables: &CableState,
         velocity: &Vector6<f64>,
     ) -> Self {
-        let zero = Vector6::zeros();
-        let jdot_xdot = cables.jacobian_rate_times_velocity(velocity);
+        let rates = cables.angular_rates(velocity);
+        let jdot_xdot = cables.jacobian_rate_times_velocity_with(velocity, &rates);
         let motion = WinchMotion::new(
             winches,
             friction_speed,
@@ -289,9 +339,16 @@ impl OperationalSpaceModel {
             &jdot_xdot,
         );
         let ratio = &winches.ratio;
-        let inertia = equivalent_inertia(platform, winches, cables);
-        let gravity_force = platform_force(platform, cables, &zero, &zero, gravity);
-        let coriolis = platform_force(platform, cables, velocity, &zero, &Vector3::zeros())
+        let rotated = RotatedInertia::new(platform, cables);
+        let mut inertia = equivalent_inertia_lower(&rotated, winches, cables);
+        inertia.fill_upper_triangle_with_lower_triangle();
+        let at_rest = AngularRates {
+            omega: Vector3::zeros(),
+            alpha_bias: Vector3::zeros(),
+        };
+        let gravity_force = rotated.newton_euler(cables, &FrameMotion::at_rest(&at_rest, gravity));
+        let coriolis = rotated
+            .newton_euler(cables, &FrameMotion::at_rest(&rates, &Vector3::zeros()))
             + project_torque(
                 cables,
                 ratio,
@@ -334,20 +391,37 @@ pub enum DynamicsError {
     InertiaNotPositiveDefinite,
 }
 
-/// J^T R^-1 I_a R^-1 J + A: the equivalent inertia A_eq of eq. (26), corrected.
-fn equivalent_inertia(
-    platform: &InertialParameters,
+/// The lower triangle of A_eq = A + J^T R^-1 I_a R^-1 J, eq. (26) corrected
+/// (the upper triangle is zero): all that [`solve_spd`] reads.
+///
+/// J^T diag(w) J is summed cable by cable, each entry as
+/// J_ki (J_kj w_k) in ascending k: the terms and the order of nalgebra's
+/// product J^T (diag(w) J), which computed the 15 entries above the diagonal
+/// as well and was 12 % of the plant's instructions.
+fn equivalent_inertia_lower(
+    inertia: &RotatedInertia,
     winches: &WinchParameters,
     cables: &CableState,
 ) -> Matrix6<f64> {
     let ratio = &winches.ratio;
-    let mut weighted = cables.jacobian;
-    for i in 0..CABLES {
-        weighted
-            .row_mut(i)
-            .scale_mut(winches.inertia[i] / (ratio[i] * ratio[i]));
+    let mut winch_part = Matrix6::<f64>::zeros();
+    for k in 0..CABLES {
+        let w = winches.inertia[k] / (ratio[k] * ratio[k]);
+        let row = cables.jacobian.row(k);
+        for j in 0..6 {
+            let weighted = row[j] * w;
+            for i in j..6 {
+                winch_part[(i, j)] += row[i] * weighted;
+            }
+        }
     }
-    platform_mass_matrix(platform, cables) + cables.jacobian.transpose() * weighted
+    let mut a = inertia.mass_matrix_lower(cables);
+    for j in 0..6 {
+        for i in j..6 {
+            a[(i, j)] += winch_part[(i, j)];
+        }
+    }
+    a
 }
 
 /// Solves A x = b for a symmetric positive definite 6 x 6 A by Cholesky
@@ -430,7 +504,8 @@ fn acceleration_and_winch_motion(
     disturbance: &Vector6<f64>,
 ) -> Result<(Vector6<f64>, CableVector, WinchMotion), DynamicsError> {
     let winches = &robot.winches;
-    let jdot_xdot = cables.jacobian_rate_times_velocity(velocity);
+    let rates = cables.angular_rates(velocity);
+    let jdot_xdot = cables.jacobian_rate_times_velocity_with(velocity, &rates);
     let at_rest_acceleration = WinchMotion::new(
         winches,
         robot.friction_speed,
@@ -440,17 +515,13 @@ fn acceleration_and_winch_motion(
     // Everything but the inertial term, and the motor torques, in one projection:
     // J^T R^-1 (Gamma + Phi_a(q, q_dot, q_ddot = R^-1 J_dot x_dot) chi_a).
     let winch_side = torque + at_rest_acceleration.winch_torque(winches);
-    let platform_bias = platform_force(
-        platform,
-        cables,
-        velocity,
-        &Vector6::zeros(),
-        &robot.gravity,
-    );
+    // R MS and R I_p R^T once for the bias and A(x).
+    let rotated = RotatedInertia::new(platform, cables);
+    let platform_bias = rotated.newton_euler(cables, &FrameMotion::at_rest(&rates, &robot.gravity));
     let rhs = generalised_force(cables, disturbance)
         - platform_bias
         - project_torque(cables, &winches.ratio, &winch_side);
-    let acceleration = solve_spd(&equivalent_inertia(platform, winches, cables), &rhs)
+    let acceleration = solve_spd(&equivalent_inertia_lower(&rotated, winches, cables), &rhs)
         .ok_or(DynamicsError::InertiaNotPositiveDefinite)?;
     Ok((acceleration, jdot_xdot, at_rest_acceleration))
 }
@@ -484,7 +555,11 @@ pub fn forward_dynamics(
 
 #[cfg(test)]
 mod tests {
+    //! solve_spd against nalgebra, and the shared pieces of the forward
+    //! dynamics against the formulas they replaced, written the
+    //! straightforward way.
     use super::*;
+    use crate::preset::cogiro_robot;
 
     #[test]
     fn solve_spd_agrees_with_nalgebra_and_refuses_indefinite_matrices() {
@@ -507,5 +582,113 @@ mod tests {
         nan[(0, 0)] = f64::NAN;
         assert!(solve_spd(&nan, &rhs).is_none());
         assert!(solve_spd(&Matrix6::zeros(), &rhs).is_none());
+    }
+
+    fn poses() -> [Vector6<f64>; 3] {
+        [
+            Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0),
+            Vector6::new(-1.2, 0.8, 1.9, 0.2, -0.25, -0.6),
+            Vector6::new(2.5, -1.7, 2.3, -0.3, 0.28, 0.85),
+        ]
+    }
+
+    /// A(x) as E^T [[M I, -\[R MS\]x], [\[R MS\]x, R I_p R^T]] E, block by block.
+    fn straightforward_mass_matrix(
+        params: &InertialParameters,
+        cables: &CableState,
+    ) -> Matrix6<f64> {
+        let r = &cables.rotation;
+        let t = &cables.euler_rate;
+        let ms_x = (r * params.first_moment()).cross_matrix();
+        let inertia = r * params.inertia() * r.transpose();
+        let mut a = Matrix6::zeros();
+        a.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * params.mass()));
+        a.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-ms_x * t));
+        a.fixed_view_mut::<3, 3>(3, 0)
+            .copy_from(&(t.transpose() * ms_x));
+        a.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&(t.transpose() * inertia * t));
+        a
+    }
+
+    #[test]
+    fn equivalent_inertia_lower_is_the_lower_triangle_of_the_matrix_product() {
+        let robot = cogiro_robot();
+        let w = &robot.winches;
+        for params in [robot.platform, robot.platform_with_payload] {
+            for pose in poses() {
+                let cables = CableState::new(&robot.geometry, &pose);
+                let mut weighted = cables.jacobian;
+                for i in 0..CABLES {
+                    weighted
+                        .row_mut(i)
+                        .scale_mut(w.inertia[i] / (w.ratio[i] * w.ratio[i]));
+                }
+                let reference = straightforward_mass_matrix(&params, &cables)
+                    + cables.jacobian.transpose() * weighted;
+                let ours =
+                    equivalent_inertia_lower(&RotatedInertia::new(&params, &cables), w, &cables);
+                for j in 0..6 {
+                    for i in 0..6 {
+                        // Same terms in the same order: equal to the bit.
+                        let expected = if i >= j { reference[(i, j)] } else { 0.0 };
+                        assert_eq!(ours[(i, j)], expected, "({i}, {j}) at {pose}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn platform_mass_matrix_is_the_symmetric_block_formula() {
+        let robot = cogiro_robot();
+        for params in [robot.platform, robot.platform_with_payload] {
+            for pose in poses() {
+                let cables = CableState::new(&robot.geometry, &pose);
+                let reference = straightforward_mass_matrix(&params, &cables);
+                let ours = platform_mass_matrix(&params, &cables);
+                assert_eq!(ours, ours.transpose());
+                for j in 0..6 {
+                    for i in j..6 {
+                        assert_eq!(ours[(i, j)], reference[(i, j)], "({i}, {j}) at {pose}");
+                    }
+                }
+                // Above the diagonal the mirror differs from the block
+                // formula by round-off only.
+                assert!((ours - reference).amax() < 1e-12 * reference.amax());
+            }
+        }
+    }
+
+    #[test]
+    fn newton_euler_at_rest_is_platform_force_at_zero_acceleration() {
+        let robot = cogiro_robot();
+        let velocity = Vector6::new(0.3, -0.2, 0.1, 0.05, -0.04, 0.08);
+        for params in [robot.platform, robot.platform_with_payload] {
+            for pose in poses() {
+                let cables = CableState::new(&robot.geometry, &pose);
+                let rates = cables.angular_rates(&velocity);
+                let ours = RotatedInertia::new(&params, &cables)
+                    .newton_euler(&cables, &FrameMotion::at_rest(&rates, &robot.gravity));
+                let reference = platform_force(
+                    &params,
+                    &cables,
+                    &velocity,
+                    &Vector6::zeros(),
+                    &robot.gravity,
+                );
+                assert_eq!(ours, reference, "at {pose}");
+                // Not trivially equal: the velocity terms are there.
+                let still = platform_force(
+                    &params,
+                    &cables,
+                    &Vector6::zeros(),
+                    &Vector6::zeros(),
+                    &robot.gravity,
+                );
+                assert!((ours - still).amax() > 1e-3);
+            }
+        }
     }
 }

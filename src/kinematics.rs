@@ -78,6 +78,32 @@ impl EulerTrig {
         Matrix3::new(1.0, 0.0, st, 0.0, cf, -sf * ct, 0.0, sf, cf * ct)
     }
 
+    /// omega = T(phi, theta) \[phi_dot theta_dot psi_dot\] \[rad/s\], the terms
+    /// of the product with [`EulerTrig::rate_matrix`] without its zeros and ones.
+    pub fn angular_velocity(&self, rates: &Vector3<f64>) -> Vector3<f64> {
+        let Self { sf, cf, st, ct, .. } = *self;
+        let (df, dt, dp) = (rates[0], rates[1], rates[2]);
+        // Entries and summation order as in the matrix product.
+        Vector3::new(
+            df + st * dp,
+            cf * dt + (-sf * ct) * dp,
+            sf * dt + (cf * ct) * dp,
+        )
+    }
+
+    /// T(phi, theta)^T v: maps a moment about the platform origin \[N m\] to
+    /// its Euler-rate coordinates (and the cable's lever x unit vector to the
+    /// Jacobian's angular part), like [`EulerTrig::angular_velocity`] without
+    /// T's zeros and ones.
+    pub fn rate_transpose_times(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        let Self { sf, cf, st, ct, .. } = *self;
+        Vector3::new(
+            v[0],
+            cf * v[1] + sf * v[2],
+            st * v[0] + (-sf * ct) * v[1] + (cf * ct) * v[2],
+        )
+    }
+
     /// T_dot(phi, theta) \[phi_dot theta_dot psi_dot\]: the part of the angular
     /// acceleration alpha = T phi_ddot + T_dot phi_dot that the rates alone give.
     pub fn rate_bias(&self, rates: &Vector3<f64>) -> Vector3<f64> {
@@ -131,38 +157,47 @@ pub struct CableState {
     pub jacobian: SMatrix<f64, CABLES, 6>,
 }
 
+/// The angular motion at one pose and rate \[rad/s, rad/s^2\], computed once
+/// per right-hand side: J_dot x_dot and the Newton-Euler terms both use it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AngularRates {
+    /// omega = T phi_dot in R_b \[rad/s\].
+    pub omega: Vector3<f64>,
+    /// T_dot phi_dot \[rad/s^2\]: the angular acceleration at phi_ddot = 0.
+    pub alpha_bias: Vector3<f64>,
+}
+
 impl CableState {
     /// Cable vectors, lengths and Jacobian at `pose` \[m, rad\].
     pub fn new(geometry: &Geometry, pose: &Vector6<f64>) -> Self {
-        let (position, angles) = split(pose);
-        let trig = EulerTrig::new(&angles);
+        let position = Vector3::new(pose[0], pose[1], pose[2]);
+        let trig = EulerTrig::new(&Vector3::new(pose[3], pose[4], pose[5]));
         let rotation = trig.rotation();
-        let euler_rate = trig.rate_matrix();
-        let mut lever_arms = [Vector3::zeros(); CABLES];
-        let mut unit_vectors = [Vector3::zeros(); CABLES];
-        let mut lengths = CableVector::zeros();
-        let mut jacobian = SMatrix::<f64, CABLES, 6>::zeros();
-        for i in 0..CABLES {
-            let lever = rotation * geometry.platform_points[i];
-            let cable = position + lever - geometry.base_points[i]; // eq. (6)
-            let length = cable.norm();
-            let unit = cable / length;
-            // L_dot_i = u . p_dot + (R b_i x u) . omega, omega = T phi_dot.
-            let angular = euler_rate.transpose() * lever.cross(&unit);
-            jacobian
-                .fixed_view_mut::<1, 3>(i, 0)
-                .copy_from(&unit.transpose());
-            jacobian
-                .fixed_view_mut::<1, 3>(i, 3)
-                .copy_from(&angular.transpose());
-            lever_arms[i] = lever;
-            unit_vectors[i] = unit;
-            lengths[i] = length;
-        }
+        // Each array is built whole (from_fn), not filled in a loop: zeroed
+        // arrays filled in place were built on the stack and copied out,
+        // three memcpy calls per evaluation.
+        let lever_arms: [Vector3<f64>; CABLES] =
+            std::array::from_fn(|i| rotation * geometry.platform_points[i]);
+        // eq. (6): from the exit point A_i to the platform point B_i.
+        let cables: [Vector3<f64>; CABLES] =
+            std::array::from_fn(|i| position + lever_arms[i] - geometry.base_points[i]);
+        let lengths = CableVector::from_fn(|i, _| cables[i].norm());
+        let unit_vectors: [Vector3<f64>; CABLES] = std::array::from_fn(|i| cables[i] / lengths[i]);
+        // L_dot_i = u . p_dot + (R b_i x u) . omega, omega = T phi_dot.
+        let angular: [Vector3<f64>; CABLES] = std::array::from_fn(|i| {
+            trig.rate_transpose_times(&lever_arms[i].cross(&unit_vectors[i]))
+        });
+        let jacobian = SMatrix::from_fn(|i, k| {
+            if k < 3 {
+                unit_vectors[i][k]
+            } else {
+                angular[i][k - 3]
+            }
+        });
         Self {
             trig,
             rotation,
-            euler_rate,
+            euler_rate: trig.rate_matrix(),
             lever_arms,
             unit_vectors,
             lengths,
@@ -172,7 +207,17 @@ impl CableState {
 
     /// Angular velocity omega in R_b \[rad/s\] from the pose rates x_dot.
     pub fn angular_velocity(&self, velocity: &Vector6<f64>) -> Vector3<f64> {
-        self.euler_rate * velocity.fixed_rows::<3>(3)
+        self.trig
+            .angular_velocity(&velocity.fixed_rows::<3>(3).into_owned())
+    }
+
+    /// omega and T_dot phi_dot from the pose rates x_dot.
+    pub fn angular_rates(&self, velocity: &Vector6<f64>) -> AngularRates {
+        let rates = velocity.fixed_rows::<3>(3).into_owned();
+        AngularRates {
+            omega: self.trig.angular_velocity(&rates),
+            alpha_bias: self.trig.rate_bias(&rates),
+        }
     }
 
     /// Cable speeds L_dot = J x_dot \[m/s\].
@@ -182,10 +227,18 @@ impl CableState {
 
     /// J_dot x_dot of eq. (9) \[m/s^2\]: the cable accelerations at x_ddot = 0.
     pub fn jacobian_rate_times_velocity(&self, velocity: &Vector6<f64>) -> CableVector {
+        self.jacobian_rate_times_velocity_with(velocity, &self.angular_rates(velocity))
+    }
+
+    /// [`CableState::jacobian_rate_times_velocity`] with `rates` =
+    /// [`CableState::angular_rates`] of `velocity` already at hand.
+    pub fn jacobian_rate_times_velocity_with(
+        &self,
+        velocity: &Vector6<f64>,
+        rates: &AngularRates,
+    ) -> CableVector {
         let p_dot = velocity.fixed_rows::<3>(0).into_owned();
-        let rates = velocity.fixed_rows::<3>(3).into_owned();
-        let omega = self.euler_rate * rates;
-        let alpha_bias = self.trig.rate_bias(&rates);
+        let AngularRates { omega, alpha_bias } = *rates;
         let mut out = CableVector::zeros();
         for i in 0..CABLES {
             let r = self.lever_arms[i];
@@ -205,6 +258,31 @@ impl CableState {
     pub fn wrench_matrix(&self) -> SMatrix<f64, 6, CABLES> {
         -self.jacobian.transpose()
     }
+}
+
+/// `Some(j)` (0..3, the position coordinate at fault) when a cable attach
+/// point B_i = p + R b_i (`position` p \[m\], `lever_arms` R b_i \[m\], as in
+/// [`CableState::lever_arms`]) is outside the frame: x or y beyond the extent
+/// of the cable exit points, z below the floor (z = 0 of the base frame) or
+/// above the highest exit point, or not finite.
+pub fn attach_point_outside_frame(
+    geometry: &Geometry,
+    position: &Vector3<f64>,
+    lever_arms: &[Vector3<f64>; CABLES],
+) -> Option<usize> {
+    let base = &geometry.base_points;
+    let mut lower = base.iter().fold(base[0], |m, p| m.inf(p));
+    let upper = base.iter().fold(base[0], |m, p| m.sup(p));
+    lower[2] = lower[2].min(0.0);
+    for lever in lever_arms {
+        let point = position + lever;
+        for j in 0..3 {
+            if !(point[j] >= lower[j] && point[j] <= upper[j]) {
+                return Some(j);
+            }
+        }
+    }
+    None
 }
 
 /// Winch angles q = R^-1 L \[rad\], eq. (4), from cable lengths and ratios.

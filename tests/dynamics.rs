@@ -71,6 +71,23 @@ fn newton_euler_about_com(
     Vector6::new(force[0], force[1], force[2], n[0], n[1], n[2])
 }
 
+/// A(x) of eq. (12) block by block, E^T [[M I, -\[R MS\]x], [\[R MS\]x, R I_p R^T]] E.
+fn block_mass_matrix(params: &InertialParameters, cables: &CableState) -> nalgebra::Matrix6<f64> {
+    let r = cables.rotation;
+    let ms_x = (r * params.first_moment()).cross_matrix();
+    let inertia = r * params.inertia() * r.transpose();
+    let mut inner = nalgebra::Matrix6::zeros();
+    inner
+        .fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(Matrix3::identity() * params.mass()));
+    inner.fixed_view_mut::<3, 3>(0, 3).copy_from(&-ms_x);
+    inner.fixed_view_mut::<3, 3>(3, 0).copy_from(&ms_x);
+    inner.fixed_view_mut::<3, 3>(3, 3).copy_from(&inertia);
+    let mut e = nalgebra::Matrix6::identity();
+    e.fixed_view_mut::<3, 3>(3, 3).copy_from(&cables.euler_rate);
+    e.transpose() * inner * e
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(128))]
 
@@ -106,7 +123,13 @@ proptest! {
         let cables = CableState::new(&robot.geometry, &pose);
         let model = OperationalSpaceModel::new(&params, &robot.winches, &robot.gravity, robot.friction_speed, &cables, &Vector6::zeros());
         let a = model.inertia;
-        prop_assert!((a - a.transpose()).amax() < 1e-9 * a.amax());
+        // Against A + J^T R^-1 I_a R^-1 J from scratch: the block formula of
+        // A(x) and the product with the diagonal of I_a / r^2.
+        let w = &robot.winches;
+        let d = nalgebra::SMatrix::<f64, 8, 8>::from_diagonal(&w.inertia.component_div(&w.ratio.component_mul(&w.ratio)));
+        let expected = block_mass_matrix(&params, &cables) + cables.jacobian.transpose() * d * cables.jacobian;
+        prop_assert!((a - expected).amax() < 1e-12 * a.amax(), "{a} vs {expected}");
+        prop_assert_eq!(a, a.transpose());
         let eig = a.symmetric_eigen().eigenvalues;
         prop_assert!(eig.min() > 1.0, "eigenvalues {eig}");
         // The winches add inertia: A_eq - A is positive semi-definite.

@@ -1,7 +1,8 @@
 //! Kinematics against finite differences: a wrong sign or factor in J, T or
 //! J_dot x_dot makes these fail.
 
-use cogiro::kinematics::{rotation, CableState};
+use cogiro::control::outside_workspace;
+use cogiro::kinematics::{attach_point_outside_frame, rotation, CableState, EulerTrig};
 use cogiro::preset::{cogiro_geometry, CableVector};
 use nalgebra::{Vector3, Vector6};
 use proptest::prelude::*;
@@ -71,6 +72,48 @@ proptest! {
     }
 
     #[test]
+    fn euler_rate_products_equal_the_matrix_products(pose in workspace_pose(), v in rates()) {
+        // The written-out products skip T's zeros and ones only: same terms,
+        // same order, so equal to the bit.
+        let trig = EulerTrig::new(&pose.fixed_rows::<3>(3).into_owned());
+        let t = trig.rate_matrix();
+        let (a, b) = (v.fixed_rows::<3>(0).into_owned(), v.fixed_rows::<3>(3).into_owned());
+        prop_assert_eq!(trig.angular_velocity(&a), t * a);
+        prop_assert_eq!(trig.rate_transpose_times(&b), t.transpose() * b);
+    }
+
+    #[test]
+    fn jacobian_rows_are_unit_vector_and_mapped_lever_cross_unit(pose in workspace_pose()) {
+        let g = cogiro_geometry();
+        let cables = CableState::new(&g, &pose);
+        let r = rotation(&pose.fixed_rows::<3>(3).into_owned());
+        prop_assert_eq!(cables.rotation, r);
+        for i in 0..8 {
+            let lever = r * g.platform_points[i];
+            let u = cables.unit_vectors[i];
+            prop_assert_eq!(cables.lever_arms[i], lever);
+            let angular = cables.euler_rate.transpose() * lever.cross(&u);
+            for k in 0..3 {
+                prop_assert_eq!(cables.jacobian[(i, k)], u[k]);
+                prop_assert_eq!(cables.jacobian[(i, 3 + k)], angular[k]);
+            }
+        }
+    }
+
+    #[test]
+    fn attach_point_outside_frame_is_the_controller_workspace_test(
+        x in -8.5..8.5f64, y in -6.5..6.5f64, z in -1.0..7.0f64,
+        a in -0.6..0.6f64, b in -0.6..0.6f64, c in -3.2..3.2f64,
+    ) {
+        // Ranges reach past the frame on every side, so both answers occur.
+        let g = cogiro_geometry();
+        let pose = Vector6::new(x, y, z, a, b, c);
+        let cables = CableState::new(&g, &pose);
+        let ours = attach_point_outside_frame(&g, &Vector3::new(x, y, z), &cables.lever_arms);
+        prop_assert_eq!(ours, outside_workspace(&g, &pose));
+    }
+
+    #[test]
     fn rotation_is_proper_orthogonal(pose in workspace_pose()) {
         let r = rotation(&pose.fixed_rows::<3>(3).into_owned());
         prop_assert!((r.transpose() * r - nalgebra::Matrix3::identity()).amax() < 1e-12);
@@ -115,4 +158,32 @@ fn cables_at_rest_pose_go_up_to_the_frame() {
     for u in cables.unit_vectors {
         assert!(u.z < -0.3, "{u}");
     }
+}
+
+#[test]
+fn attach_point_outside_frame_names_the_coordinate_at_fault() {
+    let g = cogiro_geometry();
+    let check = |pose: Vector6<f64>| {
+        let cables = CableState::new(&g, &pose);
+        attach_point_outside_frame(
+            &g,
+            &pose.fixed_rows::<3>(0).into_owned(),
+            &cables.lever_arms,
+        )
+    };
+    assert_eq!(check(Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0)), None);
+    assert_eq!(
+        check(Vector6::new(50.0, 0.0, 1.296, 0.0, 0.0, 0.0)),
+        Some(0)
+    );
+    assert_eq!(
+        check(Vector6::new(0.0, -50.0, 1.296, 0.0, 0.0, 0.0)),
+        Some(1)
+    );
+    assert_eq!(check(Vector6::new(0.0, 0.0, -0.5, 0.0, 0.0, 0.0)), Some(2));
+    assert_eq!(check(Vector6::new(0.0, 0.0, 50.0, 0.0, 0.0, 0.0)), Some(2));
+    assert_eq!(
+        check(Vector6::new(f64::NAN, 0.0, 1.296, 0.0, 0.0, 0.0)),
+        Some(0)
+    );
 }
