@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::{validate_known_model, ControlError};
 use crate::dynamics::{forward_acceleration, forward_dynamics, DynamicsError};
-use crate::kinematics::{orientation_margin, winch_angles, CableState};
+use crate::kinematics::{attach_point_outside_frame, orientation_margin, winch_angles, CableState};
 use crate::ode::{integrate_from, integrate_kutta3, IntegrationError, Statistics, Tolerance};
 use crate::preset::{CableVector, InertialParameters, RobotParameters};
 
@@ -167,8 +167,9 @@ pub struct KinematicOutputs {
 /// The plant: configuration, time and state.
 ///
 /// `Send` but not `Sync`: [`Plant::outputs`] keeps the derivative it computed
-/// in a `Cell` for the next step. Give each thread its own plant (clones are
-/// cheap: fixed-size data).
+/// in a `Cell` for the next step, and the kinematics of the current state are
+/// computed once, on first use, into a `OnceCell`. Give each thread its own
+/// plant (clones are cheap: fixed-size data).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plant {
     config: PlantConfig,
@@ -182,6 +183,28 @@ pub struct Plant {
     /// master asks for the outputs, then steps with the same inputs).
     #[serde(skip)]
     derivative_memo: DerivativeMemo,
+    /// The kinematics of `state`, shared by [`Plant::kinematic_outputs`],
+    /// [`Plant::outputs`] and [`Plant::outside_workspace`] (a master calls
+    /// all three for the same state). Emptied whenever `state` changes.
+    #[serde(skip)]
+    kinematics_memo: KinematicsMemo,
+}
+
+/// Cables and outputs of one state: what the state alone determines.
+#[derive(Clone, Debug)]
+struct Kinematics {
+    cables: CableState,
+    outputs: KinematicOutputs,
+}
+
+/// A cache, not part of the plant's value (as [`DerivativeMemo`]).
+#[derive(Clone, Debug, Default)]
+struct KinematicsMemo(std::cell::OnceCell<Kinematics>);
+
+impl PartialEq for KinematicsMemo {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// Where and for which inputs a state derivative was evaluated.
@@ -207,8 +230,10 @@ impl PartialEq for DerivativeMemo {
 }
 
 impl DerivativeMemo {
+    /// The derivative for exactly these arguments, if it is the one kept
+    /// (`&mut self`: read in place, not copied out of the `Cell`).
     fn get(
-        &self,
+        &mut self,
         time: f64,
         state: &PlantState,
         torque: &CableVector,
@@ -216,7 +241,8 @@ impl DerivativeMemo {
         platform: &InertialParameters,
     ) -> Option<PlantState> {
         self.0
-            .get()
+            .get_mut()
+            .as_ref()
             .filter(|e| {
                 e.time == time
                     && e.state == *state
@@ -376,6 +402,7 @@ impl Plant {
             step_hint: 1e-3,
             stats: Statistics::default(),
             derivative_memo: DerivativeMemo::default(),
+            kinematics_memo: KinematicsMemo::default(),
         })
     }
 
@@ -430,12 +457,15 @@ impl Plant {
         disturbance: &Vector6<f64>,
     ) -> Result<PlantOutputs, PlantError> {
         let robot = &self.config.robot;
-        let (cables, kinematic) = self.kinematics();
+        let Kinematics {
+            cables,
+            outputs: kinematic,
+        } = self.kinematics();
         let platform = self.platform_at(self.time);
         let dynamics = forward_dynamics(
             robot,
             platform,
-            &cables,
+            cables,
             &kinematic.velocity,
             torque,
             disturbance,
@@ -449,7 +479,7 @@ impl Plant {
             derivative: state_derivative(&kinematic.velocity, &dynamics.acceleration),
         }));
         Ok(PlantOutputs {
-            kinematic,
+            kinematic: *kinematic,
             acceleration: dynamics.acceleration,
             tensions: dynamics.tensions,
             slack_cables: dynamics.tensions.iter().filter(|&&t| t < 0.0).count() as u32,
@@ -459,25 +489,47 @@ impl Plant {
     /// The outputs that depend on the state alone, not on the inputs: the
     /// same values as the corresponding fields of [`Plant::outputs`].
     pub fn kinematic_outputs(&self) -> KinematicOutputs {
-        self.kinematics().1
+        self.kinematics().outputs
     }
 
-    fn kinematics(&self) -> (CableState, KinematicOutputs) {
-        let robot = &self.config.robot;
-        let pose = self.pose();
-        let velocity = self.velocity();
-        let cables = CableState::new(&robot.geometry, &pose);
-        let cable_speeds = cables.cable_speeds(&velocity);
-        let ratio = &robot.winches.ratio;
-        let outputs = KinematicOutputs {
-            pose,
-            velocity,
-            cable_lengths: cables.lengths,
-            cable_speeds,
-            winch_angles: winch_angles(&cables.lengths, ratio),
-            winch_speeds: cable_speeds.component_div(ratio),
-        };
-        (cables, outputs)
+    /// The workspace test of [`crate::control::outside_workspace`] for the
+    /// current pose, from the kinematics the outputs use (no second
+    /// rotation): `Some(j)` (0..3, the position coordinate at fault) when a
+    /// cable attach point is outside the frame.
+    pub fn outside_workspace(&self) -> Option<usize> {
+        let Kinematics { cables, outputs } = self.kinematics();
+        attach_point_outside_frame(
+            &self.config.robot.geometry,
+            &outputs.pose.fixed_rows::<3>(0).into_owned(),
+            &cables.lever_arms,
+        )
+    }
+
+    /// The kinematics of the current state, computed on first use.
+    fn kinematics(&self) -> &Kinematics {
+        self.kinematics_memo.0.get_or_init(|| {
+            let robot = &self.config.robot;
+            let pose = self.pose();
+            let velocity = self.velocity();
+            let cables = CableState::new(&robot.geometry, &pose);
+            let cable_speeds = cables.cable_speeds(&velocity);
+            let ratio = &robot.winches.ratio;
+            let outputs = KinematicOutputs {
+                pose,
+                velocity,
+                cable_lengths: cables.lengths,
+                cable_speeds,
+                winch_angles: winch_angles(&cables.lengths, ratio),
+                winch_speeds: cable_speeds.component_div(ratio),
+            };
+            Kinematics { cables, outputs }
+        })
+    }
+
+    /// Sets the state, dropping what was computed for the old one.
+    fn set_state(&mut self, state: PlantState) {
+        self.state = state;
+        self.kinematics_memo.0.take();
     }
 
     /// What a step changes (time, state, integrator hint and counters): a
@@ -495,7 +547,7 @@ impl Plant {
     /// Goes back to a [`Plant::snapshot`] of this plant.
     pub fn restore(&mut self, snapshot: &PlantSnapshot) {
         self.time = snapshot.time;
-        self.state = snapshot.state;
+        self.set_state(snapshot.state);
         self.step_hint = snapshot.step_hint;
         self.stats = snapshot.stats;
     }
@@ -591,10 +643,230 @@ impl Plant {
             })?;
             t = cut;
         }
-        self.state = state;
+        self.set_state(state);
         self.time = t_end;
         self.step_hint = step_hint;
         self.stats = stats;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The two memos: a kept value is used only for exactly the state (and,
+    //! for the derivative, time, inputs and payload) it was computed for.
+    use super::*;
+    use crate::control::{holding_torques, outside_workspace};
+    use crate::preset::{cogiro_robot, cogiro_trajectory};
+
+    const H: f64 = 1e-3;
+
+    fn config(solver: Solver, payload: PayloadSchedule) -> PlantConfig {
+        PlantConfig {
+            robot: cogiro_robot(),
+            payload,
+            pose_start: cogiro_trajectory().poses[0],
+            velocity_start: Vector6::new(0.05, -0.03, 0.02, 0.01, -0.02, 0.03),
+            tolerance: Tolerance {
+                relative: 1e-8,
+                absolute: 1e-9,
+            },
+            solver,
+        }
+    }
+
+    fn no_payload() -> PayloadSchedule {
+        PayloadSchedule {
+            enabled: false,
+            attach_time: 0.0,
+            release_time: 0.0,
+        }
+    }
+
+    fn solvers() -> [Solver; 2] {
+        [Solver::DormandPrince, Solver::Kutta3 { max_step: H }]
+    }
+
+    /// Torques that hold the platform, plus a push that makes it move.
+    fn torques(plant: &Plant) -> (CableVector, CableVector) {
+        let robot = &plant.config().robot;
+        let (holding, _) = holding_torques(robot, &robot.platform, &plant.pose());
+        let other = holding + CableVector::from_fn(|i, _| 3.0 * (i as f64 - 3.5));
+        (holding, other)
+    }
+
+    /// A plant built afresh at `plant`'s state: nothing kept.
+    fn fresh_at(plant: &Plant) -> Plant {
+        let mut c = plant.config().clone();
+        c.pose_start = plant.pose();
+        c.velocity_start = plant.velocity();
+        let mut fresh = Plant::new(c).unwrap();
+        fresh.set_time(plant.time());
+        fresh
+    }
+
+    #[test]
+    fn kept_derivative_gives_the_same_step_as_none() {
+        for solver in solvers() {
+            let mut with_memo = Plant::new(config(solver, no_payload())).unwrap();
+            let (torque, _) = torques(&with_memo);
+            let mut without = with_memo.clone();
+            let disturbance = Vector6::new(1.0, -2.0, 3.0, 0.1, -0.2, 0.3);
+            with_memo.outputs(&torque, &disturbance).unwrap();
+            with_memo.step(&torque, &disturbance, H).unwrap();
+            without.step(&torque, &disturbance, H).unwrap();
+            assert_eq!(with_memo.state, without.state);
+            assert_ne!(
+                with_memo.state,
+                Plant::new(config(solver, no_payload())).unwrap().state
+            );
+        }
+    }
+
+    #[test]
+    fn derivative_for_other_inputs_is_not_used() {
+        for solver in solvers() {
+            let start = Plant::new(config(solver, no_payload())).unwrap();
+            let (torque, _) = torques(&start);
+            let disturbance = Vector6::new(1.0, 0.0, 5.0, 0.0, 0.0, 0.5);
+            let mut expected = start.clone();
+            expected.step(&torque, &disturbance, H).unwrap();
+            // Outputs for inputs that differ in their last component only.
+            let mut last_torque = torque;
+            last_torque[7] += 5.0;
+            let mut last_moment = disturbance;
+            last_moment[5] -= 1.0;
+            for (t, d) in [(&last_torque, &disturbance), (&torque, &last_moment)] {
+                let mut plant = start.clone();
+                plant.outputs(t, d).unwrap();
+                plant.step(&torque, &disturbance, H).unwrap();
+                assert_eq!(plant.state, expected.state, "{solver:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn derivative_at_another_state_is_not_used() {
+        for solver in solvers() {
+            let mut plant = Plant::new(config(solver, no_payload())).unwrap();
+            let (torque, _) = torques(&plant);
+            plant.outputs(&torque, &Vector6::zeros()).unwrap();
+            plant.step(&torque, &Vector6::zeros(), H).unwrap();
+            // Back to the time of the kept derivative, at the new state.
+            plant.set_time(0.0);
+            let mut expected = fresh_at(&plant);
+            expected.step(&torque, &Vector6::zeros(), H).unwrap();
+            plant.step(&torque, &Vector6::zeros(), H).unwrap();
+            assert_eq!(plant.state, expected.state, "{solver:?}");
+            // Same time and pose, other rates (a snapshot of a twin plant).
+            let mut twin_config = config(solver, no_payload());
+            twin_config.velocity_start[5] = -0.01;
+            let mut twin = Plant::new(twin_config).unwrap();
+            let mut plant = Plant::new(config(solver, no_payload())).unwrap();
+            plant.outputs(&torque, &Vector6::zeros()).unwrap();
+            plant.restore(&twin.snapshot());
+            plant.step(&torque, &Vector6::zeros(), H).unwrap();
+            twin.step(&torque, &Vector6::zeros(), H).unwrap();
+            assert_eq!(plant.state, twin.state, "{solver:?}");
+        }
+    }
+
+    #[test]
+    fn derivative_at_another_time_or_payload_is_not_used() {
+        // The payload is on from t = 0.5 s: the same state at t = 0 and at
+        // t = 0.5 has other dynamics.
+        let payload = PayloadSchedule {
+            enabled: true,
+            attach_time: 0.5,
+            release_time: 10.0,
+        };
+        for solver in solvers() {
+            let start = Plant::new(config(solver, payload)).unwrap();
+            let (torque, _) = torques(&start);
+            let mut expected = start.clone();
+            expected.set_time(0.5);
+            expected.step(&torque, &Vector6::zeros(), H).unwrap();
+            let mut plant = start.clone();
+            plant.outputs(&torque, &Vector6::zeros()).unwrap();
+            plant.set_time(0.5);
+            plant.step(&torque, &Vector6::zeros(), H).unwrap();
+            assert_eq!(plant.state, expected.state, "{solver:?}");
+            // The payload makes a difference, so the test can fail.
+            let mut unloaded = start.clone();
+            unloaded.step(&torque, &Vector6::zeros(), H).unwrap();
+            assert_ne!(plant.state, unloaded.state);
+        }
+        // A step across the attach instant: the second part starts from
+        // another state with the other platform.
+        let payload = PayloadSchedule {
+            attach_time: 0.4 * H,
+            ..payload
+        };
+        let start = Plant::new(config(Solver::Kutta3 { max_step: H }, payload)).unwrap();
+        let (torque, _) = torques(&start);
+        let mut expected = start.clone();
+        expected.step(&torque, &Vector6::zeros(), H).unwrap();
+        let mut plant = start;
+        plant.outputs(&torque, &Vector6::zeros()).unwrap();
+        plant.step(&torque, &Vector6::zeros(), H).unwrap();
+        assert_eq!(plant.state, expected.state);
+    }
+
+    #[test]
+    fn kinematics_follow_the_state() {
+        for solver in solvers() {
+            let mut plant = Plant::new(config(solver, no_payload())).unwrap();
+            let (_, torque) = torques(&plant);
+            let before = plant.kinematic_outputs();
+            assert_eq!(before, fresh_at(&plant).kinematic_outputs());
+            let snapshot = plant.snapshot();
+            plant.step(&torque, &Vector6::zeros(), H).unwrap();
+            // After a step: the new state's, not the kept ones.
+            let after = plant.kinematic_outputs();
+            assert_ne!(after, before);
+            let fresh = fresh_at(&plant);
+            assert_eq!(after, fresh.kinematic_outputs());
+            assert_eq!(
+                plant.outputs(&torque, &Vector6::zeros()).unwrap(),
+                fresh.outputs(&torque, &Vector6::zeros()).unwrap()
+            );
+            // After a restore: the old state's again.
+            plant.restore(&snapshot);
+            assert_eq!(plant.kinematic_outputs(), before);
+            assert_eq!(
+                plant.outputs(&torque, &Vector6::zeros()).unwrap().kinematic,
+                before
+            );
+        }
+    }
+
+    #[test]
+    fn outside_workspace_is_the_controller_test_of_the_current_pose() {
+        let robot = cogiro_robot();
+        let mut inside = Plant::new(config(Solver::DormandPrince, no_payload())).unwrap();
+        assert_eq!(inside.outside_workspace(), None);
+        for (pose, fault) in [
+            (Vector6::new(7.3, 0.0, 1.3, 0.0, 0.0, 0.0), Some(0)),
+            (Vector6::new(0.0, 5.3, 1.3, 0.0, 0.0, 0.2), Some(1)),
+            (Vector6::new(0.0, 0.0, 0.05, 0.2, 0.0, 0.0), Some(2)),
+            (Vector6::new(1.0, -1.0, 2.0, 0.1, -0.1, 0.5), None),
+        ] {
+            let mut c = config(Solver::DormandPrince, no_payload());
+            c.pose_start = pose;
+            let plant = Plant::new(c).unwrap();
+            assert_eq!(plant.outside_workspace(), fault, "{pose}");
+            assert_eq!(outside_workspace(&robot.geometry, &pose), fault);
+        }
+        // Out of the frame after a step with absurd torques: the check
+        // looks at the new pose, not at the kept kinematics of the old one.
+        let torque = CableVector::from_fn(|i, _| if i < 4 { 5e4 } else { 0.0 });
+        while inside.outside_workspace().is_none() {
+            inside.step(&torque, &Vector6::zeros(), H).unwrap();
+            assert_eq!(
+                inside.outside_workspace(),
+                outside_workspace(&robot.geometry, &inside.pose())
+            );
+            assert!(inside.time() < 1.0, "never left the frame");
+        }
     }
 }

@@ -7,7 +7,7 @@
 
 use std::sync::OnceLock;
 
-use cogiro::control::{holding_torques, outside_workspace};
+use cogiro::control::holding_torques;
 use cogiro::ode::Tolerance;
 use cogiro::plant::{
     KinematicOutputs, PayloadSchedule, Plant, PlantConfig, PlantError, PlantOutputs, Solver,
@@ -521,7 +521,7 @@ impl CoSimModel for PlantFmu {
         let before = self.plant.snapshot();
         match self.plant.step(&torque, &disturbance, h) {
             Ok(()) => {
-                match outside_workspace(&self.plant.config().robot.geometry, &self.plant.pose()) {
+                match self.plant.outside_workspace() {
                     // Implausible inputs (absurd torques or disturbance): the
                     // rigid-cable model does not hold outside the frame.
                     Some(j) => {
