@@ -415,13 +415,44 @@ fn equivalent_inertia_lower(
             }
         }
     }
-    let mut a = inertia.mass_matrix_lower(cables);
-    for j in 0..6 {
-        for i in j..6 {
-            a[(i, j)] += winch_part[(i, j)];
+    let platform = inertia.mass_matrix_lower(cables);
+    // Built whole (from_fn), not added in place: that was copied out by memcpy.
+    Matrix6::from_fn(|i, j| {
+        if i >= j {
+            platform[(i, j)] + winch_part[(i, j)]
+        } else {
+            0.0
         }
+    })
+}
+
+/// Column `J` of the Cholesky factor L of A = L L^T (lower triangle of `a`)
+/// into `l`, and 1 / L_JJ into `inv`; false when the pivot is not positive.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn cholesky_column<const J: usize>(
+    a: &Matrix6<f64>,
+    l: &mut [[f64; 6]; 6],
+    inv: &mut [f64; 6],
+) -> bool {
+    let mut d = a[(J, J)];
+    for k in 0..J {
+        d -= l[J][k] * l[J][k];
     }
-    a
+    // Also refuses NaN.
+    if d.is_nan() || d <= 0.0 {
+        return false;
+    }
+    let r = 1.0 / d.sqrt();
+    inv[J] = r;
+    for i in J + 1..6 {
+        let mut v = a[(i, J)];
+        for k in 0..J {
+            v -= l[i][k] * l[J][k];
+        }
+        l[i][J] = v * r;
+    }
+    true
 }
 
 /// Solves A x = b for a symmetric positive definite 6 x 6 A by Cholesky
@@ -437,24 +468,16 @@ fn solve_spd(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
     // divide (the divisions' latency dominated).
     let mut l = [[0.0f64; N]; N];
     let mut inv = [0.0f64; N];
-    for j in 0..N {
-        let mut d = a[(j, j)];
-        for k in 0..j {
-            d -= l[j][k] * l[j][k];
-        }
-        // Also refuses NaN.
-        if d.is_nan() || d <= 0.0 {
-            return None;
-        }
-        let r = 1.0 / d.sqrt();
-        inv[j] = r;
-        for i in j + 1..N {
-            let mut v = a[(i, j)];
-            for k in 0..j {
-                v -= l[i][k] * l[j][k];
-            }
-            l[i][j] = v * r;
-        }
+    // One call per column with J a constant, so that every loop has a fixed
+    // trip count and unrolls (as a loop over j the inner loops did not).
+    let factored = cholesky_column::<0>(a, &mut l, &mut inv)
+        && cholesky_column::<1>(a, &mut l, &mut inv)
+        && cholesky_column::<2>(a, &mut l, &mut inv)
+        && cholesky_column::<3>(a, &mut l, &mut inv)
+        && cholesky_column::<4>(a, &mut l, &mut inv)
+        && cholesky_column::<5>(a, &mut l, &mut inv);
+    if !factored {
+        return None;
     }
     let mut y = [0.0f64; N];
     for i in 0..N {
