@@ -12,7 +12,7 @@ use crate::model::{CoSimModel, Logger, ModelError, ModelInfo, StepOutcome};
 use crate::state::{Call, ModelState};
 use crate::types::{fmi2LastSuccessfulTime, fmi2Status, fmi2StatusKind, fmi2Terminated};
 use crate::values::Values;
-use crate::variables::{Causality, Initial, VarType, Variability, Variable, VariableTable};
+use crate::variables::{VarType, Variable, VariableTable};
 
 use fmi2Status::{fmi2Discard as DISCARD, fmi2Error as ERROR, fmi2Fatal as FATAL, fmi2OK as OK};
 
@@ -303,10 +303,10 @@ impl<M: CoSimModel> Instance<M> {
         }
         let state_only = self.core.state == ModelState::StepComplete
             && vrs.iter().all(|&vr| {
-                self.table.get(vr).is_some_and(|v| {
-                    v.causality == Causality::Output
-                        && v.depends_on.as_ref().is_some_and(|d| d.is_empty())
-                })
+                self.core
+                    .values
+                    .slot(vr)
+                    .is_some_and(|slot| slot.state_output)
             });
         if !state_only {
             return self.refresh(call);
@@ -425,32 +425,6 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
-    /// Whether `v` may be set in the current state (FMI 2.0 section 4.2.4).
-    fn settable(&self, v: &Variable) -> bool {
-        if v.variability == Variability::Constant || v.causality == Causality::Independent {
-            return false;
-        }
-        let input = v.causality == Causality::Input;
-        match self.core.state {
-            ModelState::Instantiated => {
-                input
-                    || matches!(
-                        v.effective_initial(),
-                        Some(Initial::Exact | Initial::Approx)
-                    )
-            }
-            ModelState::InitializationMode => {
-                input || v.effective_initial() == Some(Initial::Exact)
-            }
-            ModelState::StepComplete => {
-                input
-                    || (v.causality == Causality::Parameter
-                        && v.variability == Variability::Tunable)
-            }
-            _ => false,
-        }
-    }
-
     fn set<T: Copy + std::fmt::Display>(
         &mut self,
         call: Call,
@@ -458,36 +432,50 @@ impl<M: CoSimModel> Instance<M> {
         vrs: &[u32],
         vals: &[T],
         valid: impl Fn(T) -> bool,
-        write: impl Fn(&mut Values, u32, T),
+        write: impl Fn(&mut Values, usize, T),
     ) -> fmi2Status {
         if let Err(s) = self.check(call) {
             return s;
         }
         // Check everything first, so that a refused call changes nothing.
+        // The compact slot answers every question; the full table entry is
+        // only read to word a refusal.
+        let state = self.core.state;
         let mut tunable = false;
         for (&vr, &x) in vrs.iter().zip(vals) {
-            let v = match self.variable(call, vr, ty) {
-                Ok(v) => v,
-                Err(s) => return s,
+            let slot = match self.core.values.slot(vr) {
+                Some(slot) if slot.ty == ty => slot,
+                _ => {
+                    return match self.variable(call, vr, ty) {
+                        Err(s) => s,
+                        Ok(_) => self.fail(&format!(
+                            "{}: internal error: vr {vr} has no {ty} slot",
+                            call.name()
+                        )),
+                    }
+                }
             };
-            if !self.settable(v) {
-                return self.fail(&format!(
-                    "{}: {} (causality {}, variability {}) cannot be set in state {:?}",
-                    call.name(),
-                    describe(v),
-                    v.causality.as_str(),
-                    v.variability.as_str(),
-                    self.core.state
-                ));
+            if slot.settable_in & state.bit() == 0 || !valid(x) {
+                let Some(v) = self.table.get(vr) else {
+                    return self.fail(&format!("{}: internal error: vr {vr}", call.name()));
+                };
+                return if slot.settable_in & state.bit() == 0 {
+                    self.fail(&format!(
+                        "{}: {} (causality {}, variability {}) cannot be set in state {state:?}",
+                        call.name(),
+                        describe(v),
+                        v.causality.as_str(),
+                        v.variability.as_str(),
+                    ))
+                } else {
+                    self.fail(&format!(
+                        "{}: {}: value {x} is not finite",
+                        call.name(),
+                        describe(v)
+                    ))
+                };
             }
-            if !valid(x) {
-                return self.fail(&format!(
-                    "{}: {}: value {x} is not finite",
-                    call.name(),
-                    describe(v)
-                ));
-            }
-            tunable |= v.causality == Causality::Parameter;
+            tunable |= slot.parameter;
         }
         if vrs.is_empty() {
             return OK;
@@ -495,7 +483,10 @@ impl<M: CoSimModel> Instance<M> {
         let old = (self.core.state == ModelState::StepComplete && tunable)
             .then(|| self.core.values.clone());
         for (&vr, &x) in vrs.iter().zip(vals) {
-            write(&mut self.core.values, vr, x);
+            // Every vr was checked above: its slot exists and has this type.
+            if let Some(slot) = self.core.values.slot(vr) {
+                write(&mut self.core.values, slot.index, x);
+            }
         }
         self.core.dirty = true;
         // Inputs do not change the outputs without direct feedthrough;
@@ -530,7 +521,7 @@ impl<M: CoSimModel> Instance<M> {
             vrs,
             vals,
             f64::is_finite,
-            Values::set_real,
+            |v, i, x| v.reals[i] = x,
         )
     }
 
@@ -541,7 +532,7 @@ impl<M: CoSimModel> Instance<M> {
             vrs,
             vals,
             |_| true,
-            Values::set_integer,
+            |v, i, x| v.integers[i] = x,
         )
     }
 
@@ -552,7 +543,7 @@ impl<M: CoSimModel> Instance<M> {
             vrs,
             vals,
             |_| true,
-            |v, vr, x| v.set_boolean(vr, x != 0),
+            |v, i, x| v.booleans[i] = x != 0,
         )
     }
 

@@ -4,16 +4,24 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use crate::variables::{Start, VarType, VariableTable};
+use crate::state::ModelState;
+use crate::variables::{Causality, Start, VarType, VariableTable};
 
-/// Where a variable lives in the store.
+/// Where a variable lives in the store, and what a get or set needs to know
+/// about it, computed once from the table (a get or set per step looked the
+/// same facts up in the full table entry for every value).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct Slot {
     pub ty: VarType,
     pub index: usize,
+    /// The states ([`ModelState::bit`]) in which `fmi2Set*` may write it.
+    pub settable_in: u16,
+    /// A parameter: setting one after initialization re-validates the model.
+    pub parameter: bool,
+    /// An output without direct feedthrough ([`crate::variables::Variable::is_state_output`]).
+    pub state_output: bool,
 }
 
-/// vr -> slot (value references are table positions, so this is a Vec).
 #[derive(Debug, Default, PartialEq, Eq)]
 pub(crate) struct Layout {
     pub slots: Vec<Slot>,
@@ -34,6 +42,12 @@ impl Layout {
                 let s = Slot {
                     ty: v.ty,
                     index: *counter,
+                    settable_in: ModelState::ALL
+                        .into_iter()
+                        .filter(|&state| v.settable_in(state))
+                        .fold(0, |mask, state| mask | state.bit()),
+                    parameter: v.causality == Causality::Parameter,
+                    state_output: v.is_state_output(),
                 };
                 *counter += 1;
                 s

@@ -9,6 +9,8 @@
 use std::collections::HashSet;
 use std::fmt;
 
+use crate::state::ModelState;
+
 /// FMI 2.0 `causality`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Causality {
@@ -151,6 +153,38 @@ impl Variable {
     pub fn effective_initial(&self) -> Option<Initial> {
         self.initial
             .or_else(|| default_initial(self.causality, self.variability))
+    }
+
+    /// Whether `fmi2Set*` may write it in `state` (FMI 2.0 section 4.2.4).
+    pub fn settable_in(&self, state: ModelState) -> bool {
+        if self.variability == Variability::Constant || self.causality == Causality::Independent {
+            return false;
+        }
+        let input = self.causality == Causality::Input;
+        match state {
+            ModelState::Instantiated => {
+                input
+                    || matches!(
+                        self.effective_initial(),
+                        Some(Initial::Exact | Initial::Approx)
+                    )
+            }
+            ModelState::InitializationMode => {
+                input || self.effective_initial() == Some(Initial::Exact)
+            }
+            ModelState::StepComplete => {
+                input
+                    || (self.causality == Causality::Parameter
+                        && self.variability == Variability::Tunable)
+            }
+            _ => false,
+        }
+    }
+
+    /// An output without direct feedthrough: it depends on the state alone.
+    pub fn is_state_output(&self) -> bool {
+        self.causality == Causality::Output
+            && self.depends_on.as_ref().is_some_and(|d| d.is_empty())
     }
 }
 
