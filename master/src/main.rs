@@ -113,7 +113,7 @@ struct ScenarioArgs {
     /// Folder of the results: <case>-<preset>.csv, -summary.txt, -summary.json.
     #[arg(long, default_value = "results")]
     out: PathBuf,
-    /// Write every N-th communication point to the CSV (the summary always uses all).
+    /// Record (and write to the CSV) every N-th communication point (the summary always uses all).
     #[arg(long, default_value_t = 10, value_name = "N")]
     csv_every: usize,
     /// Plant FMU.
@@ -258,6 +258,7 @@ fn scenario(case: Case, a: &ScenarioArgs) -> Result<(), Error> {
     s.plant_fmu = scenario::workspace_path(&a.plant.to_string_lossy());
     s.controller_fmu = scenario::workspace_path(&a.controller.to_string_lossy());
     s.fmu_logging = !a.no_fmu_logging;
+    s.record_every = a.csv_every;
     for set in &a.sets {
         s.sets.push(parse_assignment(set)?);
     }
@@ -265,7 +266,7 @@ fn scenario(case: Case, a: &ScenarioArgs) -> Result<(), Error> {
     let res = scenario::run_with(&s, |p| progress.update(p));
     progress.finish();
     let res = res?;
-    let files = res.save(&a.out, a.csv_every)?;
+    let files = res.save(&a.out)?;
     for f in &files {
         eprintln!("wrote {}", f.display());
     }

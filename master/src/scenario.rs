@@ -8,14 +8,16 @@
 //!   times = the plant's defaults, the trajectory's arrival times at x3 and x6).
 //!
 //! The gain preset is applied to the controller by variable name, the stop time
-//! defaults to the controller's `trajectory_duration` + 2 s, and every
-//! communication point of [`RECORDED`] is recorded for the summary.
+//! defaults to the controller's `trajectory_duration` + 2 s. The summary is
+//! computed online from the [`summary::INPUTS`](crate::summary::INPUTS), read
+//! at every communication point; the [`RECORDED`] variables are recorded at
+//! every `record_every`-th point (the CSV rows).
 //!
 //! ```no_run
 //! use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
 //! let result = scenario::run(&Scenario::new(Case::B, GainPreset::Tuned))?;
 //! println!("{}", result.summary);
-//! result.save("results", 10)?;
+//! result.save("results")?;
 //! # Ok::<(), cogiro_cosim::Error>(())
 //! ```
 
@@ -27,12 +29,12 @@ use crate::connections::{cogiro_connections, VarRef};
 use crate::error::{Error, Result};
 use crate::preset::Preset;
 use crate::recorder::Recorder;
-use crate::summary::{RunInfo, Summary};
+use crate::summary::{Point, RowLayout, RunInfo, Summary, SummaryBuilder, INPUTS};
 use crate::system::{FmuOptions, StepInfo, System};
 use crate::value::Value;
 
-/// The variables recorded at every communication point (arrays expanded), in
-/// this order after `time`: what the summary and the paper's figures need.
+/// The variables recorded (arrays expanded), in this order after `time`: what
+/// the summary and the paper's figures need.
 pub const RECORDED: &[&str] = &[
     "plant.pose",
     "plant.velocity",
@@ -173,6 +175,9 @@ pub struct Scenario {
     pub fmu_logging: bool,
     /// Extra start values `instance.var = value`, applied after the preset.
     pub sets: Vec<(VarRef, String)>,
+    /// Record every N-th communication point (first and last always; default
+    /// 10). The summary uses every point whatever N is.
+    pub record_every: usize,
 }
 
 impl Scenario {
@@ -188,6 +193,7 @@ impl Scenario {
             controller_fmu: workspace_path("build/fmus/cogiro_controller.fmu"),
             fmu_logging: true,
             sets: Vec::new(),
+            record_every: 10,
         }
     }
 
@@ -200,7 +206,8 @@ impl Scenario {
 /// The outcome of [`run`].
 #[derive(Debug)]
 pub struct RunResult {
-    /// Every communication point of the [`RECORDED`] variables.
+    /// The [`RECORDED`] variables at every `record_every`-th communication
+    /// point (first and last always).
     pub recorder: Recorder,
     /// Parameters read back from the FMUs, wall time.
     pub info: RunInfo,
@@ -211,33 +218,27 @@ pub struct RunResult {
 }
 
 impl RunResult {
-    /// Write `<dir>/<case>-<preset>.csv` (every `csv_every`-th point, first and
-    /// last always), `<stem>-summary.txt` and `<stem>-summary.json`. Returns the
-    /// three paths.
-    pub fn save(&self, dir: impl AsRef<Path>, csv_every: usize) -> Result<[PathBuf; 3]> {
+    /// Write `<dir>/<case>-<preset>.csv` (the recorded rows),
+    /// `<stem>-summary.txt` and `<stem>-summary.json`. Returns the three paths.
+    pub fn save(&self, dir: impl AsRef<Path>) -> Result<[PathBuf; 3]> {
         let dir = dir.as_ref();
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
         let stem = format!("{}-{}", self.info.case, self.info.preset);
         let csv = dir.join(format!("{stem}.csv"));
-        let every = csv_every.max(1);
-        if every == 1 {
-            self.recorder.save_csv(&csv)?;
-        } else {
-            let mut thin = Recorder::new(self.recorder.columns()[1..].iter().cloned());
-            let n = self.recorder.len();
-            for (k, row) in self.recorder.rows().enumerate() {
-                if k % every == 0 || k + 1 == n {
-                    thin.push_row(row);
-                }
-            }
-            thin.save_csv(&csv)?;
-        }
+        self.recorder.save_csv(&csv)?;
         let txt = dir.join(format!("{stem}-summary.txt"));
         std::fs::write(&txt, self.summary.to_string()).map_err(|e| Error::io(&txt, e))?;
         let json = dir.join(format!("{stem}-summary.json"));
         std::fs::write(&json, self.summary.to_json() + "\n").map_err(|e| Error::io(&json, e))?;
         Ok([csv, txt, json])
     }
+}
+
+fn var_refs(names: &[&str]) -> Vec<VarRef> {
+    names
+        .iter()
+        .map(|r| VarRef::parse(r).expect("valid variable name"))
+        .collect()
 }
 
 fn real(v: Value) -> f64 {
@@ -249,7 +250,8 @@ fn real(v: Value) -> f64 {
 }
 
 /// Build the system of a scenario (FMUs loaded, CoGiRo connections, case and
-/// preset applied, [`RECORDED`] selected), not yet initialized.
+/// preset applied, the summary inputs monitored, [`RECORDED`] recorded every
+/// `record_every` points), not yet initialized.
 pub fn build(s: &Scenario) -> Result<System> {
     let opts = FmuOptions {
         logging_on: s.fmu_logging,
@@ -264,11 +266,9 @@ pub fn build(s: &Scenario) -> Result<System> {
     for (target, value) in &s.sets {
         sys.set_start_text(&target.instance, &target.var, value)?;
     }
-    let rec: Vec<VarRef> = RECORDED
-        .iter()
-        .map(|r| VarRef::parse(r).expect("valid recorded name"))
-        .collect();
-    sys.record(&rec)?;
+    sys.monitor(&var_refs(&INPUTS))?;
+    sys.record(&var_refs(RECORDED))?;
+    sys.set_record_interval(s.record_every);
     Ok(sys)
 }
 
@@ -286,16 +286,7 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
     sys.initialize()?;
     let duration = real(sys.get("controller", "trajectory_duration")?);
     let stop = s.stop.unwrap_or(duration + 2.0);
-    sys.run(stop, s.step, |_, p| {
-        progress(&p);
-        Ok(())
-    })?;
-    let wall_time = wall.elapsed().as_secs_f64();
-    let mut arrival_times = Vec::new();
-    for i in 1..=12 {
-        arrival_times.push(real(sys.get("controller", &format!("arrival_time[{i}]"))?));
-    }
-    let info = RunInfo {
+    let mut info = RunInfo {
         case: s.case.name().to_owned(),
         preset: s.preset.label(),
         step: s.step,
@@ -307,15 +298,33 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
         payload_attach_time: real(sys.get("plant", "payload_attach_time")?),
         payload_release_time: real(sys.get("plant", "payload_release_time")?),
         trajectory_duration: duration,
-        wall_time,
+        wall_time: 0.0,
     };
+    let layout = RowLayout::of(sys.recorder().columns())?;
+    let mut summary = SummaryBuilder::new(&info);
+    let mut rows_seen = 0;
+    sys.run(stop, s.step, |sys, p| {
+        let inputs = sys.monitored().try_into().expect("the 16 summary inputs");
+        summary.push(&Point::from_inputs(sys.time(), inputs));
+        let rec = sys.recorder();
+        if rec.len() > rows_seen {
+            rows_seen = rec.len();
+            let row = rec.last_row().expect("a recorded row");
+            summary.count_non_finite(layout.others(row));
+        }
+        progress(&p);
+        Ok(())
+    })?;
+    info.wall_time = wall.elapsed().as_secs_f64();
+    let mut arrival_times = Vec::new();
+    for i in 1..=12 {
+        arrival_times.push(real(sys.get("controller", &format!("arrival_time[{i}]"))?));
+    }
     sys.terminate()?;
-    let recorder = sys.take_recorder();
-    let summary = Summary::from_recorder(&recorder, &info)?;
     Ok(RunResult {
-        recorder,
+        recorder: sys.take_recorder(),
+        summary: summary.finish(info.wall_time),
         info,
-        summary,
         arrival_times,
     })
 }

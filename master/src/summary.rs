@@ -1,4 +1,7 @@
-//! Figures of merit of a CoGiRo run, computed from the recorded series.
+//! Figures of merit of a CoGiRo run, computed online one communication point
+//! at a time ([`SummaryBuilder`], O(1) memory: what `scenario::run` does while
+//! the run goes) or from a recorded series ([`Summary::from_recorder`], which
+//! feeds the recorder's rows to the same builder).
 //!
 //! Definitions (every communication point counts, time first):
 //! - **position error** `|e_p|`: Euclidean norm of `controller.tracking_error[1..3]`
@@ -18,7 +21,11 @@
 //!   change to 2 s later, or to the next change, or to the end; the peak position
 //!   error in that window and the recovery time: time from the change to the first
 //!   point after which the error stays below 1 mm up to the end of the window
-//!   (0 if it never exceeds 1 mm; none if it is still above at the window's end).
+//!   (0 if it never exceeds 1 mm; none if it is still above at the window's end);
+//! - **non-finite values**: NaN or infinite values among the values read: the
+//!   inputs of every point ([`INPUTS`] and the time) plus the other columns of
+//!   every recorded row (so, when every point is recorded, all the values of
+//!   all the rows).
 
 use std::fmt;
 
@@ -111,18 +118,82 @@ pub struct Summary {
     /// steps \[N\]: a chattering measure (a smooth run moves its tensions by a
     /// small fraction of a newton per millisecond).
     pub mean_tension_change_n: f64,
-    /// Non-finite values in the recorded columns (all columns).
+    /// Non-finite values read: the inputs of every point (time, tracking
+    /// errors, tensions, status, slack cables) and the other columns of every
+    /// recorded row (see the module documentation).
     pub non_finite_values: usize,
     /// Case B: attach and release (empty without payload).
     pub load_changes: Vec<LoadChange>,
 }
 
-fn col(rec: &Recorder, name: &str) -> Result<usize> {
-    rec.column_index(name).ok_or_else(|| {
-        Error::InvalidArgument(format!(
-            "the summary needs the recorded column '{name}', which is missing"
-        ))
-    })
+/// The summary inputs, in the order of [`Point::from_inputs`]: what is read at
+/// every communication point.
+pub const INPUTS: [&str; 16] = [
+    "controller.tracking_error[1]",
+    "controller.tracking_error[2]",
+    "controller.tracking_error[3]",
+    "controller.tracking_error[4]",
+    "controller.tracking_error[5]",
+    "controller.tracking_error[6]",
+    "plant.tension[1]",
+    "plant.tension[2]",
+    "plant.tension[3]",
+    "plant.tension[4]",
+    "plant.tension[5]",
+    "plant.tension[6]",
+    "plant.tension[7]",
+    "plant.tension[8]",
+    "controller.tension_status",
+    "plant.slack_cables",
+];
+
+/// What the summary takes of one communication point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Point {
+    /// Communication point \[s\].
+    pub time: f64,
+    /// `controller.tracking_error[1..6]`: e = x - x_d (x, y, z \[m\], then the
+    /// three angles \[rad\]).
+    pub tracking_error: [f64; 6],
+    /// `plant.tension[1..8]` \[N\].
+    pub tension: [f64; 8],
+    /// `controller.tension_status` (0 ok, 1 saturated, 2 singular).
+    pub tension_status: f64,
+    /// `plant.slack_cables` (number of slack cables).
+    pub slack_cables: f64,
+}
+
+impl Point {
+    /// The point at `time` from the values of [`INPUTS`], in that order.
+    pub fn from_inputs(time: f64, inputs: &[f64; 16]) -> Point {
+        let mut tracking_error = [0.0; 6];
+        tracking_error.copy_from_slice(&inputs[..6]);
+        let mut tension = [0.0; 8];
+        tension.copy_from_slice(&inputs[6..14]);
+        Point {
+            time,
+            tracking_error,
+            tension,
+            tension_status: inputs[14],
+            slack_cables: inputs[15],
+        }
+    }
+
+    /// Non-finite values among the point's inputs (time included).
+    fn non_finite(&self) -> usize {
+        std::iter::once(self.time)
+            .chain(self.tracking_error)
+            .chain(self.tension)
+            .chain([self.tension_status, self.slack_cables])
+            .filter(|v| !v.is_finite())
+            .count()
+    }
+
+    /// |e_p|: Euclidean norm of the position error \[m\].
+    fn position_error(&self) -> f64 {
+        let e = &self.tracking_error;
+        (e[0].powi(2) + e[1].powi(2) + e[2].powi(2)).sqrt()
+    }
 }
 
 /// `max` that propagates NaN (f64::max ignores it).
@@ -134,172 +205,314 @@ fn nan_max(a: f64, b: f64) -> f64 {
     }
 }
 
-impl Summary {
-    /// Compute the summary of a recorded CoGiRo run. The recorder must hold
-    /// `controller.tracking_error[1..6]`, `controller.tension_status`,
-    /// `plant.tension[1..8]` and `plant.slack_cables`.
-    pub fn from_recorder(rec: &Recorder, info: &RunInfo) -> Result<Summary> {
-        let e: Vec<usize> = (1..=6)
-            .map(|i| col(rec, &format!("controller.tracking_error[{i}]")))
-            .collect::<Result<_>>()?;
-        let tension: Vec<usize> = (1..=8)
-            .map(|i| col(rec, &format!("plant.tension[{i}]")))
-            .collect::<Result<_>>()?;
-        let status = col(rec, "controller.tension_status")?;
-        let slack = col(rec, "plant.slack_cables")?;
+/// Whether `value` replaces the running maximum `max`: larger, or the first
+/// NaN (the maximum then stays NaN).
+fn exceeds(value: f64, max: f64) -> bool {
+    (value.is_nan() && !max.is_nan()) || value > max
+}
 
-        let time = rec.time();
-        let n = time.len();
-        let pos_err: Vec<f64> = rec
-            .rows()
-            .map(|r| (r[e[0]].powi(2) + r[e[1]].powi(2) + r[e[2]].powi(2)).sqrt())
-            .collect();
-        let (mut max_pos, mut max_pos_t, mut sum_sq) =
-            (0.0f64, time.first().copied().unwrap_or(0.0), 0.0);
-        let (mut max_ang, mut max_ang_t) = (0.0f64, max_pos_t);
-        let (mut tmin, mut tmax) = (f64::INFINITY, f64::NEG_INFINITY);
-        let (mut at_low, mut at_high, mut at_any) = (0.0, 0.0, 0.0);
-        let (mut sat, mut sing, mut slack_steps, mut non_finite) = (0, 0, 0, 0);
-        let (mut change_sum, mut previous): (f64, Option<Vec<f64>>) = (0.0, None);
-        for (k, r) in rec.rows().enumerate() {
-            let current: Vec<f64> = tension.iter().map(|&j| r[j]).collect();
-            if let Some(prev) = &previous {
-                change_sum += prev
-                    .iter()
-                    .zip(&current)
-                    .map(|(a, b)| (b - a).abs())
-                    .sum::<f64>();
-            }
-            previous = Some(current);
-            let t = r[0];
-            non_finite += r.iter().filter(|v| !v.is_finite()).count();
-            let p = pos_err[k];
-            // The first NaN error makes the maximum NaN (and it stays NaN).
-            if (p.is_nan() && !max_pos.is_nan()) || p > max_pos {
-                max_pos = p;
-                max_pos_t = t;
-            }
-            sum_sq += p * p;
-            let ang = (3..6).map(|j| r[e[j]].abs()).fold(0.0, nan_max);
-            if (ang.is_nan() && !max_ang.is_nan()) || ang > max_ang {
-                max_ang = ang;
-                max_ang_t = t;
-            }
-            let dt = if k + 1 < n { time[k + 1] - t } else { 0.0 };
-            let (mut low, mut high) = (false, false);
-            for &j in &tension {
-                let v = r[j];
-                tmin = tmin.min(v);
-                tmax = tmax.max(v);
-                low |= v <= info.t_min + LIMIT_BAND;
-                high |= v >= info.t_max - LIMIT_BAND;
-            }
-            if low {
-                at_low += dt;
-            }
-            if high {
-                at_high += dt;
-            }
-            if low || high {
-                at_any += dt;
-            }
-            let s = r[status];
-            if s != 0.0 {
-                sat += 1;
-            }
-            if s == 2.0 {
-                sing += 1;
-            }
-            if r[slack] > 0.0 {
-                slack_steps += 1;
-            }
+/// The running figures of one load-change window.
+#[derive(Clone, Debug)]
+struct Window {
+    kind: &'static str,
+    /// Instant of the change \[s\].
+    time: f64,
+    /// min(change + 2 s, next change) \[s\]; the end of the run cuts it further.
+    end: f64,
+    peak: f64,
+    peak_time: f64,
+    /// Some point in the window had an error >= 1 mm (or NaN).
+    exceeded: bool,
+    /// First point after the last one >= 1 mm so far; `None` while the latest
+    /// point is >= 1 mm.
+    back_below: Option<f64>,
+}
+
+impl Window {
+    fn push(&mut self, t: f64, error: f64) {
+        if !(t >= self.time && t <= self.end) {
+            return;
         }
-        let mean_tension_change_n = if n > 1 {
-            change_sum / ((n - 1) * tension.len()) as f64
-        } else {
-            0.0
-        };
-        let rms = if n > 0 {
-            (sum_sq / n as f64).sqrt()
-        } else {
-            0.0
-        };
+        if exceeds(error, self.peak) {
+            self.peak = error;
+            self.peak_time = t;
+        }
+        if error >= RECOVERY_THRESHOLD || error.is_nan() {
+            self.exceeded = true;
+            self.back_below = None;
+        } else if self.exceeded && self.back_below.is_none() {
+            self.back_below = Some(t);
+        }
+    }
 
-        let mut changes: Vec<(f64, &str)> = Vec::new();
+    fn finish(&self, run_end: f64) -> LoadChange {
+        let recovery_time = if self.exceeded {
+            self.back_below.map(|t| t - self.time)
+        } else {
+            Some(0.0)
+        };
+        LoadChange {
+            kind: self.kind.to_owned(),
+            time: self.time,
+            window_end: self.end.min(run_end),
+            peak_error_mm: self.peak * 1e3,
+            peak_time: self.peak_time,
+            recovery_time,
+        }
+    }
+}
+
+/// The summary computed online, one communication point at a time, in O(1)
+/// memory (no series is kept): [`SummaryBuilder::push`] every point in time
+/// order, [`SummaryBuilder::count_non_finite`] the other values read, then
+/// [`SummaryBuilder::finish`].
+#[derive(Clone, Debug)]
+pub struct SummaryBuilder {
+    info: RunInfo,
+    points: usize,
+    /// The previous point (its tensions for the change per step, its limit
+    /// flags for the time at the limits: sample and hold up to this point).
+    previous: Option<(f64, [f64; 8], bool, bool)>,
+    max_pos: f64,
+    max_pos_t: f64,
+    sum_sq: f64,
+    max_ang: f64,
+    max_ang_t: f64,
+    tension_min: f64,
+    tension_max: f64,
+    at_low: f64,
+    at_high: f64,
+    at_any: f64,
+    saturated: usize,
+    singular: usize,
+    slack: usize,
+    change_sum: f64,
+    non_finite: usize,
+    windows: Vec<Window>,
+}
+
+impl SummaryBuilder {
+    /// A builder for a run with these limits and payload schedule (the wall
+    /// time is given to [`SummaryBuilder::finish`]).
+    pub fn new(info: &RunInfo) -> SummaryBuilder {
+        let mut changes: Vec<(f64, &'static str)> = Vec::new();
         if info.payload_enabled {
             changes.push((info.payload_attach_time, "attach"));
             changes.push((info.payload_release_time, "release"));
         }
-        let end = time.last().copied().unwrap_or(info.stop);
-        changes.retain(|(t, _)| t.is_finite() && *t >= info.start && *t <= end);
+        // Changes after the end of the run are dropped by `finish`.
+        changes.retain(|(t, _)| t.is_finite() && *t >= info.start);
         changes.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut load_changes = Vec::new();
-        for (i, &(tc, kind)) in changes.iter().enumerate() {
-            let mut window_end = (tc + LOAD_CHANGE_WINDOW).min(end);
-            if let Some(&(next, _)) = changes.get(i + 1) {
-                window_end = window_end.min(next);
-            }
-            let idx: Vec<usize> = (0..n)
-                .filter(|&k| time[k] >= tc && time[k] <= window_end)
-                .collect();
-            let (mut peak, mut peak_t) = (0.0f64, tc);
-            for &k in &idx {
-                if (pos_err[k].is_nan() && !peak.is_nan()) || pos_err[k] > peak {
-                    peak = pos_err[k];
-                    peak_t = time[k];
+        let windows = changes
+            .iter()
+            .enumerate()
+            .map(|(i, &(time, kind))| {
+                let next = changes.get(i + 1).map_or(f64::INFINITY, |c| c.0);
+                Window {
+                    kind,
+                    time,
+                    end: (time + LOAD_CHANGE_WINDOW).min(next),
+                    peak: 0.0,
+                    peak_time: time,
+                    exceeded: false,
+                    back_below: None,
                 }
-            }
-            let last_bad = idx
-                .iter()
-                .rposition(|&k| pos_err[k] >= RECOVERY_THRESHOLD || pos_err[k].is_nan());
-            let recovery_time = match last_bad {
-                None => Some(0.0),
-                Some(p) if p + 1 < idx.len() => Some(time[idx[p + 1]] - tc),
-                Some(_) => None,
-            };
-            load_changes.push(LoadChange {
-                kind: kind.to_owned(),
-                time: tc,
-                window_end,
-                peak_error_mm: peak * 1e3,
-                peak_time: peak_t,
-                recovery_time,
-            });
+            })
+            .collect();
+        SummaryBuilder {
+            info: info.clone(),
+            points: 0,
+            previous: None,
+            max_pos: 0.0,
+            max_pos_t: 0.0,
+            sum_sq: 0.0,
+            max_ang: 0.0,
+            max_ang_t: 0.0,
+            tension_min: f64::INFINITY,
+            tension_max: f64::NEG_INFINITY,
+            at_low: 0.0,
+            at_high: 0.0,
+            at_any: 0.0,
+            saturated: 0,
+            singular: 0,
+            slack: 0,
+            change_sum: 0.0,
+            non_finite: 0,
+            windows,
         }
+    }
 
+    /// Add the next communication point (times in increasing order).
+    pub fn push(&mut self, p: &Point) {
+        let t = p.time;
+        if self.points == 0 {
+            self.max_pos_t = t;
+            self.max_ang_t = t;
+        }
+        self.points += 1;
+        self.non_finite += p.non_finite();
+        if let Some((t_prev, tension_prev, low, high)) = self.previous {
+            self.change_sum += tension_prev
+                .iter()
+                .zip(&p.tension)
+                .map(|(a, b)| (b - a).abs())
+                .sum::<f64>();
+            let dt = t - t_prev;
+            if low {
+                self.at_low += dt;
+            }
+            if high {
+                self.at_high += dt;
+            }
+            if low || high {
+                self.at_any += dt;
+            }
+        }
+        let error = p.position_error();
+        if exceeds(error, self.max_pos) {
+            self.max_pos = error;
+            self.max_pos_t = t;
+        }
+        self.sum_sq += error * error;
+        let ang = p.tracking_error[3..]
+            .iter()
+            .map(|a| a.abs())
+            .fold(0.0, nan_max);
+        if exceeds(ang, self.max_ang) {
+            self.max_ang = ang;
+            self.max_ang_t = t;
+        }
+        let (mut low, mut high) = (false, false);
+        for &v in &p.tension {
+            self.tension_min = self.tension_min.min(v);
+            self.tension_max = self.tension_max.max(v);
+            low |= v <= self.info.t_min + LIMIT_BAND;
+            high |= v >= self.info.t_max - LIMIT_BAND;
+        }
+        self.previous = Some((t, p.tension, low, high));
+        if p.tension_status != 0.0 {
+            self.saturated += 1;
+        }
+        if p.tension_status == 2.0 {
+            self.singular += 1;
+        }
+        if p.slack_cables > 0.0 {
+            self.slack += 1;
+        }
+        for w in &mut self.windows {
+            w.push(t, error);
+        }
+    }
+
+    /// Count the non-finite values among `values`: values the run read besides
+    /// the points' inputs (the other columns of a recorded row).
+    pub fn count_non_finite(&mut self, values: impl IntoIterator<Item = f64>) {
+        self.non_finite += values.into_iter().filter(|v| !v.is_finite()).count();
+    }
+
+    /// The summary of the points pushed so far; `wall_time` \[s\] of the run.
+    pub fn finish(&self, wall_time: f64) -> Summary {
+        let info = &self.info;
+        let n = self.points;
+        let end = self.previous.map_or(info.stop, |p| p.0);
+        let mean_tension_change_n = if n > 1 {
+            self.change_sum / ((n - 1) * 8) as f64
+        } else {
+            0.0
+        };
+        let rms = if n > 0 {
+            (self.sum_sq / n as f64).sqrt()
+        } else {
+            0.0
+        };
+        let load_changes = self
+            .windows
+            .iter()
+            .filter(|w| w.time <= end)
+            .map(|w| w.finish(end))
+            .collect();
         let sim = end - info.start;
-        Ok(Summary {
+        Summary {
             case: info.case.clone(),
             preset: info.preset.clone(),
             step: info.step,
             start: info.start,
             stop: end,
             points: n,
-            wall_time_s: info.wall_time,
-            real_time_factor: if info.wall_time > 0.0 {
-                sim / info.wall_time
+            wall_time_s: wall_time,
+            real_time_factor: if wall_time > 0.0 {
+                sim / wall_time
             } else {
                 0.0
             },
-            max_position_error_mm: max_pos * 1e3,
-            max_position_error_time: max_pos_t,
+            max_position_error_mm: self.max_pos * 1e3,
+            max_position_error_time: self.max_pos_t,
             rms_position_error_mm: rms * 1e3,
-            max_orientation_error_deg: max_ang.to_degrees(),
-            max_orientation_error_time: max_ang_t,
-            tension_min: tmin,
-            tension_max: tmax,
+            max_orientation_error_deg: self.max_ang.to_degrees(),
+            max_orientation_error_time: self.max_ang_t,
+            tension_min: self.tension_min,
+            tension_max: self.tension_max,
             t_min: info.t_min,
             t_max: info.t_max,
-            time_at_lower_limit_s: at_low,
-            time_at_upper_limit_s: at_high,
-            time_at_limits_s: at_any,
-            saturation_steps: sat,
-            singular_steps: sing,
-            slack_steps,
+            time_at_lower_limit_s: self.at_low,
+            time_at_upper_limit_s: self.at_high,
+            time_at_limits_s: self.at_any,
+            saturation_steps: self.saturated,
+            singular_steps: self.singular,
+            slack_steps: self.slack,
             mean_tension_change_n,
-            non_finite_values: non_finite,
+            non_finite_values: self.non_finite,
             load_changes,
-        })
+        }
+    }
+}
+
+/// Where the [`INPUTS`] are in a recorded row, and which columns are the others.
+#[derive(Clone, Debug)]
+pub(crate) struct RowLayout {
+    inputs: [usize; 16],
+    /// The other columns, time excluded.
+    others: Vec<usize>,
+}
+
+impl RowLayout {
+    /// The layout of rows with these `columns` (`time` first); an error names
+    /// a missing input.
+    pub(crate) fn of(columns: &[String]) -> Result<RowLayout> {
+        let mut inputs = [0; 16];
+        for (j, name) in inputs.iter_mut().zip(INPUTS) {
+            *j = columns.iter().position(|c| c == name).ok_or_else(|| {
+                Error::InvalidArgument(format!(
+                    "the summary needs the recorded column '{name}', which is missing"
+                ))
+            })?;
+        }
+        let others = (1..columns.len()).filter(|j| !inputs.contains(j)).collect();
+        Ok(RowLayout { inputs, others })
+    }
+
+    pub(crate) fn point(&self, row: &[f64]) -> Point {
+        Point::from_inputs(row[0], &self.inputs.map(|j| row[j]))
+    }
+
+    /// The values of the other columns.
+    pub(crate) fn others<'a>(&'a self, row: &'a [f64]) -> impl Iterator<Item = f64> + 'a {
+        self.others.iter().map(|&j| row[j])
+    }
+}
+
+impl Summary {
+    /// The summary of a recorded CoGiRo run: every row is a point for
+    /// [`SummaryBuilder`], and its other columns count in `non_finite_values`.
+    /// The recorder must hold the [`INPUTS`] columns.
+    pub fn from_recorder(rec: &Recorder, info: &RunInfo) -> Result<Summary> {
+        let layout = RowLayout::of(rec.columns())?;
+        let mut builder = SummaryBuilder::new(info);
+        for row in rec.rows() {
+            builder.push(&layout.point(row));
+            builder.count_non_finite(layout.others(row));
+        }
+        Ok(builder.finish(info.wall_time))
     }
 
     /// The summary as pretty-printed JSON.

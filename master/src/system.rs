@@ -77,7 +77,8 @@ struct Batch {
     member: usize,
     kind: VarKind,
     vrs: Vec<u32>,
-    /// For gets/sets: slot in the exchange buffer; for recording: column index.
+    /// For gets/sets: slot in the exchange buffer; in a [`Readout`]: index into
+    /// its values.
     slots: Vec<usize>,
     real: Vec<f64>,
     int: Vec<i32>,
@@ -126,13 +127,69 @@ struct Stage {
     sets: Vec<Batch>,
 }
 
+/// Where a monitored or recorded value is taken from when the master has
+/// already read it at this communication point.
+#[derive(Clone, Copy, Debug)]
+enum Source {
+    /// `real_buf[slot]` of the exchange.
+    Real(usize),
+    /// `int_buf[slot]` of the exchange (Integer or Boolean).
+    Int(usize),
+    /// `values[index]` of the monitor.
+    Monitor(usize),
+}
+
+/// A list of variables read into `values` as f64 (Integer and Boolean as
+/// numbers): by one batched get per instance and type, except those copied
+/// from values already read at this point.
+#[derive(Debug, Default)]
+struct Readout {
+    /// Batches whose `slots` are indices into `values`.
+    reads: Vec<Batch>,
+    /// (index into `values`, source).
+    copies: Vec<(usize, Source)>,
+    values: Vec<f64>,
+}
+
+impl Readout {
+    /// Read the batches and copy the rest. `monitor`: the monitor's values at
+    /// this point (for a [`Source::Monitor`]).
+    fn fill(
+        &mut self,
+        members: &mut [Member],
+        exchange: (&[f64], &[i32]),
+        monitor: &[f64],
+        t: f64,
+    ) -> Result<()> {
+        for b in self.reads.iter_mut() {
+            read_batch(&mut members[b.member], b, t)?;
+            for (k, &i) in b.slots.iter().enumerate() {
+                self.values[i] = match b.kind {
+                    VarKind::Real => b.real[k],
+                    _ => f64::from(b.int[k]),
+                };
+            }
+        }
+        for &(i, from) in &self.copies {
+            self.values[i] = match from {
+                Source::Real(slot) => exchange.0[slot],
+                Source::Int(slot) => f64::from(exchange.1[slot]),
+                Source::Monitor(j) => monitor[j],
+            };
+        }
+        Ok(())
+    }
+}
+
 #[derive(Debug, Default)]
 struct Plan {
     stages: Vec<Stage>,
     real_buf: Vec<f64>,
     int_buf: Vec<i32>,
-    record: Vec<Batch>,
-    row: Vec<f64>,
+    /// Read at every communication point.
+    monitor: Readout,
+    /// Read at the recorded points; `values[0]` is the time.
+    record: Readout,
 }
 
 /// Map an fmi call result to ours: Warning is logged and accepted, everything
@@ -170,6 +227,7 @@ pub struct System {
     members: Vec<Member>,
     conns: Vec<ResolvedConn>,
     recorded: Option<Vec<VarRef>>,
+    monitored: Vec<VarRef>,
     record_every: usize,
     recorder: Recorder,
     plan: Plan,
@@ -192,6 +250,7 @@ impl System {
             members: Vec::new(),
             conns: Vec::new(),
             recorded: None,
+            monitored: Vec::new(),
             record_every: 1,
             recorder: Recorder::default(),
             plan: Plan::default(),
@@ -515,9 +574,9 @@ impl System {
         Ok(())
     }
 
-    /// Choose the recorded variables (default: every output of every instance).
-    /// Array shorthands are expanded.
-    pub fn record(&mut self, vars: &[VarRef]) -> Result<()> {
+    /// `vars` with the array shorthands expanded, each checked to exist with a
+    /// supported type.
+    fn expand_vars(&self, vars: &[VarRef]) -> Result<Vec<VarRef>> {
         let names = self.var_names();
         let mut out = Vec::new();
         for r in vars {
@@ -528,8 +587,28 @@ impl System {
                 out.push(c.from);
             }
         }
-        self.recorded = Some(out);
+        Ok(out)
+    }
+
+    /// Choose the recorded variables (default: every output of every instance).
+    /// Array shorthands are expanded.
+    pub fn record(&mut self, vars: &[VarRef]) -> Result<()> {
+        self.recorded = Some(self.expand_vars(vars)?);
         Ok(())
+    }
+
+    /// Choose variables read at every communication point, recorded or not
+    /// (e.g. what an online summary needs); their values are
+    /// [`System::monitored`]. Array shorthands are expanded. Default: none.
+    pub fn monitor(&mut self, vars: &[VarRef]) -> Result<()> {
+        self.monitored = self.expand_vars(vars)?;
+        Ok(())
+    }
+
+    /// The values of the [`System::monitor`] variables at the current
+    /// communication point, in that order (Integer and Boolean as numbers).
+    pub fn monitored(&self) -> &[f64] {
+        &self.plan.monitor.values
     }
 
     /// Record only every `n`-th communication point (the first and the last
@@ -602,8 +681,54 @@ impl System {
         self.phase = Phase::Initialized;
         self.exchange()?;
         self.steps = 0;
+        self.read_monitor()?;
         self.record_row()?;
         Ok(())
+    }
+
+    /// Position and type of each variable.
+    fn resolve(&self, vars: &[VarRef]) -> Result<Vec<((usize, usize), VarKind)>> {
+        vars.iter()
+            .map(|r| {
+                let at = self.var(r)?;
+                Ok((at, self.kind_of(r, at)?))
+            })
+            .collect()
+    }
+
+    /// The readout of `vars` into `values[offset..]`. A variable the exchange
+    /// reads (the source of a connection) is copied from the exchange buffer,
+    /// one of `monitored` from the monitor's values: the value the master
+    /// passed on at this point, not read a second time (the same for an FMU
+    /// whose outputs depend only on the inputs it declares). The rest is read
+    /// by one batched get per instance and type.
+    fn readout(
+        &self,
+        vars: &[((usize, usize), VarKind)],
+        offset: usize,
+        monitored: &[((usize, usize), VarKind)],
+    ) -> Result<Readout> {
+        let mut copies = Vec::new();
+        let mut items = Vec::new();
+        for (k, &(at, kind)) in vars.iter().enumerate() {
+            let i = offset + k;
+            if let Some(slot) = self.conns.iter().position(|c| c.from == at) {
+                let from = match kind {
+                    VarKind::Real => Source::Real(slot),
+                    _ => Source::Int(slot),
+                };
+                copies.push((i, from));
+            } else if let Some(j) = monitored.iter().position(|m| m.0 == at) {
+                copies.push((i, Source::Monitor(j)));
+            } else {
+                items.push((at.0, kind, self.var_info(at).value_reference, i));
+            }
+        }
+        Ok(Readout {
+            reads: group(items),
+            copies,
+            values: vec![0.0; offset + vars.len()],
+        })
     }
 
     fn build_plan(&mut self) -> Result<()> {
@@ -635,19 +760,16 @@ impl System {
                 })
                 .collect(),
         };
-        let mut items = Vec::new();
-        for (col, r) in recorded.iter().enumerate() {
-            let at = self.var(r)?;
-            let kind = self.kind_of(r, at)?;
-            items.push((at.0, kind, self.var_info(at).value_reference, col + 1));
-        }
+        let monitored = self.resolve(&self.monitored)?;
+        let monitor = self.readout(&monitored, 0, &[])?;
+        let record = self.readout(&self.resolve(&recorded)?, 1, &monitored)?;
         self.recorder = Recorder::new(recorded.iter().map(|r| r.to_string()));
         self.plan = Plan {
             stages,
             real_buf: vec![0.0; n],
             int_buf: vec![0; n],
-            record: group(items),
-            row: vec![0.0; recorded.len() + 1],
+            monitor,
+            record,
         };
         for (i, st) in self.plan.stages.iter().enumerate() {
             for b in &st.gets {
@@ -712,25 +834,30 @@ impl System {
         Ok(())
     }
 
+    /// Read the monitored variables at the current point (after the exchange).
+    fn read_monitor(&mut self) -> Result<()> {
+        let Plan {
+            real_buf,
+            int_buf,
+            monitor,
+            ..
+        } = &mut self.plan;
+        monitor.fill(&mut self.members, (real_buf, int_buf), &[], self.time)
+    }
+
+    /// Record a row at the current point (after [`System::read_monitor`]).
     fn record_row(&mut self) -> Result<()> {
         let t = self.time;
-        let System {
-            members,
-            plan,
-            recorder,
+        let Plan {
+            real_buf,
+            int_buf,
+            monitor,
+            record,
             ..
-        } = self;
-        plan.row[0] = t;
-        for b in plan.record.iter_mut() {
-            read_batch(&mut members[b.member], b, t)?;
-            for (k, &col) in b.slots.iter().enumerate() {
-                plan.row[col] = match b.kind {
-                    VarKind::Real => b.real[k],
-                    _ => f64::from(b.int[k]),
-                };
-            }
-        }
-        recorder.push_row(&plan.row);
+        } = &mut self.plan;
+        record.values[0] = t;
+        record.fill(&mut self.members, (real_buf, int_buf), &monitor.values, t)?;
+        self.recorder.push_row(&record.values);
         Ok(())
     }
 
@@ -777,6 +904,7 @@ impl System {
         self.time = t_next;
         self.steps += 1;
         self.exchange()?;
+        self.read_monitor()?;
         if force_record || self.steps % self.record_every == 0 {
             self.record_row()?;
         }

@@ -82,6 +82,8 @@ fn compare(
     s.controller_fmu = controller_fmu;
     s.fmu_logging = false;
     s.stop = stop;
+    // Every point: the reference is compared, and advanced, point by point.
+    s.record_every = 1;
     s.sets = plant_sets
         .iter()
         .map(|(name, value)| (VarRef::new("plant", *name), value.to_string()))

@@ -17,7 +17,7 @@ fn run(case: Case, preset: GainPreset) -> RunResult {
     s.fmu_logging = false;
     let res = scenario::run(&s).unwrap_or_else(|e| panic!("{} failed: {e}", s.stem()));
     let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("scenarios");
-    res.save(&out, 10).unwrap();
+    res.save(&out).unwrap();
     println!("{}", res.summary);
     println!("{}", res.summary.to_json());
     res

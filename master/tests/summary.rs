@@ -1,6 +1,8 @@
-//! `Summary::from_recorder` on hand-made series (no FMU needed).
+//! `Summary::from_recorder` and the online `SummaryBuilder` on hand-made
+//! series (no FMU needed).
 
-use cogiro_cosim::{Recorder, RunInfo, Summary};
+use cogiro_cosim::summary::{Point, SummaryBuilder, INPUTS, LIMIT_BAND, RECOVERY_THRESHOLD};
+use cogiro_cosim::{LoadChange, Recorder, RunInfo, Summary};
 
 fn columns() -> Vec<String> {
     let mut c: Vec<String> = (1..=6)
@@ -126,4 +128,271 @@ fn nan_is_counted_and_missing_column_is_an_error() {
         e.to_string().contains("controller.tracking_error[1]"),
         "{e}"
     );
+}
+
+/// The summary as it was computed before the online builder: from whole
+/// recorded columns, load-change windows by index search. The reference of
+/// `online_builder_equals_whole_series_reference`.
+fn reference_summary(rec: &Recorder, info: &RunInfo) -> Summary {
+    let col = |name: &str| rec.column_index(name).unwrap();
+    let e: Vec<usize> = (1..=6)
+        .map(|i| col(&format!("controller.tracking_error[{i}]")))
+        .collect();
+    let tension: Vec<usize> = (1..=8)
+        .map(|i| col(&format!("plant.tension[{i}]")))
+        .collect();
+    let (status, slack) = (col("controller.tension_status"), col("plant.slack_cables"));
+    let time = rec.time();
+    let n = time.len();
+    let pos_err: Vec<f64> = rec
+        .rows()
+        .map(|r| (r[e[0]].powi(2) + r[e[1]].powi(2) + r[e[2]].powi(2)).sqrt())
+        .collect();
+    let nan_max = |a: f64, b: f64| {
+        if a.is_nan() || b.is_nan() {
+            f64::NAN
+        } else {
+            a.max(b)
+        }
+    };
+    let exceeds = |v: f64, max: f64| (v.is_nan() && !max.is_nan()) || v > max;
+    let (mut max_pos, mut max_pos_t, mut sum_sq) = (0.0f64, time[0], 0.0);
+    let (mut max_ang, mut max_ang_t) = (0.0f64, time[0]);
+    let (mut tmin, mut tmax) = (f64::INFINITY, f64::NEG_INFINITY);
+    let (mut at_low, mut at_high, mut at_any) = (0.0, 0.0, 0.0);
+    let (mut sat, mut sing, mut slack_steps, mut non_finite) = (0, 0, 0, 0);
+    let mut change_sum = 0.0;
+    for (k, r) in rec.rows().enumerate() {
+        if k > 0 {
+            let prev = rec.row(k - 1).unwrap();
+            change_sum += tension.iter().map(|&j| (r[j] - prev[j]).abs()).sum::<f64>();
+        }
+        let t = r[0];
+        non_finite += r.iter().filter(|v| !v.is_finite()).count();
+        if exceeds(pos_err[k], max_pos) {
+            (max_pos, max_pos_t) = (pos_err[k], t);
+        }
+        sum_sq += pos_err[k] * pos_err[k];
+        let ang = (3..6).map(|j| r[e[j]].abs()).fold(0.0, nan_max);
+        if exceeds(ang, max_ang) {
+            (max_ang, max_ang_t) = (ang, t);
+        }
+        let dt = if k + 1 < n { time[k + 1] - t } else { 0.0 };
+        let low = tension.iter().any(|&j| r[j] <= info.t_min + LIMIT_BAND);
+        let high = tension.iter().any(|&j| r[j] >= info.t_max - LIMIT_BAND);
+        for &j in &tension {
+            tmin = tmin.min(r[j]);
+            tmax = tmax.max(r[j]);
+        }
+        at_low += if low { dt } else { 0.0 };
+        at_high += if high { dt } else { 0.0 };
+        at_any += if low || high { dt } else { 0.0 };
+        sat += usize::from(r[status] != 0.0);
+        sing += usize::from(r[status] == 2.0);
+        slack_steps += usize::from(r[slack] > 0.0);
+    }
+    let end = time[n - 1];
+    let mut changes = vec![
+        (info.payload_attach_time, "attach"),
+        (info.payload_release_time, "release"),
+    ];
+    changes.retain(|(t, _)| info.payload_enabled && *t >= info.start && *t <= end);
+    changes.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut load_changes = Vec::new();
+    for (i, &(tc, kind)) in changes.iter().enumerate() {
+        let mut window_end = (tc + 2.0).min(end);
+        if let Some(&(next, _)) = changes.get(i + 1) {
+            window_end = window_end.min(next);
+        }
+        let idx: Vec<usize> = (0..n)
+            .filter(|&k| time[k] >= tc && time[k] <= window_end)
+            .collect();
+        let (mut peak, mut peak_time) = (0.0f64, tc);
+        for &k in &idx {
+            if exceeds(pos_err[k], peak) {
+                (peak, peak_time) = (pos_err[k], time[k]);
+            }
+        }
+        let last_bad = idx
+            .iter()
+            .rposition(|&k| pos_err[k] >= RECOVERY_THRESHOLD || pos_err[k].is_nan());
+        let recovery_time = match last_bad {
+            None => Some(0.0),
+            Some(p) if p + 1 < idx.len() => Some(time[idx[p + 1]] - tc),
+            Some(_) => None,
+        };
+        load_changes.push(LoadChange {
+            kind: kind.to_owned(),
+            time: tc,
+            window_end,
+            peak_error_mm: peak * 1e3,
+            peak_time,
+            recovery_time,
+        });
+    }
+    Summary {
+        case: info.case.clone(),
+        preset: info.preset.clone(),
+        step: info.step,
+        start: info.start,
+        stop: end,
+        points: n,
+        wall_time_s: info.wall_time,
+        real_time_factor: (end - info.start) / info.wall_time,
+        max_position_error_mm: max_pos * 1e3,
+        max_position_error_time: max_pos_t,
+        rms_position_error_mm: (sum_sq / n as f64).sqrt() * 1e3,
+        max_orientation_error_deg: max_ang.to_degrees(),
+        max_orientation_error_time: max_ang_t,
+        tension_min: tmin,
+        tension_max: tmax,
+        t_min: info.t_min,
+        t_max: info.t_max,
+        time_at_lower_limit_s: at_low,
+        time_at_upper_limit_s: at_high,
+        time_at_limits_s: at_any,
+        saturation_steps: sat,
+        singular_steps: sing,
+        slack_steps,
+        mean_tension_change_n: change_sum / ((n - 1) * 8) as f64,
+        non_finite_values: non_finite,
+        load_changes,
+    }
+}
+
+/// A point of a synthetic run with varied values: errors crossing 1 mm, each tension its own curve touching both limits, status
+/// and slack flags, NaN (error and tension) after `nan_after`.
+fn synthetic_point(k: usize, nan_after: f64) -> Point {
+    // An irregular time grid (a shortened last step in a real run).
+    let time = k as f64 * 0.01 + if k % 7 == 3 { 0.004 } else { 0.0 };
+    // Two bursts above 1 mm every 2.5 s (above, below, above, below within a
+    // load-change window).
+    let phase = time % 2.5;
+    let burst = (0.3..0.5).contains(&phase) || (0.9..1.0).contains(&phase);
+    let x = 0.6e-3 * (time * 3.1).sin().powi(2) + if burst { 1.2e-3 } else { 0.0 };
+    let mut tracking_error = [
+        x,
+        -0.4 * x,
+        0.2e-3 * (time * 5.0).cos(),
+        1e-4,
+        -3e-4 * (time * 2.0).sin(),
+        2e-5 * time,
+    ];
+    let mut tension = [0.0; 8];
+    for (i, t) in tension.iter_mut().enumerate() {
+        *t = 2500.0 + 2600.0 * (time * (0.5 + 0.3 * i as f64) + i as f64).sin();
+    }
+    if time > nan_after {
+        tracking_error[1] = f64::NAN;
+        tracking_error[4] = f64::NAN;
+        tension[3] = f64::INFINITY;
+    }
+    Point {
+        time,
+        tracking_error,
+        tension,
+        tension_status: [0.0, 0.0, 1.0, 0.0, 2.0][k % 5],
+        slack_cables: if k % 11 == 0 { 2.0 } else { 0.0 },
+    }
+}
+
+/// The same series pushed point by point into the builder, through a
+/// recorder (with extra, shuffled columns) into `Summary::from_recorder`, and
+/// into the whole-series reference: every field equal (NaN included), for a
+/// Case B with both load changes inside the run, a release window cut by the
+/// end of the run, an attach window cut by the release while above 1 mm, a
+/// release after the end, NaN from some point on, and no payload.
+#[test]
+fn online_builder_equals_whole_series_reference() {
+    // Columns: the inputs in reverse order, with two extra columns in between.
+    let mut columns: Vec<String> = INPUTS.iter().rev().map(|c| c.to_string()).collect();
+    columns.insert(3, "plant.pose[1]".into());
+    columns.push("controller.chi_hat[1]".into());
+    let cases = [
+        // (attach, release, stop, NaN after, payload)
+        (2.0, 5.0, 10.0, f64::INFINITY, true),
+        (2.0, 9.3, 10.0, f64::INFINITY, true),
+        (2.0, 2.95, 10.0, 7.5, true),
+        (4.0, 12.0, 10.0, 4.6, true),
+        (2.0, 5.0, 10.0, 8.0, false),
+    ];
+    for (attach, release, stop, nan_after, payload) in cases {
+        let info = RunInfo {
+            case: "case-b".into(),
+            preset: "synthetic".into(),
+            step: 0.01,
+            start: 0.0,
+            stop,
+            t_min: 10.0,
+            t_max: 5000.0,
+            payload_enabled: payload,
+            payload_attach_time: attach,
+            payload_release_time: release,
+            trajectory_duration: stop - 2.0,
+            wall_time: 0.25,
+        };
+        let n = (stop / 0.01) as usize + 1;
+        let mut builder = SummaryBuilder::new(&info);
+        let mut rec = Recorder::new(columns.clone());
+        for k in 0..n {
+            let p = synthetic_point(k, nan_after);
+            let inputs: Vec<f64> = p
+                .tracking_error
+                .iter()
+                .chain(&p.tension)
+                .chain(&[p.tension_status, p.slack_cables])
+                .copied()
+                .collect();
+            let others = [
+                0.1 * k as f64,
+                if p.time > nan_after { f64::NAN } else { 1.0 },
+            ];
+            let mut row = vec![p.time];
+            row.extend(inputs.iter().rev());
+            row.insert(4, others[0]);
+            row.push(others[1]);
+            rec.push_row(&row);
+            builder.push(&p);
+            builder.count_non_finite(others);
+        }
+        let online = builder.finish(info.wall_time);
+        let from_recorder = Summary::from_recorder(&rec, &info).unwrap();
+        let reference = reference_summary(&rec, &info);
+        // Debug shows every field, NaN as NaN (`==` would fail on NaN).
+        let label =
+            format!("attach {attach}, release {release}, NaN after {nan_after}, payload {payload}");
+        assert_eq!(format!("{online:?}"), format!("{reference:?}"), "{label}");
+        assert_eq!(
+            format!("{from_recorder:?}"),
+            format!("{reference:?}"),
+            "{label}"
+        );
+        // The series exercises what it is meant to.
+        assert!(
+            online.time_at_lower_limit_s > 0.0 && online.time_at_upper_limit_s > 0.0,
+            "{label}"
+        );
+        assert!(online.saturation_steps > online.singular_steps && online.singular_steps > 0);
+        assert!(online.slack_steps > 0);
+        if nan_after.is_finite() {
+            assert!(online.max_position_error_mm.is_nan(), "{label}");
+            assert!(online.max_orientation_error_deg.is_nan(), "{label}");
+            // inf - inf: the infinite tension makes the change per step NaN.
+            assert!(online.mean_tension_change_n.is_nan(), "{label}");
+            assert!(online.non_finite_values >= 4 * (n - (nan_after / 0.01) as usize - 1));
+        } else {
+            assert!(online.max_position_error_mm > 1.0, "{label}");
+            assert!(online.mean_tension_change_n > 0.0, "{label}");
+            assert_eq!(online.non_finite_values, 0);
+        }
+        if payload {
+            let expect = if release <= stop { 2 } else { 1 };
+            assert_eq!(online.load_changes.len(), expect, "{label}");
+            // Above 1 mm in some window (NaN when the NaN falls inside it).
+            let above = |c: &LoadChange| c.peak_error_mm > 1.0 || c.peak_error_mm.is_nan();
+            assert!(online.load_changes.iter().any(above), "{label}");
+        } else {
+            assert!(online.load_changes.is_empty());
+        }
+    }
 }

@@ -270,3 +270,73 @@ fn recording_selection_interval_csv_and_reset() {
     sys.run(0.105, 1e-3, |_, _| Ok(())).unwrap();
     assert_eq!(sys.recorder().column("plant.pose[1]").unwrap(), before);
 }
+
+/// The monitored values equal what `get` reads at every point, recorded or
+/// not; recorded columns taken from the exchange (pose) or the monitor
+/// (tension, slack_cables) equal the values read at the recorded points.
+#[test]
+fn monitor_every_point_and_recorded_copies() {
+    let Some((_dir, mut sys)) = toy_system() else {
+        return;
+    };
+    sys.add_connections(&parse_connections(LOOP, "loop").unwrap())
+        .unwrap();
+    sys.monitor(&[
+        VarRef::new("plant", "tension"),
+        VarRef::new("plant", "slack_cables"),
+        VarRef::new("controller", "torque[2]"),
+    ])
+    .unwrap();
+    sys.record(&[
+        VarRef::new("plant", "pose"),
+        VarRef::new("plant", "tension[2]"),
+        VarRef::new("plant", "slack_cables"),
+        VarRef::new("plant", "velocity[1]"),
+    ])
+    .unwrap();
+    sys.set_record_interval(7);
+    let real = |v: Value| match v {
+        Value::Real(x) => x,
+        Value::Integer(i) => f64::from(i),
+        Value::Boolean(b) => f64::from(u8::from(b)),
+    };
+    let mut expected_rows = Vec::new();
+    let mut points = 0;
+    sys.run(0.1, 1e-3, |sys, p| {
+        let names = [
+            ("plant", "tension[1]"),
+            ("plant", "tension[2]"),
+            ("plant", "slack_cables"),
+            ("controller", "torque[2]"),
+        ];
+        let read: Vec<f64> = names
+            .iter()
+            .map(|(i, v)| real(sys.get(i, v).unwrap()))
+            .collect();
+        assert_eq!(sys.monitored(), read, "t = {}", p.time);
+        assert!(
+            read[0] != 0.0,
+            "the tension moves: the test compares something"
+        );
+        if p.step % 7 == 0 || p.step == p.total_steps {
+            let mut row = vec![p.time];
+            for v in [
+                "pose[1]",
+                "pose[2]",
+                "tension[2]",
+                "slack_cables",
+                "velocity[1]",
+            ] {
+                row.push(real(sys.get("plant", v).unwrap()));
+            }
+            expected_rows.push(row);
+        }
+        points += 1;
+        Ok(())
+    })
+    .unwrap();
+    assert_eq!(points, 101);
+    let rows: Vec<Vec<f64>> = sys.recorder().rows().map(<[f64]>::to_vec).collect();
+    assert_eq!(rows.len(), 1 + 14 + 1);
+    assert_eq!(rows, expected_rows);
+}
