@@ -163,11 +163,17 @@ impl Readout {
     ) -> Result<()> {
         for b in self.reads.iter_mut() {
             read_batch(&mut members[b.member], b, t)?;
-            for (k, &i) in b.slots.iter().enumerate() {
-                self.values[i] = match b.kind {
-                    VarKind::Real => b.real[k],
-                    _ => f64::from(b.int[k]),
-                };
+            match b.kind {
+                VarKind::Real => {
+                    for (&i, &v) in b.slots.iter().zip(&b.real) {
+                        self.values[i] = v;
+                    }
+                }
+                _ => {
+                    for (&i, &v) in b.slots.iter().zip(&b.int) {
+                        self.values[i] = f64::from(v);
+                    }
+                }
             }
         }
         for &(i, from) in &self.copies {
@@ -194,7 +200,23 @@ struct Plan {
 
 /// Map an fmi call result to ours: Warning is logged and accepted, everything
 /// other than OK/Warning is an error naming the instance and the call.
+/// Inlined test for OK (several calls per step), the rest out of line.
+#[inline]
 fn check(
+    instance: &str,
+    call: &'static str,
+    time: f64,
+    r: Result<Fmi2Res, Fmi2Error>,
+) -> Result<()> {
+    match r {
+        Ok(Fmi2Res::OK) => Ok(()),
+        other => check_not_ok(instance, call, time, other),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn check_not_ok(
     instance: &str,
     call: &'static str,
     time: f64,
@@ -798,10 +820,16 @@ impl System {
             for b in st.gets.iter_mut() {
                 let m = &mut members[b.member];
                 read_batch(m, b, t)?;
-                for (k, &slot) in b.slots.iter().enumerate() {
-                    match b.kind {
-                        VarKind::Real => real_buf[slot] = b.real[k],
-                        _ => int_buf[slot] = b.int[k],
+                match b.kind {
+                    VarKind::Real => {
+                        for (&slot, &v) in b.slots.iter().zip(&b.real) {
+                            real_buf[slot] = v;
+                        }
+                    }
+                    _ => {
+                        for (&slot, &v) in b.slots.iter().zip(&b.int) {
+                            int_buf[slot] = v;
+                        }
                     }
                 }
             }
@@ -810,22 +838,20 @@ impl System {
                 let name = &m.name;
                 let r = match b.kind {
                     VarKind::Real => {
-                        for (k, &slot) in b.slots.iter().enumerate() {
-                            b.real[k] = real_buf[slot];
+                        for (v, &slot) in b.real.iter_mut().zip(&b.slots) {
+                            *v = real_buf[slot];
                         }
                         m.instance.set_real(&b.vrs, &b.real)
                     }
-                    VarKind::Integer => {
-                        for (k, &slot) in b.slots.iter().enumerate() {
-                            b.int[k] = int_buf[slot];
+                    VarKind::Integer | VarKind::Boolean => {
+                        for (v, &slot) in b.int.iter_mut().zip(&b.slots) {
+                            *v = int_buf[slot];
                         }
-                        m.instance.set_integer(&b.vrs, &b.int)
-                    }
-                    VarKind::Boolean => {
-                        for (k, &slot) in b.slots.iter().enumerate() {
-                            b.int[k] = int_buf[slot];
+                        if b.kind == VarKind::Integer {
+                            m.instance.set_integer(&b.vrs, &b.int)
+                        } else {
+                            m.instance.set_boolean(&b.vrs, &b.int)
                         }
-                        m.instance.set_boolean(&b.vrs, &b.int)
                     }
                 };
                 check(name, set_call(b.kind), t, r)?;
