@@ -11,8 +11,9 @@ runs=${1:-3}
 echo "== Rust master (cargo bench -p cogiro-cosim --bench case_b -- $runs)"
 cargo bench -q -p cogiro-cosim --bench case_b -- "$runs"
 if [ -f scripts/cosim_fmpy.py ] && [ -x .venv/bin/python ]; then
-  # Same run as the Rust master's: Case B, tuned gains, 1 ms, every variable
-  # recorded at every step in memory, no CSV; for both plant solvers.
+  # Same work as the Rust master's (cosim case-b): Case B, tuned gains, 1 ms,
+  # the 16 summary inputs read at every step, the 98 recorded variables every
+  # 10th step, in memory, no CSV; for both plant solvers.
   for solver in 1 2; do
     echo "== fmpy master (scripts/cosim_fmpy.py case-b --preset tuned --set plant.solver=$solver, whole run)"
     start=$(date +%s.%N)

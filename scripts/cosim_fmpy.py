@@ -28,6 +28,12 @@ Usage as a module::
 As a CLI::
 
     python scripts/cosim_fmpy.py case-b --preset tuned --stop 20 --csv out.csv
+
+The CLI does the Rust ``cosim case-b`` work: the summary inputs
+(:data:`SUMMARY_INPUTS`) read at every communication point, the
+:data:`RECORDED` variables every ``--csv-every`` points (default 10). It keeps
+the monitored series (16 values per point) and prints the max position error
+from it; the Rust master reduces the same values online into its summary.
 """
 
 from __future__ import annotations
@@ -56,7 +62,9 @@ PRESETS = ROOT / "presets"
 
 __all__ = [
     "ClosedLoop",
+    "RECORDED",
     "Result",
+    "SUMMARY_INPUTS",
     "run_closed_loop",
     "load_preset",
     "read_csv",
@@ -162,6 +170,9 @@ class Result:
 
     columns: list
     data: np.ndarray
+    #: Series of the monitored variables, one row per communication point.
+    monitor: np.ndarray = None
+    monitor_columns: list = field(default_factory=list)
     wall_time: float = 0.0
     info: dict = field(default_factory=dict)
 
@@ -236,42 +247,11 @@ class _Member:
         )
         self.fmu.instantiate(visible=False, loggingOn=False)
         self.fresh = True
-        outs = [v for v in self.md.modelVariables if v.causality == "output"]
-        self.outputs = outs
-        self.out_real = [v for v in outs if v.type == "Real"]
-        self.out_int = [v for v in outs if v.type == "Integer"]
-        self.out_bool = [v for v in outs if v.type == "Boolean"]
-        self.n_real, self.n_int, self.n_bool = len(self.out_real), len(self.out_int), len(self.out_bool)
-        self.vr_real = _carray(fmi2ValueReference, [v.valueReference for v in self.out_real])
-        self.vr_int = _carray(fmi2ValueReference, [v.valueReference for v in self.out_int])
-        self.vr_bool = _carray(fmi2ValueReference, [v.valueReference for v in self.out_bool])
-        self.buf_real = (fmi2Real * max(1, self.n_real))()
-        self.buf_int = (fmi2Integer * max(1, self.n_int))()
-        self.buf_bool = (fmi2Boolean * max(1, self.n_bool))()
-        # column order = model description order of the outputs (as the Rust master)
-        pos = {id(v): i for i, v in enumerate(outs)}
-        self.order_real = [pos[id(v)] for v in self.out_real]
-        self.order_int = [pos[id(v)] for v in self.out_int]
-        self.order_bool = [pos[id(v)] for v in self.out_bool]
-        self.columns = [f"{name}.{v.name}" for v in outs]
+        self.outputs = [v for v in self.md.modelVariables if v.causality == "output"]
 
     def default_stop(self):
         de = self.md.defaultExperiment
         return float(de.stopTime) if de is not None and de.stopTime is not None else None
-
-    def read_outputs(self, row: np.ndarray, offset: int):
-        f = self.fmu
-        if self.n_real:
-            f.fmi2GetReal(f.component, self.vr_real, self.n_real, self.buf_real)
-            row[[offset + i for i in self.order_real]] = self.buf_real
-        if self.n_int:
-            f.fmi2GetInteger(f.component, self.vr_int, self.n_int, self.buf_int)
-            for k, i in enumerate(self.order_int):
-                row[offset + i] = self.buf_int[k]
-        if self.n_bool:
-            f.fmi2GetBoolean(f.component, self.vr_bool, self.n_bool, self.buf_bool)
-            for k, i in enumerate(self.order_bool):
-                row[offset + i] = 1.0 if self.buf_bool[k] else 0.0
 
     def close(self):
         try:
@@ -297,6 +277,61 @@ class _Link:
         s, d = self.src.fmu, self.dst.fmu
         s.fmi2GetReal(s.component, self.svr, self.n, self.buf)
         d.fmi2SetReal(d.component, self.dvr, self.n, self.buf)
+
+
+class _Readout:
+    """Variables of several FMUs read into a row: one fmi2GetReal /
+    fmi2GetInteger / fmi2GetBoolean per FMU and type, as the Rust master's
+    batched reads."""
+
+    _TYPES = {"Real": (fmi2Real, "fmi2GetReal"), "Integer": (fmi2Integer, "fmi2GetInteger"),
+              "Boolean": (fmi2Boolean, "fmi2GetBoolean")}
+
+    def __init__(self, members, names=None):
+        """``names``: ``instance.var`` (arrays expanded: ``plant.pose``);
+        None = every output of every member, in model description order."""
+        by_name = {m.name: m for m in members}
+        svs = []  # (member, ScalarVariable) in column order
+        if names is None:
+            svs = [(m, v) for m in members for v in m.outputs]
+        else:
+            for n in names:
+                inst, var = n.split(".", 1)
+                m = by_name[inst]
+                svs += [(m, v) for v in m.vars.expand(var)]
+        self.columns = [f"{m.name}.{v.name}" for m, v in svs]
+        self.reads = []  # (fmu, get function name, vrs, n, buffer, column positions)
+        for m in members:
+            for type_name, (ctype, get) in self._TYPES.items():
+                cols = [i for i, (mm, v) in enumerate(svs) if mm is m and v.type == type_name]
+                if not cols:
+                    continue
+                vrs = _carray(fmi2ValueReference, [svs[i][1].valueReference for i in cols])
+                where = cols
+                if cols == list(range(cols[0], cols[-1] + 1)):
+                    where = slice(cols[0], cols[-1] + 1)  # contiguous: a cheaper copy
+                self.reads.append((m.fmu, get, vrs, len(cols), (ctype * len(cols))(), where))
+
+    def read(self, row: np.ndarray):
+        """Fill ``row`` (one value per column; Integer and Boolean as numbers)."""
+        for f, get, vrs, n, buf, where in self.reads:
+            getattr(f, get)(f.component, vrs, n, buf)
+            row[where] = buf
+
+
+#: The variables ``cosim case-a/case-b`` records (the Rust master's ``scenario::RECORDED``).
+RECORDED = [
+    "plant.pose", "plant.velocity", "plant.tension", "plant.slack_cables",
+    "plant.payload_attached", "controller.torque", "controller.tension_command",
+    "controller.pose_desired", "controller.velocity_desired", "controller.tracking_error",
+    "controller.sliding_variable", "controller.chi_hat", "controller.tension_status",
+    "controller.wrench_residual",
+]
+
+#: What the Rust master's summary reads at every communication point
+#: (``summary::INPUTS``).
+SUMMARY_INPUTS = ["controller.tracking_error", "plant.tension", "controller.tension_status",
+                  "plant.slack_cables"]
 
 
 CASES = {"a": {"payload_enabled": False}, "b": {}}
@@ -329,7 +364,7 @@ class ClosedLoop:
             _Link(self.plant, self.controller, [("pose", "pose"), ("velocity", "velocity")]),
             _Link(self.controller, self.plant, [("torque", "torque")]),
         ]
-        self.columns = ["time"] + self.plant.columns + self.controller.columns
+        self.columns = ["time"] + _Readout(self.members).columns
 
     def default_stop(self):
         return self.plant.default_stop() or 1.0
@@ -348,13 +383,6 @@ class ClosedLoop:
         for link in self.levels:
             link.transfer()
 
-    def _record(self, row, t):
-        row[0] = t
-        off = 1
-        for m in self.members:
-            m.read_outputs(row, off)
-            off += len(m.outputs)
-
     def run(
         self,
         case="b",
@@ -365,11 +393,18 @@ class ClosedLoop:
         plant_params=None,
         controller_params=None,
         record_every=1,
+        record=None,
+        monitor=None,
         progress=False,
         observer=None,
     ) -> Result:
-        """One closed-loop run; returns a :class:`Result` with every output.
+        """One closed-loop run; returns a :class:`Result` with the ``record``
+        variables (default: every output) at every ``record_every``-th
+        communication point (first and last always).
 
+        ``monitor``: variables read at every communication point, e.g.
+        :data:`SUMMARY_INPUTS` (what the Rust master's online summary reads);
+        their series is ``Result.monitor`` (columns ``Result.monitor_columns``).
         ``plant_params``/``controller_params``: extra start values (dicts),
         applied after the case and the preset. ``observer(k, t, loop)`` is
         called after initialization (k = 0) and after every step.
@@ -399,9 +434,15 @@ class ClosedLoop:
 
         total = _n_steps(start, stop, h)
         n_rows = total // record_every + 2
-        data = np.empty((n_rows, len(self.columns)))
-        self._record(data[0], start)
+        recorded = _Readout(self.members, record)
+        data = np.empty((n_rows, 1 + len(recorded.columns)))
+        data[0, 0] = start
+        recorded.read(data[0, 1:])
         nrec = 1
+        watched = _Readout(self.members, monitor) if monitor else None
+        mon = np.empty((total + 1, len(watched.columns))) if watched else None
+        if watched:
+            watched.read(mon[0])
         if observer:
             observer(0, start, self)
         bar = None
@@ -413,7 +454,8 @@ class ClosedLoop:
         p_step, c_step = pf.fmi2DoStep, cf.fmi2DoStep
         pc, cc = pf.component, cf.component
         t = start
-        exchange, record = self._exchange, self._record
+        exchange, read_row = self._exchange, recorded.read
+        read_monitor = watched.read if watched else None
         for k in range(total):
             t_next = stop if k + 1 == total else start + (k + 1) * h
             hk = t_next - t
@@ -425,8 +467,12 @@ class ClosedLoop:
                 raise RuntimeError(f"controller: fmi2DoStep returned status {st} at t = {t}")
             t = t_next
             exchange()
+            if read_monitor:
+                read_monitor(mon[k + 1])
             if (k + 1) % record_every == 0 or k + 1 == total:
-                record(data[nrec], t)
+                row = data[nrec]
+                row[0] = t
+                read_row(row[1:])
                 nrec += 1
             if observer:
                 observer(k + 1, t, self)
@@ -439,8 +485,10 @@ class ClosedLoop:
         wall = _time.perf_counter() - wall0
         sim = t - start
         return Result(
-            columns=list(self.columns),
+            columns=["time"] + recorded.columns,
             data=data[:nrec].copy(),
+            monitor=mon,
+            monitor_columns=watched.columns if watched else [],
             wall_time=wall,
             info={"case": case, "preset": preset, "step": h, "stop": stop,
                   "steps": total, "real_time_factor": sim / wall if wall > 0 else math.inf},
@@ -467,8 +515,12 @@ def main(argv=None):
     ap.add_argument("--controller", default=str(CONTROLLER_FMU))
     ap.add_argument("--step", type=float, default=1e-3, help="communication step [s] (default 1e-3)")
     ap.add_argument("--stop", type=float, default=None, help="stop time [s] (default: DefaultExperiment stopTime)")
-    ap.add_argument("--csv", default=None, help="write every output to this CSV")
-    ap.add_argument("--record-every", type=int, default=1)
+    ap.add_argument("--csv", default=None, help="write the recorded rows to this CSV")
+    ap.add_argument("--csv-every", "--record-every", dest="csv_every", type=int, default=10,
+                    metavar="N", help="record every N-th communication point (default 10, as "
+                    "cosim case-a/case-b; first and last always)")
+    ap.add_argument("--all-outputs", action="store_true",
+                    help="record every output (default: RECORDED, as cosim case-a/case-b)")
     ap.add_argument("--set", action="append", default=[], metavar="INSTANCE.VAR=VALUE",
                     help="extra start value, e.g. plant.wrench_disturbance[3]=-5")
     ap.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
@@ -481,14 +533,19 @@ def main(argv=None):
     res = run_closed_loop(a.plant, a.controller, case=a.case, preset=a.preset, step=a.step,
                           stop=a.stop, plant_params=params["plant"],
                           controller_params=params["controller"],
-                          record_every=a.record_every, progress=not a.quiet and sys.stderr.isatty())
+                          record_every=max(1, a.csv_every),
+                          record=None if a.all_outputs else RECORDED, monitor=SUMMARY_INPUTS,
+                          progress=not a.quiet and sys.stderr.isatty())
     if a.csv:
         res.save_csv(a.csv)
         print(f"wrote {a.csv}", file=sys.stderr)
     sim = res.time[-1] - res.time[0]
+    e = res.monitor[:, [res.monitor_columns.index(f"controller.tracking_error[{i}]")
+                        for i in (1, 2, 3)]]
     print(f"simulated {sim:g} s in {res.wall_time:.3f} s wall "
           f"({res.info['real_time_factor']:.2f}x real time), {res.info['steps']} steps, "
-          f"{len(res.data)} rows x {len(res.columns)} columns", file=sys.stderr)
+          f"{len(res.data)} rows x {len(res.columns)} columns; "
+          f"max position error {1e3 * np.sqrt((e ** 2).sum(axis=1)).max():.4f} mm", file=sys.stderr)
     return 0
 
 

@@ -4,8 +4,11 @@
 //! (simulated time / wall time; the target of issue #4 is >= 500).
 //!
 //! `cargo bench -p cogiro-cosim --bench case_b [-- RUNS]` (default 3 runs);
-//! needs `build/fmus/*.fmu`. The wall time covers loading the FMUs (unzip,
-//! dlopen), initialization, the run and the summary.
+//! needs `build/fmus/*.fmu`. The run is `cosim case-b`'s without its files:
+//! the summary inputs read at every step and summarized online, the
+//! `scenario::RECORDED` variables recorded in memory every 10th step, no CSV
+//! written. The wall time covers loading the FMUs (unzip, dlopen),
+//! initialization, the run and the summary.
 
 use std::time::Instant;
 

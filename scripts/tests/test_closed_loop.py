@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT, run_rust
-from cosim_fmpy import ClosedLoop, read_csv, run_closed_loop
+from cosim_fmpy import RECORDED, SUMMARY_INPUTS, ClosedLoop, read_csv, run_closed_loop
 
 
 def _compare(py, rs):
@@ -56,11 +56,40 @@ def test_odd_stop_lands_on_stop(fmus):
 
 
 def test_cli(fmus, tmp_path):
+    # Default: what cosim case-a records (RECORDED, every 10th point).
     out = tmp_path / "o.csv"
     r = subprocess.run([sys.executable, str(ROOT / "scripts" / "cosim_fmpy.py"), "case-a",
                         "--preset", "paper", "--stop", "0.5", "--csv", str(out)],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    assert "real time" in r.stderr and "wall" in r.stderr
+    assert "real time" in r.stderr and "wall" in r.stderr and "max position error" in r.stderr
     res = read_csv(out)
-    assert res.data.shape == (501, 137)
+    assert res.data.shape == (51, 99)
+    assert np.allclose(res.time, np.arange(51) * 0.01, rtol=0, atol=1e-12)
+    # Every output at every point.
+    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "cosim_fmpy.py"), "case-a",
+                        "--preset", "paper", "--stop", "0.5", "--csv", str(out),
+                        "--csv-every", "1", "--all-outputs"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    full = read_csv(out)
+    assert full.data.shape == (501, 137)
+    # The default rows are every 10th row of the full run, RECORDED columns.
+    cols = [full.columns.index(c) for c in res.columns]
+    assert np.array_equal(full.data[::10][:, cols], res.data)
+
+
+def test_monitor_and_record_selection(fmus):
+    res = run_closed_loop(*fmus, case="b", preset="tuned", stop=0.05, record=RECORDED,
+                          record_every=7, monitor=SUMMARY_INPUTS)
+    full = run_closed_loop(*fmus, case="b", preset="tuned", stop=0.05)
+    assert res.monitor.shape == (51, 16)
+    assert res.monitor_columns[0] == "controller.tracking_error[1]"
+    assert res.monitor_columns[-1] == "plant.slack_cables"
+    # The monitored series is every point of the same variables of a full run.
+    cols = [full.columns.index(c) for c in res.monitor_columns]
+    assert np.array_equal(res.monitor, full.data[:, cols])
+    assert np.any(res.monitor[:, 6] != res.monitor[0, 6])  # tensions move
+    # Rows: t0, every 7th point, the last one.
+    assert len(res.time) == 1 + 7 + 1 and res.time[-1] == full.time[-1]
+    cols = [full.columns.index(c) for c in res.columns]
+    assert np.array_equal(res.data, full.data[[0, 7, 14, 21, 28, 35, 42, 49, 50]][:, cols])
