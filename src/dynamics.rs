@@ -120,18 +120,28 @@ impl RotatedInertia {
     /// The lower triangle of A(x), eq. (12) (the upper triangle is zero):
     /// E^T [[M I, -\[R MS\]x], [\[R MS\]x, R I_p R^T]] E, E = diag(I, T).
     fn mass_matrix_lower(&self, cables: &CableState) -> Matrix6<f64> {
-        let t = &cables.euler_rate;
-        let tt = t.transpose();
-        let coupling = tt * self.first_moment.cross_matrix();
-        let rotational = tt * self.inertia * t;
+        // T^T [R MS]x and (T^T I) T through T^T v, which leaves out T's
+        // zeros and ones: the terms and summation order of the matrix
+        // products less the exact `1 y` and `0 y` (y finite).
+        let trig = &cables.trig;
+        let ms_x = self.first_moment.cross_matrix();
+        let column =
+            |m: &Matrix3<f64>, j: usize| trig.rate_transpose_times(&m.column(j).into_owned());
+        let coupling: [Vector3<f64>; 3] = std::array::from_fn(|j| column(&ms_x, j));
+        // Columns of T^T I; row i of (T^T I) T is T^T times row i of T^T I.
+        let tt_inertia: [Vector3<f64>; 3] = std::array::from_fn(|j| column(&self.inertia, j));
         let mut a = Matrix6::zeros();
         for j in 0..3 {
             a[(j, j)] = self.mass;
             for i in 0..3 {
-                a[(3 + i, j)] = coupling[(i, j)];
+                a[(3 + i, j)] = coupling[j][i];
             }
-            for i in j..3 {
-                a[(3 + i, 3 + j)] = rotational[(i, j)];
+        }
+        for i in 0..3 {
+            let row = Vector3::new(tt_inertia[0][i], tt_inertia[1][i], tt_inertia[2][i]);
+            let rotational = trig.rate_transpose_times(&row);
+            for j in 0..=i {
+                a[(3 + i, 3 + j)] = rotational[j];
             }
         }
         a
