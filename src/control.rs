@@ -13,7 +13,7 @@
 //! - chi_hat_dot = -beta gamma Lambda Phi^T (|e_dot|^(gamma - 1) o s), the
 //!   corrected eq. (52).
 
-use nalgebra::{SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{SMatrix, SVector, Vector6};
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{platform_regressor, WinchMotion};
@@ -237,7 +237,9 @@ impl AdaptiveNtsm {
         let geometry = &self.config.model.geometry;
         let cables = CableState::new(geometry, pose);
         let position = pose.fixed_rows::<3>(0).into_owned();
-        match attach_points_outside(geometry, &position, &cables.lever_arms) {
+        match crate::kinematics::FrameBounds::new(geometry)
+            .attach_point_outside(&position, &cables.lever_arms)
+        {
             Some(j) => Err(j),
             None => Ok(self.compute_with(t, pose, velocity, &cables)),
         }
@@ -420,29 +422,7 @@ pub fn outside_workspace(geometry: &crate::preset::Geometry, pose: &Vector6<f64>
     let (position, angles) = crate::kinematics::split(pose);
     let rotation = crate::kinematics::rotation(&angles);
     let lever_arms = geometry.platform_points.map(|b| rotation * b);
-    attach_points_outside(geometry, &position, &lever_arms)
-}
-
-/// [`outside_workspace`] from the platform origin p \[m\] and the lever arms
-/// R b_i \[m\] (as in `CableState::lever_arms`): attach points B_i = p + R b_i.
-fn attach_points_outside(
-    geometry: &crate::preset::Geometry,
-    position: &Vector3<f64>,
-    lever_arms: &[Vector3<f64>; CABLES],
-) -> Option<usize> {
-    let base = &geometry.base_points;
-    let mut lower = base.iter().fold(base[0], |m, p| m.inf(p));
-    let upper = base.iter().fold(base[0], |m, p| m.sup(p));
-    lower[2] = lower[2].min(0.0);
-    for lever in lever_arms {
-        let point = position + lever;
-        for j in 0..3 {
-            if !(point[j] >= lower[j] && point[j] <= upper[j]) {
-                return Some(j);
-            }
-        }
-    }
-    None
+    crate::kinematics::FrameBounds::new(geometry).attach_point_outside(&position, &lever_arms)
 }
 
 /// Checks the parts of a robot model that both plant and controller rely on.

@@ -8,6 +8,7 @@
 //! x_dot, not the twist, to cable speeds: L_dot = J x_dot.
 
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
 
 use crate::preset::{CableVector, Geometry, CABLES};
 
@@ -260,29 +261,49 @@ impl CableState {
     }
 }
 
-/// `Some(j)` (0..3, the position coordinate at fault) when a cable attach
-/// point B_i = p + R b_i (`position` p \[m\], `lever_arms` R b_i \[m\], as in
-/// [`CableState::lever_arms`]) is outside the frame: x or y beyond the extent
-/// of the cable exit points, z below the floor (z = 0 of the base frame) or
-/// above the highest exit point, or not finite.
-pub fn attach_point_outside_frame(
-    geometry: &Geometry,
-    position: &Vector3<f64>,
-    lever_arms: &[Vector3<f64>; CABLES],
-) -> Option<usize> {
-    let base = &geometry.base_points;
-    let mut lower = base.iter().fold(base[0], |m, p| m.inf(p));
-    let upper = base.iter().fold(base[0], |m, p| m.sup(p));
-    lower[2] = lower[2].min(0.0);
-    for lever in lever_arms {
-        let point = position + lever;
-        for j in 0..3 {
-            if !(point[j] >= lower[j] && point[j] <= upper[j]) {
-                return Some(j);
+/// The box a cable attach point must stay in \[m\], in the base frame: x and
+/// y within the extent of the cable exit points A_i, z from the floor (z = 0,
+/// or the lowest exit point if lower) up to the highest exit point (a
+/// suspended robot cannot hold its platform outside its frame). Built once
+/// per geometry: the test runs at every step.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FrameBounds {
+    /// Smallest x, y, z \[m\].
+    lower: Vector3<f64>,
+    /// Largest x, y, z \[m\].
+    upper: Vector3<f64>,
+}
+
+impl FrameBounds {
+    /// The frame of `geometry`'s exit points.
+    pub fn new(geometry: &Geometry) -> Self {
+        let base = &geometry.base_points;
+        let mut lower = base.iter().fold(base[0], |m, p| m.inf(p));
+        let upper = base.iter().fold(base[0], |m, p| m.sup(p));
+        lower[2] = lower[2].min(0.0);
+        Self { lower, upper }
+    }
+
+    /// `Some(j)` (0..3, the position coordinate at fault) when a cable
+    /// attach point B_i = p + R b_i (`position` p \[m\], `lever_arms` R b_i
+    /// \[m\], as in [`CableState::lever_arms`]) is outside the frame or not
+    /// finite; the first such point and coordinate, in cable order.
+    pub fn attach_point_outside(
+        &self,
+        position: &Vector3<f64>,
+        lever_arms: &[Vector3<f64>; CABLES],
+    ) -> Option<usize> {
+        for lever in lever_arms {
+            let point = position + lever;
+            for j in 0..3 {
+                // Negated so that NaN is outside.
+                if !(point[j] >= self.lower[j] && point[j] <= self.upper[j]) {
+                    return Some(j);
+                }
             }
         }
+        None
     }
-    None
 }
 
 /// Winch angles q = R^-1 L \[rad\], eq. (4), from cable lengths and ratios.

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::{validate_known_model, ControlError};
 use crate::dynamics::{forward_acceleration, forward_dynamics, DynamicsError};
-use crate::kinematics::{attach_point_outside_frame, orientation_margin, winch_angles, CableState};
+use crate::kinematics::{orientation_margin, winch_angles, CableState, FrameBounds};
 use crate::ode::{integrate_from, integrate_kutta3, IntegrationError, Statistics, Tolerance};
 use crate::preset::{CableVector, InertialParameters, RobotParameters};
 
@@ -173,6 +173,8 @@ pub struct KinematicOutputs {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plant {
     config: PlantConfig,
+    /// The workspace box of `config.robot.geometry`, for [`Plant::outside_workspace`].
+    frame: FrameBounds,
     time: f64,
     state: PlantState,
     /// Step the error control proposes next \[s\].
@@ -396,6 +398,7 @@ impl Plant {
             .fixed_rows_mut::<6>(6)
             .copy_from(&config.velocity_start);
         Ok(Self {
+            frame: FrameBounds::new(&config.robot.geometry),
             config,
             time: 0.0,
             state,
@@ -498,8 +501,7 @@ impl Plant {
     /// cable attach point is outside the frame.
     pub fn outside_workspace(&self) -> Option<usize> {
         let Kinematics { cables, outputs } = self.kinematics();
-        attach_point_outside_frame(
-            &self.config.robot.geometry,
+        self.frame.attach_point_outside(
             &outputs.pose.fixed_rows::<3>(0).into_owned(),
             &cables.lever_arms,
         )

@@ -2,10 +2,30 @@
 //! J_dot x_dot makes these fail.
 
 use cogiro::control::outside_workspace;
-use cogiro::kinematics::{attach_point_outside_frame, rotation, CableState, EulerTrig};
-use cogiro::preset::{cogiro_geometry, CableVector};
+use cogiro::kinematics::{rotation, CableState, EulerTrig, FrameBounds};
+use cogiro::preset::{cogiro_geometry, CableVector, Geometry};
 use nalgebra::{Vector3, Vector6};
 use proptest::prelude::*;
+
+/// The workspace test written out: the attach points p + R b_i from the
+/// rotation, the frame's extent from the exit points, coordinate by coordinate.
+fn outside_reference(g: &Geometry, pose: &Vector6<f64>) -> Option<usize> {
+    let r = rotation(&pose.fixed_rows::<3>(3).into_owned());
+    let p = pose.fixed_rows::<3>(0).into_owned();
+    let extent = |j: usize| {
+        let values = g.base_points.iter().map(|a| a[j]);
+        let low = values.clone().fold(f64::INFINITY, f64::min);
+        let high = values.fold(f64::NEG_INFINITY, f64::max);
+        (if j == 2 { low.min(0.0) } else { low }, high)
+    };
+    g.platform_points.iter().find_map(|b| {
+        let point = p + r * b;
+        (0..3).find(|&j| {
+            let (low, high) = extent(j);
+            point[j].is_nan() || point[j] < low || point[j] > high
+        })
+    })
+}
 
 fn lengths(pose: &Vector6<f64>) -> CableVector {
     CableState::new(&cogiro_geometry(), pose).lengths
@@ -101,7 +121,7 @@ proptest! {
     }
 
     #[test]
-    fn attach_point_outside_frame_is_the_controller_workspace_test(
+    fn workspace_test_is_the_written_out_reference(
         x in -8.5..8.5f64, y in -6.5..6.5f64, z in -1.0..7.0f64,
         a in -0.6..0.6f64, b in -0.6..0.6f64, c in -3.2..3.2f64,
     ) {
@@ -109,8 +129,10 @@ proptest! {
         let g = cogiro_geometry();
         let pose = Vector6::new(x, y, z, a, b, c);
         let cables = CableState::new(&g, &pose);
-        let ours = attach_point_outside_frame(&g, &Vector3::new(x, y, z), &cables.lever_arms);
-        prop_assert_eq!(ours, outside_workspace(&g, &pose));
+        let expected = outside_reference(&g, &pose);
+        let ours = FrameBounds::new(&g).attach_point_outside(&Vector3::new(x, y, z), &cables.lever_arms);
+        prop_assert_eq!(ours, expected);
+        prop_assert_eq!(outside_workspace(&g, &pose), expected);
     }
 
     #[test]
@@ -161,15 +183,15 @@ fn cables_at_rest_pose_go_up_to_the_frame() {
 }
 
 #[test]
-fn attach_point_outside_frame_names_the_coordinate_at_fault() {
+fn frame_bounds_name_the_coordinate_at_fault() {
     let g = cogiro_geometry();
+    let frame = FrameBounds::new(&g);
     let check = |pose: Vector6<f64>| {
         let cables = CableState::new(&g, &pose);
-        attach_point_outside_frame(
-            &g,
-            &pose.fixed_rows::<3>(0).into_owned(),
-            &cables.lever_arms,
-        )
+        let fault =
+            frame.attach_point_outside(&pose.fixed_rows::<3>(0).into_owned(), &cables.lever_arms);
+        assert_eq!(fault, outside_workspace(&g, &pose), "{pose}");
+        fault
     };
     assert_eq!(check(Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0)), None);
     assert_eq!(
