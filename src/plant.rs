@@ -138,6 +138,18 @@ pub struct PlantOutputs {
     pub slack_cables: u32,
 }
 
+/// The part of [`PlantOutputs`] that depends on the inputs, see
+/// [`Plant::feedthrough_outputs`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FeedthroughOutputs {
+    /// x_ddot \[m/s^2, rad/s^2\].
+    pub acceleration: Vector6<f64>,
+    /// Cable tensions t \[N\].
+    pub tensions: CableVector,
+    /// Number of cables whose rigid-cable tension is negative (they would go slack).
+    pub slack_cables: u32,
+}
+
 /// The time-varying part of a [`Plant`], see [`Plant::snapshot`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlantSnapshot {
@@ -459,14 +471,34 @@ impl Plant {
         torque: &CableVector,
         disturbance: &Vector6<f64>,
     ) -> Result<PlantOutputs, PlantError> {
-        let robot = &self.config.robot;
+        let FeedthroughOutputs {
+            acceleration,
+            tensions,
+            slack_cables,
+        } = self.feedthrough_outputs(torque, disturbance)?;
+        Ok(PlantOutputs {
+            kinematic: *self.kinematic_outputs(),
+            acceleration,
+            tensions,
+            slack_cables,
+        })
+    }
+
+    /// The outputs that depend on the inputs: the same values as the
+    /// corresponding fields of [`Plant::outputs`], without copying the
+    /// [`Plant::kinematic_outputs`] (an FMU writes those from the reference).
+    pub fn feedthrough_outputs(
+        &self,
+        torque: &CableVector,
+        disturbance: &Vector6<f64>,
+    ) -> Result<FeedthroughOutputs, PlantError> {
         let Kinematics {
             cables,
             outputs: kinematic,
         } = self.kinematics();
         let platform = self.platform_at(self.time);
         let dynamics = forward_dynamics(
-            robot,
+            &self.config.robot,
             platform,
             cables,
             &kinematic.velocity,
@@ -481,8 +513,7 @@ impl Plant {
             platform: *platform,
             derivative: state_derivative(&kinematic.velocity, &dynamics.acceleration),
         }));
-        Ok(PlantOutputs {
-            kinematic: *kinematic,
+        Ok(FeedthroughOutputs {
             acceleration: dynamics.acceleration,
             tensions: dynamics.tensions,
             slack_cables: dynamics.tensions.iter().filter(|&&t| t < 0.0).count() as u32,
@@ -491,8 +522,8 @@ impl Plant {
 
     /// The outputs that depend on the state alone, not on the inputs: the
     /// same values as the corresponding fields of [`Plant::outputs`].
-    pub fn kinematic_outputs(&self) -> KinematicOutputs {
-        self.kinematics().outputs
+    pub fn kinematic_outputs(&self) -> &KinematicOutputs {
+        &self.kinematics().outputs
     }
 
     /// The workspace test of [`crate::control::outside_workspace`] for the
@@ -819,22 +850,27 @@ mod tests {
         for solver in solvers() {
             let mut plant = Plant::new(config(solver, no_payload())).unwrap();
             let (_, torque) = torques(&plant);
-            let before = plant.kinematic_outputs();
-            assert_eq!(before, fresh_at(&plant).kinematic_outputs());
+            let before = *plant.kinematic_outputs();
+            assert_eq!(before, *fresh_at(&plant).kinematic_outputs());
             let snapshot = plant.snapshot();
             plant.step(&torque, &Vector6::zeros(), H).unwrap();
             // After a step: the new state's, not the kept ones.
-            let after = plant.kinematic_outputs();
+            let after = *plant.kinematic_outputs();
             assert_ne!(after, before);
             let fresh = fresh_at(&plant);
-            assert_eq!(after, fresh.kinematic_outputs());
-            assert_eq!(
-                plant.outputs(&torque, &Vector6::zeros()).unwrap(),
-                fresh.outputs(&torque, &Vector6::zeros()).unwrap()
-            );
+            assert_eq!(after, *fresh.kinematic_outputs());
+            let outputs = plant.outputs(&torque, &Vector6::zeros()).unwrap();
+            assert_eq!(outputs, fresh.outputs(&torque, &Vector6::zeros()).unwrap());
+            // The feedthrough part alone: the same values.
+            let feedthrough = fresh
+                .feedthrough_outputs(&torque, &Vector6::zeros())
+                .unwrap();
+            assert_eq!(feedthrough.acceleration, outputs.acceleration);
+            assert_eq!(feedthrough.tensions, outputs.tensions);
+            assert_eq!(feedthrough.slack_cables, outputs.slack_cables);
             // After a restore: the old state's again.
             plant.restore(&snapshot);
-            assert_eq!(plant.kinematic_outputs(), before);
+            assert_eq!(*plant.kinematic_outputs(), before);
             assert_eq!(
                 plant.outputs(&torque, &Vector6::zeros()).unwrap().kinematic,
                 before

@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 use cogiro::control::holding_torques;
 use cogiro::ode::Tolerance;
 use cogiro::plant::{
-    KinematicOutputs, PayloadSchedule, Plant, PlantConfig, PlantError, PlantOutputs, Solver,
+    FeedthroughOutputs, KinematicOutputs, PayloadSchedule, Plant, PlantConfig, PlantError, Solver,
     MIN_MAX_STEP,
 };
 use cogiro::preset::{cogiro_robot, cogiro_trajectory, InertialParameters, CABLES};
@@ -406,9 +406,9 @@ fn inputs(values: &Values) -> (cogiro::preset::CableVector, Vector6<f64>) {
 }
 
 impl PlantFmu {
-    fn write(values: &mut Values, o: &PlantOutputs, attached: bool) {
+    /// The outputs with direct feedthrough.
+    fn write_feedthrough(values: &mut Values, o: &FeedthroughOutputs) {
         let r = vrs();
-        Self::write_kinematic(values, &o.kinematic, attached);
         values.set_reals(r.acceleration.start, o.acceleration.as_slice());
         values.set_reals(r.tension.start, o.tensions.as_slice());
         values.set_integer(r.slack_cables, o.slack_cables as i32);
@@ -478,9 +478,11 @@ impl CoSimModel for PlantFmu {
             log.warning("an input is not finite: outputs keep their last valid values");
             return Ok(());
         }
+        // The two parts written separately: the kinematic ones from the
+        // plant's kept values, not copied into a whole `PlantOutputs`.
         let out = self
             .plant
-            .outputs(&torque, &disturbance)
+            .feedthrough_outputs(&torque, &disturbance)
             .map_err(model_error)?;
         if out.slack_cables > 0 && !self.slack_reported {
             log.warning(&format!(
@@ -493,7 +495,8 @@ impl CoSimModel for PlantFmu {
         } else if out.slack_cables == 0 {
             self.slack_reported = false;
         }
-        Self::write(values, &out, attached);
+        Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
+        Self::write_feedthrough(values, &out);
         Ok(())
     }
 
@@ -503,7 +506,7 @@ impl CoSimModel for PlantFmu {
         _log: &mut Logger,
     ) -> Result<bool, ModelError> {
         let attached = self.plant.payload_attached(self.plant.time());
-        Self::write_kinematic(values, &self.plant.kinematic_outputs(), attached);
+        Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
         Ok(true)
     }
 
