@@ -268,6 +268,22 @@ impl DerivativeMemo {
     }
 }
 
+/// The error for the first input of `torque`, `disturbance` that is not
+/// finite (out of line: only a refused step builds the name).
+#[cold]
+fn non_finite_input(torque: &CableVector, disturbance: &Vector6<f64>) -> PlantError {
+    let torques = torque.iter().enumerate().map(|(i, &v)| ("torque", i, v));
+    let wrench = (disturbance.iter().enumerate()).map(|(i, &v)| ("wrench_disturbance", i, v));
+    let (input, i, value) = torques
+        .chain(wrench)
+        .find(|(_, _, v)| !v.is_finite())
+        .expect("an input is not finite");
+    PlantError::NonFiniteInput {
+        name: format!("{input}[{}]", i + 1),
+        value,
+    }
+}
+
 /// d/dt \[x; x_dot\] = \[x_dot; x_ddot\].
 fn state_derivative(velocity: &Vector6<f64>, acceleration: &Vector6<f64>) -> PlantState {
     let mut dy = PlantState::zeros();
@@ -593,39 +609,29 @@ impl Plant {
         disturbance: &Vector6<f64>,
         h: f64,
     ) -> Result<(), PlantError> {
-        for (i, &v) in torque.iter().enumerate() {
-            if !v.is_finite() {
-                return Err(PlantError::NonFiniteInput {
-                    name: format!("torque[{}]", i + 1),
-                    value: v,
-                });
-            }
-        }
-        for (i, &v) in disturbance.iter().enumerate() {
-            if !v.is_finite() {
-                return Err(PlantError::NonFiniteInput {
-                    name: format!("wrench_disturbance[{}]", i + 1),
-                    value: v,
-                });
-            }
+        if !torque.iter().chain(disturbance).all(|v| v.is_finite()) {
+            return Err(non_finite_input(torque, disturbance));
         }
         let t_end = self.time + h;
         let mut t = self.time;
         let mut state = self.state;
         let mut step_hint = self.step_hint;
         let mut stats = self.stats;
-        // Cut the interval at the payload switching instants.
-        let p = self.config.payload;
+        // Cut the interval at the payload switching instants inside it, in
+        // time order (attach and release are not NaN: `Plant::new` checks).
+        let p = &self.config.payload;
         let mut cuts = [t_end; 3];
-        if p.enabled {
-            for (k, s) in [p.attach_time, p.release_time].into_iter().enumerate() {
-                if s > t && s < t_end {
-                    cuts[k] = s;
-                }
+        let mut n = 0;
+        for s in [
+            p.attach_time.min(p.release_time),
+            p.attach_time.max(p.release_time),
+        ] {
+            if p.enabled && s > t && s < t_end {
+                cuts[n] = s;
+                n += 1;
             }
-            cuts.sort_by(f64::total_cmp);
         }
-        for cut in cuts {
+        for cut in cuts.into_iter().take(n + 1) {
             if cut <= t {
                 continue;
             }
@@ -875,6 +881,38 @@ mod tests {
                 plant.outputs(&torque, &Vector6::zeros()).unwrap().kinematic,
                 before
             );
+        }
+    }
+
+    #[test]
+    fn a_non_finite_input_is_named_and_changes_nothing() {
+        let mut plant = Plant::new(config(Solver::Kutta3 { max_step: H }, no_payload())).unwrap();
+        let (torque, _) = torques(&plant);
+        let before = plant.clone();
+        let mut bad_torque = torque;
+        bad_torque[3] = f64::NAN;
+        bad_torque[5] = f64::INFINITY;
+        let mut bad_wrench = Vector6::zeros();
+        bad_wrench[5] = f64::NEG_INFINITY;
+        for (t, d, name, value) in [
+            (&bad_torque, &Vector6::zeros(), "torque[4]", f64::NAN),
+            (
+                &torque,
+                &bad_wrench,
+                "wrench_disturbance[6]",
+                f64::NEG_INFINITY,
+            ),
+            (&bad_torque, &bad_wrench, "torque[4]", f64::NAN),
+        ] {
+            match plant.step(t, d, H) {
+                Err(PlantError::NonFiniteInput { name: n, value: v }) => {
+                    assert_eq!(n, name);
+                    // Bits: the NaN itself, not just any non-finite value.
+                    assert_eq!(v.to_bits(), value.to_bits(), "{n}");
+                }
+                other => panic!("{other:?}"),
+            }
+            assert_eq!(plant.snapshot(), before.snapshot());
         }
     }
 
