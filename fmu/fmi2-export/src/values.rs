@@ -20,6 +20,10 @@ pub(crate) struct Slot {
     pub parameter: bool,
     /// An output without direct feedthrough ([`crate::variables::Variable::is_state_output`]).
     pub state_output: bool,
+    /// How many value references from this one on (itself included) have
+    /// this type, hence consecutive slots: the longest array an accessor may
+    /// read from here with one check.
+    pub run: u32,
 }
 
 #[derive(Debug, Default, PartialEq, Eq)]
@@ -30,7 +34,7 @@ pub(crate) struct Layout {
 impl Layout {
     pub(crate) fn of(table: &VariableTable) -> Layout {
         let (mut r, mut i, mut b) = (0, 0, 0);
-        let slots = table
+        let mut slots: Vec<Slot> = table
             .variables()
             .iter()
             .map(|v| {
@@ -48,11 +52,19 @@ impl Layout {
                         .fold(0, |mask, state| mask | state.bit()),
                     parameter: v.causality == Causality::Parameter,
                     state_output: v.is_state_output(),
+                    run: 1,
                 };
                 *counter += 1;
                 s
             })
             .collect();
+        // Value references are consecutive and each type has its own counter,
+        // so a run of one type is a run of consecutive slots.
+        for k in (1..slots.len()).rev() {
+            if slots[k - 1].ty == slots[k].ty {
+                slots[k - 1].run = slots[k].run + 1;
+            }
+        }
         Layout { slots }
     }
 }
@@ -109,23 +121,38 @@ impl Values {
         self.layout.slots.get(vr as usize).copied()
     }
 
-    fn index(&self, vr: u32, ty: VarType) -> usize {
+    fn typed_slot(&self, vr: u32, ty: VarType) -> Slot {
         match self.slot(vr) {
-            Some(s) if s.ty == ty => s.index,
+            Some(s) if s.ty == ty => s,
             Some(s) => panic!("value reference {vr} is {} but was accessed as {ty}", s.ty),
             None => panic!("value reference {vr} is not in the variable table"),
         }
     }
 
-    /// Index of the first of `n` consecutive `ty` slots starting at `vr`.
+    fn index(&self, vr: u32, ty: VarType) -> usize {
+        self.typed_slot(vr, ty).index
+    }
+
+    /// Index of the first of `n` consecutive `ty` slots starting at `vr`:
+    /// one slot lookup, since the layout knows how far each run goes.
     fn run(&self, vr: u32, n: usize, ty: VarType) -> usize {
-        let first = self.index(vr, ty);
-        if n > 0 {
-            let last = vr as usize + n - 1;
-            let ok = last <= u32::MAX as usize && self.index(last as u32, ty) == first + n - 1;
-            assert!(ok, "value references {vr}..{last} are not one {ty} array");
+        let slot = self.typed_slot(vr, ty);
+        if n > slot.run as usize {
+            self.not_one_array(vr, n, ty);
         }
-        first
+        slot.index
+    }
+
+    /// The panic of [`Values::run`], naming the last value reference's
+    /// problem when it has one.
+    #[cold]
+    #[inline(never)]
+    fn not_one_array(&self, vr: u32, n: usize, ty: VarType) -> ! {
+        let last = u64::from(vr) + n as u64 - 1;
+        if let Ok(last) = u32::try_from(last) {
+            self.typed_slot(last, ty);
+        }
+        panic!("value references {vr}..{last} are not one {ty} array");
     }
 
     pub fn real(&self, vr: u32) -> f64 {
@@ -174,5 +201,79 @@ impl Values {
             Some(s) if s.ty == VarType::Real => self.reals.get(s.index).copied(),
             _ => None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::variables::{Causality::*, Var, Variability::*};
+
+    /// Types of a table, in value-reference order.
+    fn table_of(types: &[VarType]) -> VariableTable {
+        let mut t = VariableTable::new();
+        for (k, ty) in types.iter().enumerate() {
+            let name = format!("v{k}");
+            t.add(match ty {
+                VarType::Real => Var::real(&name, Input, Continuous).start(k as f64),
+                VarType::Integer => Var::integer(&name, Input, Discrete).start(k as i32),
+                VarType::Boolean => Var::boolean(&name, Input, Discrete).start(true),
+            });
+        }
+        t
+    }
+
+    /// `run` against its definition: the slots from `vr` to the end of the
+    /// run have `vr`'s type and consecutive indices, and the next one (if
+    /// any) has another type.
+    #[test]
+    fn runs_are_the_longest_arrays_of_one_type() {
+        use VarType::*;
+        let types = [
+            Real, Real, Integer, Real, Real, Real, Boolean, Boolean, Real,
+        ];
+        let layout = Layout::of(&table_of(&types));
+        let runs: Vec<u32> = layout.slots.iter().map(|s| s.run).collect();
+        assert_eq!(runs, [2, 1, 1, 3, 2, 1, 2, 1, 1]);
+        for (vr, s) in layout.slots.iter().enumerate() {
+            let end = vr + s.run as usize;
+            for (k, t) in layout.slots[vr..end].iter().enumerate() {
+                assert_eq!((t.ty, t.index), (s.ty, s.index + k));
+            }
+            assert!(layout.slots.get(end).is_none_or(|t| t.ty != s.ty));
+        }
+    }
+
+    #[test]
+    fn arrays_are_read_up_to_the_end_of_their_run() {
+        use VarType::*;
+        let v = Values::from_table(&table_of(&[Integer, Real, Real, Real]));
+        assert_eq!(v.reals(1, 3), &[1.0, 2.0, 3.0]);
+        assert_eq!(v.reals(2, 2), &[2.0, 3.0]);
+        assert_eq!(v.reals(3, 0), &[] as &[f64]);
+    }
+
+    #[test]
+    #[should_panic(expected = "value reference 4 is not in the variable table")]
+    fn arrays_end_with_the_table() {
+        use VarType::*;
+        let v = Values::from_table(&table_of(&[Integer, Real, Real, Real]));
+        let _ = v.reals(1, 4);
+    }
+
+    #[test]
+    #[should_panic(expected = "value references 0..2 are not one Real array")]
+    fn arrays_stop_at_another_type() {
+        use VarType::*;
+        let mut v = Values::from_table(&table_of(&[Real, Boolean, Real]));
+        v.set_reals(0, &[1.0, 2.0, 3.0]);
+    }
+
+    #[test]
+    #[should_panic(expected = "value reference 3 is Boolean but was accessed as Real")]
+    fn arrays_name_a_last_element_of_another_type() {
+        use VarType::*;
+        let v = Values::from_table(&table_of(&[Real, Real, Real, Boolean]));
+        let _ = v.reals(0, 4);
     }
 }
