@@ -329,13 +329,17 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
-    fn get<T>(
+    /// Checks every value reference (known, of type `ty`) and every value
+    /// (`valid`), then writes `out`: a refused get leaves the importer's
+    /// buffer untouched, so that a NaN never reaches it.
+    fn get<T: Copy + std::fmt::Display>(
         &mut self,
         call: Call,
         ty: VarType,
         vrs: &[u32],
         out: &mut [T],
         read: impl Fn(&Values, usize) -> T,
+        valid: impl Fn(T) -> bool,
     ) -> fmi2Status {
         if let Err(s) = self.check(call) {
             return s;
@@ -346,11 +350,18 @@ impl<M: CoSimModel> Instance<M> {
         if let Err(s) = self.refresh_for(call, vrs) {
             return s;
         }
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+        // An unknown value reference is reported before an invalid value.
+        let mut invalid = None;
+        for &vr in vrs {
             // The value store's compact slot answers "known and of this
             // type?"; the full table entry is only needed for the message.
             match self.core.values.slot(vr) {
-                Some(slot) if slot.ty == ty => *o = read(&self.core.values, slot.index),
+                Some(slot) if slot.ty == ty => {
+                    let x = read(&self.core.values, slot.index);
+                    if invalid.is_none() && !valid(x) {
+                        invalid = Some((vr, x));
+                    }
+                }
                 _ => {
                     return match self.variable(call, vr, ty) {
                         Err(s) => s,
@@ -362,48 +373,53 @@ impl<M: CoSimModel> Instance<M> {
                 }
             }
         }
+        if let Some((vr, x)) = invalid {
+            let var = self.table.get(vr).map_or_else(String::new, describe);
+            return self.fail(&format!(
+                "{}: {var} is {x}, not a finite number",
+                call.name()
+            ));
+        }
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            // Every vr was checked above: its slot exists and has this type.
+            if let Some(slot) = self.core.values.slot(vr) {
+                *o = read(&self.core.values, slot.index);
+            }
+        }
         OK
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
-        // Read into a scratch buffer and copy only when every value is
-        // finite: a NaN must never reach the importer's buffer. On the stack
-        // for the usual sizes (a heap buffer per call was measurable).
-        let mut stack = [0.0; 128];
-        let mut heap = Vec::new();
-        let scratch: &mut [f64] = if out.len() <= stack.len() {
-            &mut stack[..out.len()]
-        } else {
-            heap.resize(out.len(), 0.0);
-            &mut heap
-        };
-        let status = self.get(Call::GetReal, VarType::Real, vrs, scratch, |v, i| {
-            v.reals[i]
-        });
-        if status != OK {
-            return status;
-        }
-        for (&vr, x) in vrs.iter().zip(scratch.iter()) {
-            if !x.is_finite() {
-                // `get` found every vr in the table.
-                let var = self.table.get(vr).map_or_else(String::new, describe);
-                return self.fail(&format!("fmi2GetReal: {var} is {x}, not a finite number"));
-            }
-        }
-        out.copy_from_slice(scratch);
-        OK
+        self.get(
+            Call::GetReal,
+            VarType::Real,
+            vrs,
+            out,
+            |v, i| v.reals[i],
+            f64::is_finite,
+        )
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        self.get(Call::GetInteger, VarType::Integer, vrs, out, |v, i| {
-            v.integers[i]
-        })
+        self.get(
+            Call::GetInteger,
+            VarType::Integer,
+            vrs,
+            out,
+            |v, i| v.integers[i],
+            |_| true,
+        )
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        self.get(Call::GetBoolean, VarType::Boolean, vrs, out, |v, i| {
-            i32::from(v.booleans[i])
-        })
+        self.get(
+            Call::GetBoolean,
+            VarType::Boolean,
+            vrs,
+            out,
+            |v, i| i32::from(v.booleans[i]),
+            |_| true,
+        )
     }
 
     /// There are no String variables: any value reference is an error.

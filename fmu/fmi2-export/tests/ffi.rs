@@ -267,6 +267,15 @@ fn nan_output_is_refused() {
     assert_eq!(f.set_integer(&[r.mode], &[5]), fmi2OK);
     assert_eq!(f.get_real(&[r.y]).0, fmi2Error);
     assert!(f.logged("fmi2GetReal: variable 'y' (vr 5) is NaN, not a finite number"));
+    // Not even the finite values before the NaN reach the buffer.
+    assert_eq!(
+        f.get_real(&[r.z, r.y]),
+        (fmi2Error, vec![-12345.0; 2]),
+        "a refused get leaves the buffer as it was"
+    );
+    // A bad value reference is what a get with both problems reports.
+    assert_eq!(f.get_real(&[r.y, 999]).0, fmi2Error);
+    assert!(f.logged("fmi2GetReal: unknown value reference 999"));
     assert_eq!(
         f.get_real(&[r.z]),
         (fmi2OK, vec![0.0]),
