@@ -68,6 +68,102 @@ fn describe(v: &Variable) -> String {
     format!("variable '{}' (vr {})", v.name, v.value_reference)
 }
 
+/// What a get or set needs to know of one FMI variable type: its calls,
+/// its vector in the store and the conversion between the stored value and
+/// the importer's (`fmi2Boolean` is an `int`).
+trait Kind {
+    const TY: VarType;
+    const GET: Call;
+    const SET: Call;
+    /// The importer's type.
+    type Fmi: Copy + std::fmt::Display;
+    /// The store's type.
+    type Stored: Copy;
+    fn store(values: &Values) -> &[Self::Stored];
+    fn store_mut(values: &mut Values) -> &mut [Self::Stored];
+    fn to_fmi(x: Self::Stored) -> Self::Fmi;
+    fn from_fmi(x: Self::Fmi) -> Self::Stored;
+    /// Whether a value may be handed to the importer.
+    fn gettable(_: Self::Fmi) -> bool {
+        true
+    }
+    /// Whether the importer may set a value.
+    fn settable(_: Self::Fmi) -> bool {
+        true
+    }
+}
+
+struct RealKind;
+struct IntegerKind;
+struct BooleanKind;
+
+impl Kind for RealKind {
+    const TY: VarType = VarType::Real;
+    const GET: Call = Call::GetReal;
+    const SET: Call = Call::SetReal;
+    type Fmi = f64;
+    type Stored = f64;
+    fn store(values: &Values) -> &[f64] {
+        &values.reals
+    }
+    fn store_mut(values: &mut Values) -> &mut [f64] {
+        &mut values.reals
+    }
+    fn to_fmi(x: f64) -> f64 {
+        x
+    }
+    fn from_fmi(x: f64) -> f64 {
+        x
+    }
+    /// A NaN or infinity never reaches the importer.
+    fn gettable(x: f64) -> bool {
+        x.is_finite()
+    }
+    fn settable(x: f64) -> bool {
+        x.is_finite()
+    }
+}
+
+impl Kind for IntegerKind {
+    const TY: VarType = VarType::Integer;
+    const GET: Call = Call::GetInteger;
+    const SET: Call = Call::SetInteger;
+    type Fmi = i32;
+    type Stored = i32;
+    fn store(values: &Values) -> &[i32] {
+        &values.integers
+    }
+    fn store_mut(values: &mut Values) -> &mut [i32] {
+        &mut values.integers
+    }
+    fn to_fmi(x: i32) -> i32 {
+        x
+    }
+    fn from_fmi(x: i32) -> i32 {
+        x
+    }
+}
+
+impl Kind for BooleanKind {
+    const TY: VarType = VarType::Boolean;
+    const GET: Call = Call::GetBoolean;
+    const SET: Call = Call::SetBoolean;
+    type Fmi = i32;
+    type Stored = bool;
+    fn store(values: &Values) -> &[bool] {
+        &values.booleans
+    }
+    fn store_mut(values: &mut Values) -> &mut [bool] {
+        &mut values.booleans
+    }
+    fn to_fmi(x: bool) -> i32 {
+        i32::from(x)
+    }
+    fn from_fmi(x: i32) -> bool {
+        x != 0
+    }
+}
+
 impl<M: CoSimModel> Instance<M> {
     pub fn new(info: ModelInfo, table: VariableTable, log: Log) -> Instance<M> {
         let start_values = Values::from_table(&table);
@@ -329,18 +425,11 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
-    /// Checks every value reference (known, of type `ty`) and every value
-    /// (`valid`), then writes `out`: a refused get leaves the importer's
-    /// buffer untouched, so that a NaN never reaches it.
-    fn get<T: Copy + std::fmt::Display>(
-        &mut self,
-        call: Call,
-        ty: VarType,
-        vrs: &[u32],
-        out: &mut [T],
-        read: impl Fn(&Values, usize) -> T,
-        valid: impl Fn(T) -> bool,
-    ) -> fmi2Status {
+    /// Checks every value reference (known, of kind `K`) and every value
+    /// ([`Kind::gettable`]), then writes `out`: a refused get leaves the
+    /// importer's buffer untouched, so that a NaN never reaches it.
+    fn get<K: Kind>(&mut self, vrs: &[u32], out: &mut [K::Fmi]) -> fmi2Status {
+        let (call, ty) = (K::GET, K::TY);
         if let Err(s) = self.check(call) {
             return s;
         }
@@ -350,15 +439,26 @@ impl<M: CoSimModel> Instance<M> {
         if let Err(s) = self.refresh_for(call, vrs) {
             return s;
         }
+        let values = &self.core.values;
+        // One array: a slice copy. A refusal is worded by the general path.
+        if let Some(first) = values.consecutive(vrs, ty) {
+            let run = &K::store(values)[first..first + vrs.len()];
+            if run.iter().all(|&x| K::gettable(K::to_fmi(x))) {
+                for (o, &x) in out.iter_mut().zip(run) {
+                    *o = K::to_fmi(x);
+                }
+                return OK;
+            }
+        }
         // An unknown value reference is reported before an invalid value.
         let mut invalid = None;
         for &vr in vrs {
             // The value store's compact slot answers "known and of this
             // type?"; the full table entry is only needed for the message.
-            match self.core.values.slot(vr) {
+            match values.slot(vr) {
                 Some(slot) if slot.ty == ty => {
-                    let x = read(&self.core.values, slot.index);
-                    if invalid.is_none() && !valid(x) {
+                    let x = K::to_fmi(K::store(values)[slot.index]);
+                    if invalid.is_none() && !K::gettable(x) {
                         invalid = Some((vr, x));
                     }
                 }
@@ -382,44 +482,23 @@ impl<M: CoSimModel> Instance<M> {
         }
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             // Every vr was checked above: its slot exists and has this type.
-            if let Some(slot) = self.core.values.slot(vr) {
-                *o = read(&self.core.values, slot.index);
+            if let Some(slot) = values.slot(vr) {
+                *o = K::to_fmi(K::store(values)[slot.index]);
             }
         }
         OK
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
-        self.get(
-            Call::GetReal,
-            VarType::Real,
-            vrs,
-            out,
-            |v, i| v.reals[i],
-            f64::is_finite,
-        )
+        self.get::<RealKind>(vrs, out)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        self.get(
-            Call::GetInteger,
-            VarType::Integer,
-            vrs,
-            out,
-            |v, i| v.integers[i],
-            |_| true,
-        )
+        self.get::<IntegerKind>(vrs, out)
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        self.get(
-            Call::GetBoolean,
-            VarType::Boolean,
-            vrs,
-            out,
-            |v, i| i32::from(v.booleans[i]),
-            |_| true,
-        )
+        self.get::<BooleanKind>(vrs, out)
     }
 
     /// There are no String variables: any value reference is an error.
@@ -441,41 +520,31 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
-    fn set<T: Copy + std::fmt::Display>(
-        &mut self,
-        call: Call,
-        ty: VarType,
-        vrs: &[u32],
-        vals: &[T],
-        valid: impl Fn(T) -> bool,
-        write: impl Fn(&mut Values, usize, T),
-    ) -> fmi2Status {
-        if let Err(s) = self.check(call) {
-            return s;
-        }
-        // Check everything first, so that a refused call changes nothing.
-        // The compact slot answers every question; the full table entry is
-        // only read to word a refusal.
-        let state = self.core.state;
+    /// Checks `vrs` and `vals` one by one for a set: `Ok(tunable)` (whether
+    /// a parameter is among them), or the refusal, logged. The compact slot
+    /// answers every question; the full table entry is only read to word a
+    /// refusal.
+    fn check_set<K: Kind>(&self, vrs: &[u32], vals: &[K::Fmi]) -> Res<bool> {
+        let (call, ty, state) = (K::SET, K::TY, self.core.state);
         let mut tunable = false;
         for (&vr, &x) in vrs.iter().zip(vals) {
             let slot = match self.core.values.slot(vr) {
                 Some(slot) if slot.ty == ty => slot,
                 _ => {
-                    return match self.variable(call, vr, ty) {
+                    return Err(match self.variable(call, vr, ty) {
                         Err(s) => s,
                         Ok(_) => self.fail(&format!(
                             "{}: internal error: vr {vr} has no {ty} slot",
                             call.name()
                         )),
-                    }
+                    })
                 }
             };
-            if slot.settable_in & state.bit() == 0 || !valid(x) {
+            if slot.settable_in & state.bit() == 0 || !K::settable(x) {
                 let Some(v) = self.table.get(vr) else {
-                    return self.fail(&format!("{}: internal error: vr {vr}", call.name()));
+                    return Err(self.fail(&format!("{}: internal error: vr {vr}", call.name())));
                 };
-                return if slot.settable_in & state.bit() == 0 {
+                return Err(if slot.settable_in & state.bit() == 0 {
                     self.fail(&format!(
                         "{}: {} (causality {}, variability {}) cannot be set in state {state:?}",
                         call.name(),
@@ -489,19 +558,59 @@ impl<M: CoSimModel> Instance<M> {
                         call.name(),
                         describe(v)
                     ))
-                };
+                });
             }
             tunable |= slot.parameter;
         }
+        Ok(tunable)
+    }
+
+    fn set<K: Kind>(&mut self, vrs: &[u32], vals: &[K::Fmi]) -> fmi2Status {
+        let (call, ty) = (K::SET, K::TY);
+        if let Err(s) = self.check(call) {
+            return s;
+        }
+        // Check everything first, so that a refused call changes nothing.
+        // One array that may be set as a whole is then a slice copy; any
+        // other call, or a refusal, goes value by value.
+        let state = self.core.state;
+        let values = &self.core.values;
+        let run = values.consecutive(vrs, ty).filter(|_| {
+            values
+                .slots(vrs[0], vrs.len())
+                .iter()
+                .zip(vals)
+                .all(|(slot, &x)| slot.settable_in & state.bit() != 0 && K::settable(x))
+        });
+        let tunable = match run {
+            Some(_) => values
+                .slots(vrs[0], vrs.len())
+                .iter()
+                .any(|slot| slot.parameter),
+            None => match self.check_set::<K>(vrs, vals) {
+                Ok(tunable) => tunable,
+                Err(s) => return s,
+            },
+        };
         if vrs.is_empty() {
             return OK;
         }
         let old = (self.core.state == ModelState::StepComplete && tunable)
             .then(|| self.core.values.clone());
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            // Every vr was checked above: its slot exists and has this type.
-            if let Some(slot) = self.core.values.slot(vr) {
-                write(&mut self.core.values, slot.index, x);
+        match run {
+            Some(first) => {
+                let slice = &mut K::store_mut(&mut self.core.values)[first..first + vrs.len()];
+                for (slot, &x) in slice.iter_mut().zip(vals) {
+                    *slot = K::from_fmi(x);
+                }
+            }
+            None => {
+                for (&vr, &x) in vrs.iter().zip(vals) {
+                    // Every vr was checked above: its slot exists and has this type.
+                    if let Some(slot) = self.core.values.slot(vr) {
+                        K::store_mut(&mut self.core.values)[slot.index] = K::from_fmi(x);
+                    }
+                }
             }
         }
         self.core.dirty = true;
@@ -531,36 +640,15 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
-        self.set(
-            Call::SetReal,
-            VarType::Real,
-            vrs,
-            vals,
-            f64::is_finite,
-            |v, i, x| v.reals[i] = x,
-        )
+        self.set::<RealKind>(vrs, vals)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
-        self.set(
-            Call::SetInteger,
-            VarType::Integer,
-            vrs,
-            vals,
-            |_| true,
-            |v, i, x| v.integers[i] = x,
-        )
+        self.set::<IntegerKind>(vrs, vals)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
-        self.set(
-            Call::SetBoolean,
-            VarType::Boolean,
-            vrs,
-            vals,
-            |_| true,
-            |v, i, x| v.booleans[i] = x != 0,
-        )
+        self.set::<BooleanKind>(vrs, vals)
     }
 
     // ---------------------------------------------------------------- stepping

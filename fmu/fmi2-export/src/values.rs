@@ -121,6 +121,26 @@ impl Values {
         self.layout.slots.get(vr as usize).copied()
     }
 
+    /// The first slot index when `vrs` are `vrs[0], vrs[0] + 1, ...` and
+    /// all of type `ty` (one array, as a master usually asks for): a get or
+    /// set of them is then a slice copy. `None` for an empty `vrs`.
+    pub(crate) fn consecutive(&self, vrs: &[u32], ty: VarType) -> Option<usize> {
+        let &first = vrs.first()?;
+        let slot = self.slot(first)?;
+        let consecutive = slot.ty == ty
+            && vrs.len() <= slot.run as usize
+            && vrs
+                .iter()
+                .zip(first..)
+                .all(|(&vr, expected)| vr == expected);
+        consecutive.then_some(slot.index)
+    }
+
+    /// The slots of `n` value references from `vr` on (`vr` from [`Values::consecutive`]).
+    pub(crate) fn slots(&self, vr: u32, n: usize) -> &[Slot] {
+        &self.layout.slots[vr as usize..][..n]
+    }
+
     fn typed_slot(&self, vr: u32, ty: VarType) -> Slot {
         match self.slot(vr) {
             Some(s) if s.ty == ty => s,
@@ -242,6 +262,25 @@ mod tests {
             }
             assert!(layout.slots.get(end).is_none_or(|t| t.ty != s.ty));
         }
+    }
+
+    #[test]
+    fn consecutive_is_one_array_in_order() {
+        use VarType::*;
+        let v = Values::from_table(&table_of(&[Integer, Real, Real, Real, Boolean, Real]));
+        assert_eq!(v.consecutive(&[1, 2, 3], Real), Some(0));
+        assert_eq!(v.consecutive(&[2, 3], Real), Some(1));
+        assert_eq!(v.consecutive(&[5], Real), Some(3));
+        assert_eq!(v.consecutive(&[0], Integer), Some(0));
+        assert_eq!(v.consecutive(&[], Real), None);
+        assert_eq!(v.consecutive(&[1, 3], Real), None, "a gap");
+        assert_eq!(v.consecutive(&[2, 1], Real), None, "out of order");
+        assert_eq!(v.consecutive(&[1, 1], Real), None, "repeated");
+        assert_eq!(v.consecutive(&[3, 4], Real), None, "into another type");
+        assert_eq!(v.consecutive(&[4, 5], Boolean), None, "into another type");
+        assert_eq!(v.consecutive(&[1, 2], Integer), None, "wrong type");
+        assert_eq!(v.consecutive(&[6], Real), None, "unknown");
+        assert_eq!(v.slots(2, 2), &v.layout.slots[2..4]);
     }
 
     #[test]

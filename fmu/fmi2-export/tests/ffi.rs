@@ -166,6 +166,9 @@ fn set_rules_follow_causality_variability_and_state() {
     // instantiated: parameters (exact) and inputs yes, calculated no.
     assert_eq!(f.set_real(&[r.gain], &[3.0]), fmi2OK);
     assert_eq!(f.set_real(&[r.u], &[1.0]), fmi2OK);
+    // u and gain are consecutive Reals: one array for the layer.
+    assert_eq!(r.gain, r.u + 1);
+    assert_eq!(f.set_real(&[r.u, r.gain], &[1.0, 3.0]), fmi2OK);
     assert_eq!(f.set_real(&[r.twice], &[1.0]), fmi2Error);
     assert!(f.logged("variable 'twice' (vr 7)"), "{:?}", f.messages());
     assert_eq!(f.set_real(&[r.y], &[1.0]), fmi2Error);
@@ -174,6 +177,7 @@ fn set_rules_follow_causality_variability_and_state() {
     assert_eq!(f.enter_init(), fmi2OK);
     assert_eq!(f.set_real(&[r.gain], &[2.0]), fmi2OK);
     assert_eq!(f.exit_init(), fmi2OK);
+    assert_eq!(f.get_real(&[r.u, r.gain]), (fmi2OK, vec![1.0, 2.0]));
     // stepComplete: inputs and tunable parameters only.
     f.log.clear();
     assert_eq!(
@@ -192,6 +196,15 @@ fn set_rules_follow_causality_variability_and_state() {
     assert_eq!(f.real(r.y), 5.0, "lazy recalculation after an input set");
     // A call with one bad element changes nothing.
     assert_eq!(f.set_real(&[r.u, r.y], &[7.0, 0.0]), fmi2Error);
+    assert_eq!(f.real(r.u), 2.5);
+    // Also when the elements are one array and only the last is refused.
+    f.log.clear();
+    assert_eq!(f.set_real(&[r.u, r.gain], &[7.0, 1.0]), fmi2Error);
+    assert!(
+        f.logged("variable 'gain' (vr 1) (causality parameter, variability fixed) cannot be set")
+    );
+    assert_eq!(f.real(r.u), 2.5);
+    assert_eq!(f.set_real(&[r.u, r.gain], &[7.0, f64::INFINITY]), fmi2Error);
     assert_eq!(f.real(r.u), 2.5);
     // Non-finite inputs are refused.
     assert_eq!(f.set_real(&[r.u], &[f64::NAN]), fmi2Error);
@@ -273,6 +286,11 @@ fn nan_output_is_refused() {
         (fmi2Error, vec![-12345.0; 2]),
         "a refused get leaves the buffer as it was"
     );
+    // The same for one array (y and z are consecutive Reals).
+    assert_eq!(r.z, r.y + 1);
+    f.log.clear();
+    assert_eq!(f.get_real(&[r.y, r.z]), (fmi2Error, vec![-12345.0; 2]));
+    assert!(f.logged("fmi2GetReal: variable 'y' (vr 5) is NaN, not a finite number"));
     // A bad value reference is what a get with both problems reports.
     assert_eq!(f.get_real(&[r.y, 999]).0, fmi2Error);
     assert!(f.logged("fmi2GetReal: unknown value reference 999"));
