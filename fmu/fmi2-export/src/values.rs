@@ -117,6 +117,7 @@ impl Values {
             && self.booleans.len() == count(VarType::Boolean)
     }
 
+    #[inline]
     pub(crate) fn slot(&self, vr: u32) -> Option<Slot> {
         self.layout.slots.get(vr as usize).copied()
     }
@@ -124,6 +125,7 @@ impl Values {
     /// The first slot index when `vrs` are `vrs[0], vrs[0] + 1, ...` and
     /// all of type `ty` (one array, as a master usually asks for): a get or
     /// set of them is then a slice copy. `None` for an empty `vrs`.
+    #[inline]
     pub(crate) fn consecutive(&self, vrs: &[u32], ty: VarType) -> Option<usize> {
         let &first = vrs.first()?;
         let slot = self.slot(first)?;
@@ -137,24 +139,37 @@ impl Values {
     }
 
     /// The slots of `n` value references from `vr` on (`vr` from [`Values::consecutive`]).
+    #[inline]
     pub(crate) fn slots(&self, vr: u32, n: usize) -> &[Slot] {
         &self.layout.slots[vr as usize..][..n]
     }
 
+    #[inline]
     fn typed_slot(&self, vr: u32, ty: VarType) -> Slot {
         match self.slot(vr) {
             Some(s) if s.ty == ty => s,
+            _ => self.misused(vr, ty),
+        }
+    }
+
+    /// The panic of [`Values::typed_slot`], out of the accessors' way.
+    #[cold]
+    #[inline(never)]
+    fn misused(&self, vr: u32, ty: VarType) -> ! {
+        match self.slot(vr) {
             Some(s) => panic!("value reference {vr} is {} but was accessed as {ty}", s.ty),
             None => panic!("value reference {vr} is not in the variable table"),
         }
     }
 
+    #[inline]
     fn index(&self, vr: u32, ty: VarType) -> usize {
         self.typed_slot(vr, ty).index
     }
 
     /// Index of the first of `n` consecutive `ty` slots starting at `vr`:
     /// one slot lookup, since the layout knows how far each run goes.
+    #[inline]
     fn run(&self, vr: u32, n: usize, ty: VarType) -> usize {
         let slot = self.typed_slot(vr, ty);
         if n > slot.run as usize {
@@ -175,42 +190,53 @@ impl Values {
         panic!("value references {vr}..{last} are not one {ty} array");
     }
 
+    #[inline]
     pub fn real(&self, vr: u32) -> f64 {
         self.reals[self.index(vr, VarType::Real)]
     }
+    #[inline]
     pub fn set_real(&mut self, vr: u32, x: f64) {
         let i = self.index(vr, VarType::Real);
         self.reals[i] = x;
     }
     /// `n` consecutive Reals starting at `vr` (an array declared in one go).
+    #[inline]
     pub fn reals(&self, vr: u32, n: usize) -> &[f64] {
         let i = self.run(vr, n, VarType::Real);
         &self.reals[i..i + n]
     }
+    #[inline]
     pub fn reals_mut(&mut self, vr: u32, n: usize) -> &mut [f64] {
         let i = self.run(vr, n, VarType::Real);
         &mut self.reals[i..i + n]
     }
+    #[inline]
     pub fn set_reals(&mut self, vr: u32, xs: &[f64]) {
         self.reals_mut(vr, xs.len()).copy_from_slice(xs);
     }
     /// The Reals of an array or matrix (row-major).
+    #[inline]
     pub fn array(&self, r: crate::VrRange) -> &[f64] {
         self.reals(r.start, r.len())
     }
+    #[inline]
     pub fn array_mut(&mut self, r: crate::VrRange) -> &mut [f64] {
         self.reals_mut(r.start, r.len())
     }
+    #[inline]
     pub fn integer(&self, vr: u32) -> i32 {
         self.integers[self.index(vr, VarType::Integer)]
     }
+    #[inline]
     pub fn set_integer(&mut self, vr: u32, x: i32) {
         let i = self.index(vr, VarType::Integer);
         self.integers[i] = x;
     }
+    #[inline]
     pub fn boolean(&self, vr: u32) -> bool {
         self.booleans[self.index(vr, VarType::Boolean)]
     }
+    #[inline]
     pub fn set_boolean(&mut self, vr: u32, x: bool) {
         let i = self.index(vr, VarType::Boolean);
         self.booleans[i] = x;
