@@ -410,18 +410,32 @@ pub struct ControllerFmu {
     calculated_parameters_written: bool,
 }
 
-fn input_bits(values: &Values) -> [u64; 12] {
-    let r = vrs();
-    let mut bits = [0u64; 12];
-    for (i, v) in values
-        .reals(r.pose.start, 6)
-        .iter()
-        .chain(values.reals(r.velocity.start, 6))
-        .enumerate()
-    {
-        bits[i] = v.to_bits();
+/// The measured pose x and pose rate x_dot (the inputs), read once per
+/// output calculation or step.
+struct Measurement {
+    pose: Vector6<f64>,
+    velocity: Vector6<f64>,
+}
+
+impl Measurement {
+    fn read(values: &Values) -> Measurement {
+        let r = vrs();
+        Measurement {
+            pose: read_vector6(values, r.pose),
+            velocity: read_vector6(values, r.velocity),
+        }
     }
-    bits
+
+    /// The 12 inputs' bit patterns, to recognise exactly the same inputs.
+    fn bits(&self) -> [u64; 12] {
+        std::array::from_fn(|i| {
+            if i < 6 {
+                self.pose[i].to_bits()
+            } else {
+                self.velocity[i - 6].to_bits()
+            }
+        })
+    }
 }
 
 /// The cached update `last`, if it was computed at `t` from exactly these
@@ -429,11 +443,11 @@ fn input_bits(values: &Values) -> [u64; 12] {
 /// controller can be advanced while it is borrowed).
 fn cached<'a>(
     last: &'a Option<(f64, [u64; 12], ControlOutput)>,
-    values: &Values,
+    inputs: &Measurement,
     t: f64,
 ) -> Option<&'a ControlOutput> {
     match last {
-        Some((time, bits, out)) if time.to_bits() == t.to_bits() && *bits == input_bits(values) => {
+        Some((time, bits, out)) if time.to_bits() == t.to_bits() && *bits == inputs.bits() => {
             Some(out)
         }
         _ => None,
@@ -457,12 +471,6 @@ enum Refusal {
 }
 
 impl ControllerFmu {
-    /// The control update for the inputs in `values`, refused when they are
-    /// not finite, near the Euler-angle singularity, or give a non-finite control.
-    fn update(&self, values: &Values) -> Result<ControlOutput, Refusal> {
-        self.update_at(values, self.time)
-    }
-
     /// trajectory_duration and arrival_time.
     fn write_calculated_parameters(&self, values: &mut Values) {
         let r = vrs();
@@ -476,16 +484,17 @@ impl ControllerFmu {
         }
     }
 
-    fn update_at(&self, values: &Values, time: f64) -> Result<ControlOutput, Refusal> {
-        let r = vrs();
-        let pose = read_vector6(values, r.pose);
-        let velocity = read_vector6(values, r.velocity);
+    /// The control update at `time` for the measured `inputs`, refused when
+    /// they are not finite, near the Euler-angle singularity, or give a
+    /// non-finite control.
+    fn update_at(&self, inputs: &Measurement, time: f64) -> Result<ControlOutput, Refusal> {
+        let Measurement { pose, velocity } = inputs;
         if !pose.iter().chain(velocity.iter()).all(|v| v.is_finite()) {
             return Err(Refusal::Implausible(
                 "pose or velocity input is not finite".to_owned(),
             ));
         }
-        if orientation_margin(&pose) < MIN_ORIENTATION_MARGIN {
+        if orientation_margin(pose) < MIN_ORIENTATION_MARGIN {
             // Check before the maths breaks (the Euler-rate map is singular).
             return Err(Refusal::Singular(format!(
                 "input pose[5] = {} rad is too close to the Euler-angle singularity (|cos theta| < {MIN_ORIENTATION_MARGIN})",
@@ -494,7 +503,7 @@ impl ControllerFmu {
         }
         let out = self
             .controller
-            .compute_in_workspace(time, &pose, &velocity)
+            .compute_in_workspace(time, pose, velocity)
             .map_err(|j| {
                 Refusal::Implausible(format!(
                     "input pose[{}] = {} is outside the workspace (a cable attach point leaves the frame)",
@@ -565,14 +574,15 @@ impl CoSimModel for ControllerFmu {
             self.calculated_parameters_written = true;
         }
         values.set_reals(r.chi_hat.start, self.controller.chi_hat().as_slice());
-        let out = match self.update(values) {
+        let inputs = Measurement::read(values);
+        let out = match self.update_at(&inputs, self.time) {
             Ok(out) => out,
             Err(Refusal::Implausible(m) | Refusal::Singular(m)) => {
                 log.warning(&format!("{m}: outputs keep their last valid values"));
                 return Ok(());
             }
         };
-        self.last = Some((self.time, input_bits(values), out));
+        self.last = Some((self.time, inputs.bits(), out));
         if out.tension_status != TensionStatus::Feasible && !self.saturation_reported {
             log.warning(&format!(
                 "t = {}: the platform wrench is not feasible within [t_min, t_max] ({:?}); tensions saturated, residual {:.3e}",
@@ -603,9 +613,10 @@ impl CoSimModel for ControllerFmu {
         // The step uses the outputs of the last get when the inputs and the
         // time are the same (the usual master sequence), else recomputes.
         let fresh;
-        let out = match cached(&self.last, values, t) {
+        let inputs = Measurement::read(values);
+        let out = match cached(&self.last, &inputs, t) {
             Some(out) => out,
-            None => match self.update_at(values, t) {
+            None => match self.update_at(&inputs, t) {
                 Ok(out) => {
                     fresh = out;
                     &fresh
