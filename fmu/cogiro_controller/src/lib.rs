@@ -575,14 +575,14 @@ impl CoSimModel for ControllerFmu {
         }
         values.set_reals(r.chi_hat.start, self.controller.chi_hat().as_slice());
         let inputs = Measurement::read(values);
+        // The outputs are written from the cache (one copy of the update, not two).
         let out = match self.update_at(&inputs, self.time) {
-            Ok(out) => out,
+            Ok(out) => &self.last.insert((self.time, inputs.bits(), out)).2,
             Err(Refusal::Implausible(m) | Refusal::Singular(m)) => {
                 log.warning(&format!("{m}: outputs keep their last valid values"));
                 return Ok(());
             }
         };
-        self.last = Some((self.time, inputs.bits(), out));
         if out.tension_status != TensionStatus::Feasible && !self.saturation_reported {
             log.warning(&format!(
                 "t = {}: the platform wrench is not feasible within [t_min, t_max] ({:?}); tensions saturated, residual {:.3e}",
