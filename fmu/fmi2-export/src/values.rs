@@ -20,6 +20,10 @@ pub(crate) struct Slot {
     pub parameter: bool,
     /// An output without direct feedthrough ([`crate::variables::Variable::is_state_output`]).
     pub state_output: bool,
+    /// How many value references from this one on (itself included) have
+    /// this type, hence consecutive slots: the longest array an accessor may
+    /// read from here with one check.
+    pub run: u32,
 }
 
 #[derive(Debug, Default, PartialEq, Eq)]
@@ -30,7 +34,7 @@ pub(crate) struct Layout {
 impl Layout {
     pub(crate) fn of(table: &VariableTable) -> Layout {
         let (mut r, mut i, mut b) = (0, 0, 0);
-        let slots = table
+        let mut slots: Vec<Slot> = table
             .variables()
             .iter()
             .map(|v| {
@@ -48,11 +52,19 @@ impl Layout {
                         .fold(0, |mask, state| mask | state.bit()),
                     parameter: v.causality == Causality::Parameter,
                     state_output: v.is_state_output(),
+                    run: 1,
                 };
                 *counter += 1;
                 s
             })
             .collect();
+        // Value references are consecutive and each type has its own counter,
+        // so a run of one type is a run of consecutive slots.
+        for k in (1..slots.len()).rev() {
+            if slots[k - 1].ty == slots[k].ty {
+                slots[k - 1].run = slots[k].run + 1;
+            }
+        }
         Layout { slots }
     }
 }
@@ -105,65 +117,126 @@ impl Values {
             && self.booleans.len() == count(VarType::Boolean)
     }
 
+    #[inline]
     pub(crate) fn slot(&self, vr: u32) -> Option<Slot> {
         self.layout.slots.get(vr as usize).copied()
     }
 
-    fn index(&self, vr: u32, ty: VarType) -> usize {
+    /// The first slot index when `vrs` are `vrs[0], vrs[0] + 1, ...` and
+    /// all of type `ty` (one array, as a master usually asks for): a get or
+    /// set of them is then a slice copy. `None` for an empty `vrs`.
+    #[inline]
+    pub(crate) fn consecutive(&self, vrs: &[u32], ty: VarType) -> Option<usize> {
+        let &first = vrs.first()?;
+        let slot = self.slot(first)?;
+        let consecutive = slot.ty == ty
+            && vrs.len() <= slot.run as usize
+            && vrs
+                .iter()
+                .zip(first..)
+                .all(|(&vr, expected)| vr == expected);
+        consecutive.then_some(slot.index)
+    }
+
+    /// The slots of `n` value references from `vr` on (`vr` from [`Values::consecutive`]).
+    #[inline]
+    pub(crate) fn slots(&self, vr: u32, n: usize) -> &[Slot] {
+        &self.layout.slots[vr as usize..][..n]
+    }
+
+    #[inline]
+    fn typed_slot(&self, vr: u32, ty: VarType) -> Slot {
         match self.slot(vr) {
-            Some(s) if s.ty == ty => s.index,
+            Some(s) if s.ty == ty => s,
+            _ => self.misused(vr, ty),
+        }
+    }
+
+    /// The panic of [`Values::typed_slot`], out of the accessors' way.
+    #[cold]
+    #[inline(never)]
+    fn misused(&self, vr: u32, ty: VarType) -> ! {
+        match self.slot(vr) {
             Some(s) => panic!("value reference {vr} is {} but was accessed as {ty}", s.ty),
             None => panic!("value reference {vr} is not in the variable table"),
         }
     }
 
-    /// Index of the first of `n` consecutive `ty` slots starting at `vr`.
-    fn run(&self, vr: u32, n: usize, ty: VarType) -> usize {
-        let first = self.index(vr, ty);
-        if n > 0 {
-            let last = vr as usize + n - 1;
-            let ok = last <= u32::MAX as usize && self.index(last as u32, ty) == first + n - 1;
-            assert!(ok, "value references {vr}..{last} are not one {ty} array");
-        }
-        first
+    #[inline]
+    fn index(&self, vr: u32, ty: VarType) -> usize {
+        self.typed_slot(vr, ty).index
     }
 
+    /// Index of the first of `n` consecutive `ty` slots starting at `vr`:
+    /// one slot lookup, since the layout knows how far each run goes.
+    #[inline]
+    fn run(&self, vr: u32, n: usize, ty: VarType) -> usize {
+        let slot = self.typed_slot(vr, ty);
+        if n > slot.run as usize {
+            self.not_one_array(vr, n, ty);
+        }
+        slot.index
+    }
+
+    /// The panic of [`Values::run`], naming the last value reference's
+    /// problem when it has one.
+    #[cold]
+    #[inline(never)]
+    fn not_one_array(&self, vr: u32, n: usize, ty: VarType) -> ! {
+        let last = u64::from(vr) + n as u64 - 1;
+        if let Ok(last) = u32::try_from(last) {
+            self.typed_slot(last, ty);
+        }
+        panic!("value references {vr}..{last} are not one {ty} array");
+    }
+
+    #[inline]
     pub fn real(&self, vr: u32) -> f64 {
         self.reals[self.index(vr, VarType::Real)]
     }
+    #[inline]
     pub fn set_real(&mut self, vr: u32, x: f64) {
         let i = self.index(vr, VarType::Real);
         self.reals[i] = x;
     }
     /// `n` consecutive Reals starting at `vr` (an array declared in one go).
+    #[inline]
     pub fn reals(&self, vr: u32, n: usize) -> &[f64] {
         let i = self.run(vr, n, VarType::Real);
         &self.reals[i..i + n]
     }
+    #[inline]
     pub fn reals_mut(&mut self, vr: u32, n: usize) -> &mut [f64] {
         let i = self.run(vr, n, VarType::Real);
         &mut self.reals[i..i + n]
     }
+    #[inline]
     pub fn set_reals(&mut self, vr: u32, xs: &[f64]) {
         self.reals_mut(vr, xs.len()).copy_from_slice(xs);
     }
     /// The Reals of an array or matrix (row-major).
+    #[inline]
     pub fn array(&self, r: crate::VrRange) -> &[f64] {
         self.reals(r.start, r.len())
     }
+    #[inline]
     pub fn array_mut(&mut self, r: crate::VrRange) -> &mut [f64] {
         self.reals_mut(r.start, r.len())
     }
+    #[inline]
     pub fn integer(&self, vr: u32) -> i32 {
         self.integers[self.index(vr, VarType::Integer)]
     }
+    #[inline]
     pub fn set_integer(&mut self, vr: u32, x: i32) {
         let i = self.index(vr, VarType::Integer);
         self.integers[i] = x;
     }
+    #[inline]
     pub fn boolean(&self, vr: u32) -> bool {
         self.booleans[self.index(vr, VarType::Boolean)]
     }
+    #[inline]
     pub fn set_boolean(&mut self, vr: u32, x: bool) {
         let i = self.index(vr, VarType::Boolean);
         self.booleans[i] = x;
@@ -174,5 +247,98 @@ impl Values {
             Some(s) if s.ty == VarType::Real => self.reals.get(s.index).copied(),
             _ => None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::variables::{Causality::*, Var, Variability::*};
+
+    /// Types of a table, in value-reference order.
+    fn table_of(types: &[VarType]) -> VariableTable {
+        let mut t = VariableTable::new();
+        for (k, ty) in types.iter().enumerate() {
+            let name = format!("v{k}");
+            t.add(match ty {
+                VarType::Real => Var::real(&name, Input, Continuous).start(k as f64),
+                VarType::Integer => Var::integer(&name, Input, Discrete).start(k as i32),
+                VarType::Boolean => Var::boolean(&name, Input, Discrete).start(true),
+            });
+        }
+        t
+    }
+
+    /// `run` against its definition: the slots from `vr` to the end of the
+    /// run have `vr`'s type and consecutive indices, and the next one (if
+    /// any) has another type.
+    #[test]
+    fn runs_are_the_longest_arrays_of_one_type() {
+        use VarType::*;
+        let types = [
+            Real, Real, Integer, Real, Real, Real, Boolean, Boolean, Real,
+        ];
+        let layout = Layout::of(&table_of(&types));
+        let runs: Vec<u32> = layout.slots.iter().map(|s| s.run).collect();
+        assert_eq!(runs, [2, 1, 1, 3, 2, 1, 2, 1, 1]);
+        for (vr, s) in layout.slots.iter().enumerate() {
+            let end = vr + s.run as usize;
+            for (k, t) in layout.slots[vr..end].iter().enumerate() {
+                assert_eq!((t.ty, t.index), (s.ty, s.index + k));
+            }
+            assert!(layout.slots.get(end).is_none_or(|t| t.ty != s.ty));
+        }
+    }
+
+    #[test]
+    fn consecutive_is_one_array_in_order() {
+        use VarType::*;
+        let v = Values::from_table(&table_of(&[Integer, Real, Real, Real, Boolean, Real]));
+        assert_eq!(v.consecutive(&[1, 2, 3], Real), Some(0));
+        assert_eq!(v.consecutive(&[2, 3], Real), Some(1));
+        assert_eq!(v.consecutive(&[5], Real), Some(3));
+        assert_eq!(v.consecutive(&[0], Integer), Some(0));
+        assert_eq!(v.consecutive(&[], Real), None);
+        assert_eq!(v.consecutive(&[1, 3], Real), None, "a gap");
+        assert_eq!(v.consecutive(&[2, 1], Real), None, "out of order");
+        assert_eq!(v.consecutive(&[1, 1], Real), None, "repeated");
+        assert_eq!(v.consecutive(&[3, 4], Real), None, "into another type");
+        assert_eq!(v.consecutive(&[4, 5], Boolean), None, "into another type");
+        assert_eq!(v.consecutive(&[1, 2], Integer), None, "wrong type");
+        assert_eq!(v.consecutive(&[6], Real), None, "unknown");
+        assert_eq!(v.slots(2, 2), &v.layout.slots[2..4]);
+    }
+
+    #[test]
+    fn arrays_are_read_up_to_the_end_of_their_run() {
+        use VarType::*;
+        let v = Values::from_table(&table_of(&[Integer, Real, Real, Real]));
+        assert_eq!(v.reals(1, 3), &[1.0, 2.0, 3.0]);
+        assert_eq!(v.reals(2, 2), &[2.0, 3.0]);
+        assert_eq!(v.reals(3, 0), &[] as &[f64]);
+    }
+
+    #[test]
+    #[should_panic(expected = "value reference 4 is not in the variable table")]
+    fn arrays_end_with_the_table() {
+        use VarType::*;
+        let v = Values::from_table(&table_of(&[Integer, Real, Real, Real]));
+        let _ = v.reals(1, 4);
+    }
+
+    #[test]
+    #[should_panic(expected = "value references 0..2 are not one Real array")]
+    fn arrays_stop_at_another_type() {
+        use VarType::*;
+        let mut v = Values::from_table(&table_of(&[Real, Boolean, Real]));
+        v.set_reals(0, &[1.0, 2.0, 3.0]);
+    }
+
+    #[test]
+    #[should_panic(expected = "value reference 3 is Boolean but was accessed as Real")]
+    fn arrays_name_a_last_element_of_another_type() {
+        use VarType::*;
+        let v = Values::from_table(&table_of(&[Real, Real, Real, Boolean]));
+        let _ = v.reals(0, 4);
     }
 }
