@@ -1,9 +1,9 @@
 //! Timing of the feasible-polygon tension distribution.
 //!
-//! `cargo bench -p cogiro --bench tension`: `distribute` at x0 with the static
-//! wrench of the 79 kg platform (and `distribute_from_jacobian`), the same along the 12 poses of Table 4, with
-//! a 10 % perturbed wrench, an infeasible (saturated) wrench, and the general
-//! QP for comparison.
+//! `cargo bench -p cogiro --bench tension`: `distribute` (and
+//! `distribute_from_jacobian`) at x0 with the static wrench of the 79 kg
+//! platform, the same along the 12 poses of Table 4 with a 10 % perturbed
+//! wrench, an infeasible (saturated) wrench, and the general QP for comparison.
 
 use std::hint::black_box;
 

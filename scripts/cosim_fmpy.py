@@ -364,7 +364,6 @@ class ClosedLoop:
             _Link(self.plant, self.controller, [("pose", "pose"), ("velocity", "velocity")]),
             _Link(self.controller, self.plant, [("torque", "torque")]),
         ]
-        self.columns = ["time"] + _Readout(self.members).columns
 
     def default_stop(self):
         return self.plant.default_stop() or 1.0

@@ -13,7 +13,7 @@
 //! - chi_hat_dot = -beta gamma Lambda Phi^T (|e_dot|^(gamma - 1) o s), the
 //!   corrected eq. (52).
 
-use nalgebra::{SMatrix, SVector, Vector6};
+use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{platform_regressor, WinchMotion};
@@ -112,21 +112,6 @@ fn power(x: f64, p: f64) -> f64 {
     } else {
         x.powf(p)
     }
-}
-
-/// A^T x, each entry summed in the order of the rows: bit for bit
-/// `a.transpose() * x` (nalgebra's product accumulates column by column),
-/// without forming the transpose.
-fn transpose_times<const R: usize, const C: usize>(
-    a: &SMatrix<f64, R, C>,
-    x: &SVector<f64, R>,
-) -> SVector<f64, C> {
-    SVector::from_fn(|k, _| {
-        a.column(k)
-            .iter()
-            .zip(x.iter())
-            .fold(0.0, |sum, (a, x)| sum + a * x)
-    })
 }
 
 /// The adaptive NTSM controller: configuration, trajectory and the estimate chi_hat.
@@ -312,7 +297,7 @@ impl AdaptiveNtsm {
 
         // chi_hat_dot = -beta gamma Lambda Phi^T y with y = |e_dot|^(gamma-1) o s.
         let y = rate_power.component_mul(&s);
-        let phi_p_t_y = transpose_times(&phi_p, &y);
+        let phi_p_t_y = phi_p.tr_mul(&y);
         // Winch columns of Phi are J_i^T / r_i times q_ddot_i, q_dot_i, sigma_i.
         let z = (cables.jacobian * y).component_div(ratio);
         let mut rate = ParameterVector::zeros();
@@ -492,13 +477,6 @@ mod tests {
     use super::*;
     use crate::dynamics::parameter_vector;
     use crate::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory};
-
-    #[test]
-    fn transpose_times_is_the_product_with_the_transpose_bit_for_bit() {
-        let a = SMatrix::<f64, 6, 10>::from_fn(|i, j| ((i * 10 + j) as f64 * 0.37).sin() * 1e3);
-        let x = SVector::<f64, 6>::from_fn(|i, _| 1.0 / (i as f64 + 0.3) - 0.9);
-        assert_eq!(transpose_times(&a, &x), a.transpose() * x);
-    }
 
     #[test]
     fn compute_in_workspace_is_compute_or_the_workspace_refusal() {

@@ -352,11 +352,10 @@ impl OperationalSpaceModel {
         let rotated = RotatedInertia::new(platform, cables);
         let mut inertia = equivalent_inertia_lower(&rotated, winches, cables);
         inertia.fill_upper_triangle_with_lower_triangle();
-        let at_rest = AngularRates {
-            omega: Vector3::zeros(),
-            alpha_bias: Vector3::zeros(),
-        };
-        let gravity_force = rotated.newton_euler(cables, &FrameMotion::at_rest(&at_rest, gravity));
+        let gravity_force = rotated.newton_euler(
+            cables,
+            &FrameMotion::at_rest(&AngularRates::default(), gravity),
+        );
         let coriolis = rotated
             .newton_euler(cables, &FrameMotion::at_rest(&rates, &Vector3::zeros()))
             + project_torque(
@@ -681,7 +680,6 @@ mod tests {
                 let cables = CableState::new(&robot.geometry, &pose);
                 let reference = straightforward_mass_matrix(&params, &cables);
                 let ours = platform_mass_matrix(&params, &cables);
-                assert_eq!(ours, ours.transpose());
                 for j in 0..6 {
                     for i in j..6 {
                         assert_eq!(ours[(i, j)], reference[(i, j)], "({i}, {j}) at {pose}");

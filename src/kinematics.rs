@@ -8,7 +8,6 @@
 //! x_dot, not the twist, to cable speeds: L_dot = J x_dot.
 
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
-use serde::{Deserialize, Serialize};
 
 use crate::preset::{CableVector, Geometry, CABLES};
 
@@ -160,7 +159,7 @@ pub struct CableState {
 
 /// The angular motion at one pose and rate \[rad/s, rad/s^2\], computed once
 /// per right-hand side: J_dot x_dot and the Newton-Euler terms both use it.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct AngularRates {
     /// omega = T phi_dot in R_b \[rad/s\].
     pub omega: Vector3<f64>,
@@ -264,9 +263,9 @@ impl CableState {
 /// The box a cable attach point must stay in \[m\], in the base frame: x and
 /// y within the extent of the cable exit points A_i, z from the floor (z = 0,
 /// or the lowest exit point if lower) up to the highest exit point (a
-/// suspended robot cannot hold its platform outside its frame). Built once
-/// per geometry: the test runs at every step.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// suspended robot cannot hold its platform outside its frame). A min/max
+/// over the exit points, cheap enough to build at each test.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FrameBounds {
     /// Smallest x, y, z \[m\].
     lower: Vector3<f64>,

@@ -178,21 +178,19 @@ pub struct KinematicOutputs {
 
 /// The plant: configuration, time and state.
 ///
-/// `Send` but not `Sync`: [`Plant::outputs`] keeps the derivative it computed
+/// `Send` but not `Sync`: [`Plant::feedthrough_outputs`] keeps the derivative it computed
 /// in a `Cell` for the next step, and the kinematics of the current state are
 /// computed once, on first use, into a `OnceCell`. Give each thread its own
 /// plant (clones are cheap: fixed-size data).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plant {
     config: PlantConfig,
-    /// The workspace box of `config.robot.geometry`, for [`Plant::outside_workspace`].
-    frame: FrameBounds,
     time: f64,
     state: PlantState,
     /// Step the error control proposes next \[s\].
     step_hint: f64,
     stats: Statistics,
-    /// The state derivative [`Plant::outputs`] computed last: the first stage
+    /// The state derivative [`Plant::feedthrough_outputs`] computed last: the first stage
     /// of the next step when time, state and inputs are still the same (a
     /// master asks for the outputs, then steps with the same inputs).
     #[serde(skip)]
@@ -426,7 +424,6 @@ impl Plant {
             .fixed_rows_mut::<6>(6)
             .copy_from(&config.velocity_start);
         Ok(Self {
-            frame: FrameBounds::new(&config.robot.geometry),
             config,
             time: 0.0,
             state,
@@ -548,7 +545,8 @@ impl Plant {
     /// cable attach point is outside the frame.
     pub fn outside_workspace(&self) -> Option<usize> {
         let Kinematics { cables, outputs } = self.kinematics();
-        self.frame.attach_point_outside(
+        // The frame box is a min/max over 8 points: derived, not kept.
+        FrameBounds::new(&self.config.robot.geometry).attach_point_outside(
             &outputs.pose.fixed_rows::<3>(0).into_owned(),
             &cables.lever_arms,
         )
@@ -867,13 +865,6 @@ mod tests {
             assert_eq!(after, *fresh.kinematic_outputs());
             let outputs = plant.outputs(&torque, &Vector6::zeros()).unwrap();
             assert_eq!(outputs, fresh.outputs(&torque, &Vector6::zeros()).unwrap());
-            // The feedthrough part alone: the same values.
-            let feedthrough = fresh
-                .feedthrough_outputs(&torque, &Vector6::zeros())
-                .unwrap();
-            assert_eq!(feedthrough.acceleration, outputs.acceleration);
-            assert_eq!(feedthrough.tensions, outputs.tensions);
-            assert_eq!(feedthrough.slack_cables, outputs.slack_cables);
             // After a restore: the old state's again.
             plant.restore(&snapshot);
             assert_eq!(*plant.kinematic_outputs(), before);

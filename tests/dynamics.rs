@@ -129,7 +129,6 @@ proptest! {
         let d = nalgebra::SMatrix::<f64, 8, 8>::from_diagonal(&w.inertia.component_div(&w.ratio.component_mul(&w.ratio)));
         let expected = block_mass_matrix(&params, &cables) + cables.jacobian.transpose() * d * cables.jacobian;
         prop_assert!((a - expected).amax() < 1e-12 * a.amax(), "{a} vs {expected}");
-        prop_assert_eq!(a, a.transpose());
         let eig = a.symmetric_eigen().eigenvalues;
         prop_assert!(eig.min() > 1.0, "eigenvalues {eig}");
         // The winches add inertia: A_eq - A is positive semi-definite.

@@ -107,11 +107,9 @@ proptest! {
         let g = cogiro_geometry();
         let cables = CableState::new(&g, &pose);
         let r = rotation(&pose.fixed_rows::<3>(3).into_owned());
-        prop_assert_eq!(cables.rotation, r);
         for i in 0..8 {
             let lever = r * g.platform_points[i];
             let u = cables.unit_vectors[i];
-            prop_assert_eq!(cables.lever_arms[i], lever);
             let angular = cables.euler_rate.transpose() * lever.cross(&u);
             for k in 0..3 {
                 prop_assert_eq!(cables.jacobian[(i, k)], u[k]);

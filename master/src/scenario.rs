@@ -31,7 +31,6 @@ use crate::preset::Preset;
 use crate::recorder::Recorder;
 use crate::summary::{Point, RowLayout, RunInfo, Summary, SummaryBuilder, INPUTS};
 use crate::system::{FmuOptions, StepInfo, System};
-use crate::value::Value;
 
 /// The variables recorded (arrays expanded), in this order after `time`: what
 /// the summary and the paper's figures need.
@@ -241,14 +240,6 @@ fn var_refs(names: &[&str]) -> Vec<VarRef> {
         .collect()
 }
 
-fn real(v: Value) -> f64 {
-    match v {
-        Value::Real(x) => x,
-        Value::Integer(i) => f64::from(i),
-        Value::Boolean(b) => f64::from(u8::from(b)),
-    }
-}
-
 /// Build the system of a scenario (FMUs loaded, CoGiRo connections, case and
 /// preset applied, the summary inputs monitored, [`RECORDED`] recorded every
 /// `record_every` points), not yet initialized.
@@ -284,7 +275,7 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
     let wall = Instant::now();
     sys.setup_experiment(0.0, None)?;
     sys.initialize()?;
-    let duration = real(sys.get("controller", "trajectory_duration")?);
+    let duration = sys.get("controller", "trajectory_duration")?.as_f64();
     let stop = s.stop.unwrap_or(duration + 2.0);
     let mut info = RunInfo {
         case: s.case.name().to_owned(),
@@ -292,11 +283,11 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
         step: s.step,
         start: 0.0,
         stop,
-        t_min: real(sys.get("controller", "t_min")?),
-        t_max: real(sys.get("controller", "t_max")?),
-        payload_enabled: real(sys.get("plant", "payload_enabled")?) != 0.0,
-        payload_attach_time: real(sys.get("plant", "payload_attach_time")?),
-        payload_release_time: real(sys.get("plant", "payload_release_time")?),
+        t_min: sys.get("controller", "t_min")?.as_f64(),
+        t_max: sys.get("controller", "t_max")?.as_f64(),
+        payload_enabled: sys.get("plant", "payload_enabled")?.as_f64() != 0.0,
+        payload_attach_time: sys.get("plant", "payload_attach_time")?.as_f64(),
+        payload_release_time: sys.get("plant", "payload_release_time")?.as_f64(),
         trajectory_duration: duration,
         wall_time: 0.0,
     };
@@ -318,7 +309,10 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
     info.wall_time = wall.elapsed().as_secs_f64();
     let mut arrival_times = Vec::new();
     for i in 1..=12 {
-        arrival_times.push(real(sys.get("controller", &format!("arrival_time[{i}]"))?));
+        arrival_times.push(
+            sys.get("controller", &format!("arrival_time[{i}]"))?
+                .as_f64(),
+        );
     }
     sys.terminate()?;
     Ok(RunResult {

@@ -295,11 +295,6 @@ fn monitor_every_point_and_recorded_copies() {
     ])
     .unwrap();
     sys.set_record_interval(7);
-    let real = |v: Value| match v {
-        Value::Real(x) => x,
-        Value::Integer(i) => f64::from(i),
-        Value::Boolean(b) => f64::from(u8::from(b)),
-    };
     let mut expected_rows = Vec::new();
     let mut points = 0;
     sys.run(0.1, 1e-3, |sys, p| {
@@ -311,7 +306,7 @@ fn monitor_every_point_and_recorded_copies() {
         ];
         let read: Vec<f64> = names
             .iter()
-            .map(|(i, v)| real(sys.get(i, v).unwrap()))
+            .map(|(i, v)| sys.get(i, v).unwrap().as_f64())
             .collect();
         assert_eq!(sys.monitored(), read, "t = {}", p.time);
         assert!(
@@ -327,7 +322,7 @@ fn monitor_every_point_and_recorded_copies() {
                 "slack_cables",
                 "velocity[1]",
             ] {
-                row.push(real(sys.get("plant", v).unwrap()));
+                row.push(sys.get("plant", v).unwrap().as_f64());
             }
             expected_rows.push(row);
         }

@@ -425,6 +425,18 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
+    /// The refusal of `vr`, which has no slot of type `ty`: unknown, of
+    /// another type, or (never) missing from the store.
+    fn slot_refusal(&self, call: Call, vr: u32, ty: VarType) -> fmi2Status {
+        match self.variable(call, vr, ty) {
+            Err(s) => s,
+            Ok(_) => self.fail(&format!(
+                "{}: internal error: vr {vr} has no {ty} slot",
+                call.name()
+            )),
+        }
+    }
+
     /// Checks every value reference (known, of kind `K`) and every value
     /// ([`Kind::gettable`]), then writes `out`: a refused get leaves the
     /// importer's buffer untouched, so that a NaN never reaches it.
@@ -462,15 +474,7 @@ impl<M: CoSimModel> Instance<M> {
                         invalid = Some((vr, x));
                     }
                 }
-                _ => {
-                    return match self.variable(call, vr, ty) {
-                        Err(s) => s,
-                        Ok(_) => self.fail(&format!(
-                            "{}: internal error: vr {vr} has no {ty} slot",
-                            call.name()
-                        )),
-                    }
-                }
+                _ => return self.slot_refusal(call, vr, ty),
             }
         }
         if let Some((vr, x)) = invalid {
@@ -530,21 +534,13 @@ impl<M: CoSimModel> Instance<M> {
         for (&vr, &x) in vrs.iter().zip(vals) {
             let slot = match self.core.values.slot(vr) {
                 Some(slot) if slot.ty == ty => slot,
-                _ => {
-                    return Err(match self.variable(call, vr, ty) {
-                        Err(s) => s,
-                        Ok(_) => self.fail(&format!(
-                            "{}: internal error: vr {vr} has no {ty} slot",
-                            call.name()
-                        )),
-                    })
-                }
+                _ => return Err(self.slot_refusal(call, vr, ty)),
             };
-            if slot.settable_in & state.bit() == 0 || !K::settable(x) {
+            if !slot.settable(state) || !K::settable(x) {
                 let Some(v) = self.table.get(vr) else {
                     return Err(self.fail(&format!("{}: internal error: vr {vr}", call.name())));
                 };
-                return Err(if slot.settable_in & state.bit() == 0 {
+                return Err(if !slot.settable(state) {
                     self.fail(&format!(
                         "{}: {} (causality {}, variability {}) cannot be set in state {state:?}",
                         call.name(),
@@ -570,31 +566,16 @@ impl<M: CoSimModel> Instance<M> {
         if let Err(s) = self.check(call) {
             return s;
         }
-        // Check everything first, so that a refused call changes nothing.
-        // One array that may be set as a whole is then a slice copy; any
-        // other call, or a refusal, goes value by value.
-        let state = self.core.state;
-        let values = &self.core.values;
-        let run = values.consecutive(vrs, ty).filter(|_| {
-            values
-                .slots(vrs[0], vrs.len())
-                .iter()
-                .zip(vals)
-                .all(|(slot, &x)| slot.settable_in & state.bit() != 0 && K::settable(x))
-        });
-        let tunable = match run {
-            Some(_) => values
-                .slots(vrs[0], vrs.len())
-                .iter()
-                .any(|slot| slot.parameter),
-            None => match self.check_set::<K>(vrs, vals) {
-                Ok(tunable) => tunable,
-                Err(s) => return s,
-            },
-        };
         if vrs.is_empty() {
             return OK;
         }
+        // Check everything first, so that a refused call changes nothing;
+        // then one array is a slice copy, anything else goes value by value.
+        let tunable = match self.check_set::<K>(vrs, vals) {
+            Ok(tunable) => tunable,
+            Err(s) => return s,
+        };
+        let run = self.core.values.consecutive(vrs, ty);
         let old = (self.core.state == ModelState::StepComplete && tunable)
             .then(|| self.core.values.clone());
         match run {

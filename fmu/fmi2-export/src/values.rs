@@ -26,6 +26,14 @@ pub(crate) struct Slot {
     pub run: u32,
 }
 
+impl Slot {
+    /// Whether `fmi2Set*` may write it in `state`.
+    pub fn settable(&self, state: ModelState) -> bool {
+        self.settable_in & state.bit() != 0
+    }
+}
+
+/// vr -> slot (value references are table positions, so this is a Vec).
 #[derive(Debug, Default, PartialEq, Eq)]
 pub(crate) struct Layout {
     pub slots: Vec<Slot>,
@@ -136,12 +144,6 @@ impl Values {
                 .zip(first..)
                 .all(|(&vr, expected)| vr == expected);
         consecutive.then_some(slot.index)
-    }
-
-    /// The slots of `n` value references from `vr` on (`vr` from [`Values::consecutive`]).
-    #[inline]
-    pub(crate) fn slots(&self, vr: u32, n: usize) -> &[Slot] {
-        &self.layout.slots[vr as usize..][..n]
     }
 
     #[inline]
@@ -306,7 +308,6 @@ mod tests {
         assert_eq!(v.consecutive(&[4, 5], Boolean), None, "into another type");
         assert_eq!(v.consecutive(&[1, 2], Integer), None, "wrong type");
         assert_eq!(v.consecutive(&[6], Real), None, "unknown");
-        assert_eq!(v.slots(2, 2), &v.layout.slots[2..4]);
     }
 
     #[test]
