@@ -8,7 +8,8 @@
 //! the summary inputs read at every step and summarized online, the
 //! `scenario::RECORDED` variables recorded in memory every 10th step, no CSV
 //! written. The wall time covers loading the FMUs (unzip, dlopen),
-//! initialization, the run and the summary.
+//! initialization, the run and the summary. `COGIRO_FMU_DIR=DIR` takes the
+//! two FMUs from DIR instead (e.g. a `fmu-packager --target-cpu` build).
 
 use std::time::Instant;
 
@@ -20,10 +21,20 @@ fn main() {
         .skip(1)
         .find_map(|a| a.parse().ok())
         .unwrap_or(3);
-    let s = Scenario {
+    let mut s = Scenario {
         fmu_logging: false,
         ..Scenario::new(Case::B, GainPreset::Tuned)
     };
+    if let Some(dir) = std::env::var_os("COGIRO_FMU_DIR") {
+        let dir = std::path::PathBuf::from(dir);
+        s.plant_fmu = dir.join("cogiro_plant.fmu");
+        s.controller_fmu = dir.join("cogiro_controller.fmu");
+    }
+    println!(
+        "FMUs: {} and {}",
+        s.plant_fmu.display(),
+        s.controller_fmu.display()
+    );
     for f in [&s.plant_fmu, &s.controller_fmu] {
         if !f.exists() {
             eprintln!(

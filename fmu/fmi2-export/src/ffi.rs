@@ -315,6 +315,9 @@ pub unsafe fn instantiate<M: CoSimModel>(
                     format!("fmi2Instantiate: fmuType {fmu_type} requested, this FMU supports fmi2CoSimulation (1) only"),
                 );
             }
+            if let Some(message) = crate::cpu::refusal() {
+                return refuse(&sink, message);
+            }
             match guid.as_deref() {
                 Some(g) if g == info.guid => {}
                 g => {

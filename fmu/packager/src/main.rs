@@ -2,7 +2,8 @@
 //!
 //! ```text
 //! fmu-packager [--out DIR] [--no-build] [--workspace DIR] [--target-dir DIR]
-//!              [--lib PATH] [--xml PATH] [--doc PATH] MODEL_IDENTIFIER...
+//!              [--target-cpu CPU] [--lib PATH] [--xml PATH] [--doc PATH]
+//!              MODEL_IDENTIFIER...
 //! ```
 //! For each identifier `<id>`: `cargo build --release -p <id>` (unless
 //! `--no-build`), then `<out>/<id>.fmu` with
@@ -11,6 +12,12 @@
 //! - `binaries/linux64/<id>.so` from `<target>/release/lib<id>.so` (or `--lib`),
 //! - `documentation/index.html` from `<workspace>/fmu/<id>/doc/index.html`
 //!   (or `--doc`) if it exists, else a page generated from the model description.
+//!
+//! `--target-cpu CPU` builds for a CPU level (`-C target-cpu=CPU`, e.g.
+//! `x86-64-v3`: AVX2, FMA, BMI; Intel since 2013, AMD since 2015) in
+//! `<target>/cpu-CPU`, so that the portable build is kept. Such an FMU runs
+//! only on CPUs of that level (it refuses to instantiate elsewhere, best
+//! effort); the default is portable x86-64.
 //!
 //! `--lib/--xml/--doc` take a single identifier. Exit status 1 on any error.
 
@@ -27,7 +34,7 @@ use zip::{CompressionMethod, ZipWriter};
 
 const USAGE: &str =
     "usage: fmu-packager [--out DIR] [--no-build] [--workspace DIR] [--target-dir DIR] \
-[--lib PATH] [--xml PATH] [--doc PATH] MODEL_IDENTIFIER...";
+[--target-cpu CPU] [--lib PATH] [--xml PATH] [--doc PATH] MODEL_IDENTIFIER...";
 
 #[derive(Debug, Default)]
 struct Args {
@@ -35,6 +42,7 @@ struct Args {
     no_build: bool,
     workspace: Option<PathBuf>,
     target_dir: Option<PathBuf>,
+    target_cpu: Option<String>,
     lib: Option<PathBuf>,
     xml: Option<PathBuf>,
     doc: Option<PathBuf>,
@@ -53,6 +61,17 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, String> {
             "--out" => a.out = Some(value("--out")?),
             "--workspace" => a.workspace = Some(value("--workspace")?),
             "--target-dir" => a.target_dir = Some(value("--target-dir")?),
+            "--target-cpu" => {
+                let cpu = value("--target-cpu")?.to_string_lossy().into_owned();
+                let plain = !cpu.is_empty()
+                    && cpu
+                        .chars()
+                        .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_');
+                if !plain {
+                    return Err(format!("--target-cpu '{cpu}' is not a CPU name"));
+                }
+                a.target_cpu = Some(cpu);
+            }
             "--lib" => a.lib = Some(value("--lib")?),
             "--xml" => a.xml = Some(value("--xml")?),
             "--doc" => a.doc = Some(value("--doc")?),
@@ -90,12 +109,26 @@ fn workspace_root(a: &Args) -> PathBuf {
     root.canonicalize().unwrap_or(root)
 }
 
-fn build(workspace: &Path, id: &str) -> Result<(), String> {
+fn build(workspace: &Path, target: &Path, cpu: Option<&str>, id: &str) -> Result<(), String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    eprintln!("fmu-packager: cargo build --release -p {id}");
-    let status = Command::new(&cargo)
+    let mut command = Command::new(&cargo);
+    command
         .args(["build", "--release", "-p", id])
         .current_dir(workspace)
+        .env("CARGO_TARGET_DIR", target);
+    if let Some(cpu) = cpu {
+        eprintln!("fmu-packager: cargo build --release -p {id} (-C target-cpu={cpu})");
+        // Added to the caller's RUSTFLAGS; CARGO_ENCODED_RUSTFLAGS would
+        // take precedence over them.
+        let mut flags = std::env::var("RUSTFLAGS").unwrap_or_default();
+        flags.push_str(&format!(" -C target-cpu={cpu}"));
+        command
+            .env_remove("CARGO_ENCODED_RUSTFLAGS")
+            .env("RUSTFLAGS", flags.trim_start());
+    } else {
+        eprintln!("fmu-packager: cargo build --release -p {id}");
+    }
+    let status = command
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if status.success() {
@@ -229,14 +262,17 @@ fn write_fmu(path: &Path, xml: &[u8], so: &[u8], id: &str, doc: &[u8]) -> Result
 }
 
 fn package(a: &Args, workspace: &Path, out: &Path, id: &str) -> Result<PathBuf, String> {
-    if !a.no_build && a.lib.is_none() {
-        build(workspace, id)?;
-    }
-    let target = a
+    let mut target = a
         .target_dir
         .clone()
         .or_else(|| std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from))
         .unwrap_or_else(|| workspace.join("target"));
+    if let Some(cpu) = &a.target_cpu {
+        target = target.join(format!("cpu-{cpu}"));
+    }
+    if !a.no_build && a.lib.is_none() {
+        build(workspace, &target, a.target_cpu.as_deref(), id)?;
+    }
     let lib = a
         .lib
         .clone()
@@ -339,6 +375,11 @@ mod tests {
             .unwrap_err()
             .contains("not a C identifier"));
         assert!(args(&["--out"]).unwrap_err().contains("needs a value"));
+        let a = args(&["--target-cpu", "x86-64-v3", "a"]).unwrap();
+        assert_eq!(a.target_cpu.as_deref(), Some("x86-64-v3"));
+        assert!(args(&["--target-cpu", "x86-64 -C opt-level=0", "a"])
+            .unwrap_err()
+            .contains("not a CPU name"));
     }
 
     #[test]
