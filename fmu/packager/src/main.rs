@@ -5,11 +5,12 @@
 //!              [--target-cpu CPU] [--lib PATH] [--xml PATH] [--doc PATH]
 //!              MODEL_IDENTIFIER...
 //! ```
-//! For each identifier `<id>`: `cargo build --release -p <id>` (unless
-//! `--no-build`), then `<out>/<id>.fmu` with
+//! For each identifier `<id>`: `cargo build --profile fmu -p <id>` (unless
+//! `--no-build`; the workspace's `fmu` profile is release with fat LTO), then
+//! `<out>/<id>.fmu` with
 //! - `modelDescription.xml` from `<workspace>/modelDescription/<id>.xml`
 //!   (or `--xml`), whose `CoSimulation/@modelIdentifier` must be `<id>`,
-//! - `binaries/linux64/<id>.so` from `<target>/release/lib<id>.so` (or `--lib`),
+//! - `binaries/linux64/<id>.so` from `<target>/fmu/lib<id>.so` (or `--lib`),
 //! - `documentation/index.html` from `<workspace>/fmu/<id>/doc/index.html`
 //!   (or `--doc`) if it exists, else a page generated from the model description.
 //!
@@ -113,11 +114,11 @@ fn build(workspace: &Path, target: &Path, cpu: Option<&str>, id: &str) -> Result
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut command = Command::new(&cargo);
     command
-        .args(["build", "--release", "-p", id])
+        .args(["build", "--profile", "fmu", "-p", id])
         .current_dir(workspace)
         .env("CARGO_TARGET_DIR", target);
     if let Some(cpu) = cpu {
-        eprintln!("fmu-packager: cargo build --release -p {id} (-C target-cpu={cpu})");
+        eprintln!("fmu-packager: cargo build --profile fmu -p {id} (-C target-cpu={cpu})");
         // Added to the caller's RUSTFLAGS; CARGO_ENCODED_RUSTFLAGS would
         // take precedence over them.
         let mut flags = std::env::var("RUSTFLAGS").unwrap_or_default();
@@ -126,7 +127,7 @@ fn build(workspace: &Path, target: &Path, cpu: Option<&str>, id: &str) -> Result
             .env_remove("CARGO_ENCODED_RUSTFLAGS")
             .env("RUSTFLAGS", flags.trim_start());
     } else {
-        eprintln!("fmu-packager: cargo build --release -p {id}");
+        eprintln!("fmu-packager: cargo build --profile fmu -p {id}");
     }
     let status = command
         .status()
@@ -134,7 +135,7 @@ fn build(workspace: &Path, target: &Path, cpu: Option<&str>, id: &str) -> Result
     if status.success() {
         Ok(())
     } else {
-        Err(format!("cargo build --release -p {id} failed ({status})"))
+        Err(format!("cargo build --profile fmu -p {id} failed ({status})"))
     }
 }
 
@@ -276,13 +277,13 @@ fn package(a: &Args, workspace: &Path, out: &Path, id: &str) -> Result<PathBuf, 
     let lib = a
         .lib
         .clone()
-        .unwrap_or_else(|| target.join("release").join(format!("lib{id}.so")));
+        .unwrap_or_else(|| target.join("fmu").join(format!("lib{id}.so")));
     let xml_path = a
         .xml
         .clone()
         .unwrap_or_else(|| workspace.join("modelDescription").join(format!("{id}.xml")));
     let so = read(&lib, "shared library").map_err(|e| {
-        format!("{e}\n  (build it with `cargo build --release -p {id}` or pass --lib)")
+        format!("{e}\n  (build it with `cargo build --profile fmu -p {id}` or pass --lib)")
     })?;
     if !so.starts_with(b"\x7fELF") {
         return Err(format!("{} is not an ELF shared library", lib.display()));
@@ -399,7 +400,7 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("fmu-packager-test-{}", std::process::id()));
         let ws = dir.join("ws");
         fs::create_dir_all(ws.join("modelDescription")).unwrap();
-        fs::create_dir_all(ws.join("target/release")).unwrap();
+        fs::create_dir_all(ws.join("target/fmu")).unwrap();
         let a = Args {
             no_build: true,
             workspace: Some(ws.clone()),
@@ -408,7 +409,7 @@ mod tests {
         let out = dir.join("out");
         let e = package(&a, &ws, &out, "m").unwrap_err();
         assert!(e.contains("shared library") && e.contains("libm.so"), "{e}");
-        fs::write(ws.join("target/release/libm.so"), b"\x7fELF fake").unwrap();
+        fs::write(ws.join("target/fmu/libm.so"), b"\x7fELF fake").unwrap();
         let e = package(&a, &ws, &out, "m").unwrap_err();
         assert!(
             e.contains("model description") && e.contains("m.xml"),
