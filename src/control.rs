@@ -16,8 +16,8 @@
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::{platform_regressor, WinchMotion};
-use crate::kinematics::{orientation_margin, CableState};
+use crate::dynamics::{platform_regressor_with, WinchMotion};
+use crate::kinematics::{orientation_margin, CableState, FrameBounds};
 use crate::preset::{
     CableVector, ControllerGains, ParameterVector, RobotParameters, TrajectorySpec, CABLES,
     PLATFORM_PARAMETERS,
@@ -115,11 +115,45 @@ fn power(x: f64, p: f64) -> f64 {
 }
 
 /// The adaptive NTSM controller: configuration, trajectory and the estimate chi_hat.
+///
+/// Serialized (an FMU state) as its configuration, trajectory and estimate
+/// only ([`StoredNtsm`]); the frame box is derived from the geometry when
+/// built or deserialized, so that it can never disagree with it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "StoredNtsm")]
 pub struct AdaptiveNtsm {
     config: ControllerConfig,
     trajectory: Trajectory,
     chi_hat: ParameterVector,
+    /// `FrameBounds::new(&config.model.geometry)`, for the workspace test of
+    /// every update (a min/max over the 8 exit points, built once).
+    #[serde(skip_serializing)]
+    frame: FrameBounds,
+}
+
+/// The serialized fields of [`AdaptiveNtsm`], in its field order.
+#[derive(Deserialize)]
+struct StoredNtsm {
+    config: ControllerConfig,
+    trajectory: Trajectory,
+    chi_hat: ParameterVector,
+}
+
+impl From<StoredNtsm> for AdaptiveNtsm {
+    fn from(stored: StoredNtsm) -> Self {
+        let StoredNtsm {
+            config,
+            trajectory,
+            chi_hat,
+        } = stored;
+        let frame = FrameBounds::new(&config.model.geometry);
+        Self {
+            config,
+            trajectory,
+            chi_hat,
+            frame,
+        }
+    }
 }
 
 impl AdaptiveNtsm {
@@ -168,10 +202,12 @@ impl AdaptiveNtsm {
         validate_trajectory(&config.trajectory, &config.model)?;
         let trajectory = Trajectory::new(&config.trajectory)?;
         let chi_hat = config.chi_hat_start;
+        let frame = FrameBounds::new(&config.model.geometry);
         Ok(Self {
             config,
             trajectory,
             chi_hat,
+            frame,
         })
     }
 
@@ -201,6 +237,7 @@ impl AdaptiveNtsm {
         config.gains = gains;
         let checked = Self::new(config)?;
         self.config = checked.config;
+        self.frame = checked.frame;
         Ok(())
     }
 
@@ -219,10 +256,10 @@ impl AdaptiveNtsm {
         pose: &Vector6<f64>,
         velocity: &Vector6<f64>,
     ) -> Result<ControlOutput, usize> {
-        let geometry = &self.config.model.geometry;
-        let cables = CableState::new(geometry, pose);
+        let cables = CableState::new(&self.config.model.geometry, pose);
         let position = pose.fixed_rows::<3>(0).into_owned();
-        match crate::kinematics::FrameBounds::new(geometry)
+        match self
+            .frame
             .attach_point_outside(&position, &cables.lever_arms)
         {
             Some(j) => Err(j),
@@ -269,14 +306,16 @@ impl AdaptiveNtsm {
         });
         let u_s = Vector6::from_fn(|i, _| -k1[i] * s[i] - k2[i] * signed_power(s[i], *rho));
 
-        let phi_p = platform_regressor(cables, velocity, &v, &model.gravity);
+        // omega and T_dot phi_dot once, for Phi_p and J_dot x_dot.
+        let rates = cables.angular_rates(velocity);
+        let phi_p = platform_regressor_with(cables, &rates, &v, &model.gravity);
         let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
         let ratio = &model.winches.ratio;
         let winch = WinchMotion::new(
             &model.winches,
             model.friction_speed,
             &cables.cable_speeds(velocity),
-            &(cables.jacobian * v + cables.jacobian_rate_times_velocity(velocity)),
+            &(cables.jacobian * v + cables.jacobian_rate_times_velocity_with(velocity, &rates)),
         );
         let ia = self.chi_hat.fixed_rows::<CABLES>(PLATFORM_PARAMETERS);
         let fv = self
@@ -407,7 +446,7 @@ pub fn outside_workspace(geometry: &crate::preset::Geometry, pose: &Vector6<f64>
     let (position, angles) = crate::kinematics::split(pose);
     let rotation = crate::kinematics::rotation(&angles);
     let lever_arms = geometry.platform_points.map(|b| rotation * b);
-    crate::kinematics::FrameBounds::new(geometry).attach_point_outside(&position, &lever_arms)
+    FrameBounds::new(geometry).attach_point_outside(&position, &lever_arms)
 }
 
 /// Checks the parts of a robot model that both plant and controller rely on.
@@ -477,6 +516,40 @@ mod tests {
     use super::*;
     use crate::dynamics::parameter_vector;
     use crate::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory};
+
+    /// The frame box is derived, never stale: built from the geometry by
+    /// `new`, and again when a serialized controller (an FMU state) is read
+    /// back, which then equals the original.
+    #[test]
+    fn the_frame_box_follows_the_geometry_through_serialization() {
+        let mut robot = cogiro_robot();
+        // A frame other than the preset's, so that a default could not pass.
+        robot.geometry.base_points[3][0] += 0.75;
+        robot.geometry.base_points[5][2] += 0.5;
+        let mut controller = AdaptiveNtsm::new(ControllerConfig {
+            model: robot.clone(),
+            gains: cogiro_paper_gains(),
+            chi_hat_start: parameter_vector(&robot.platform, &robot.winches),
+            trajectory: cogiro_trajectory(),
+        })
+        .unwrap();
+        let expected = FrameBounds::new(&robot.geometry);
+        assert_eq!(controller.frame, expected);
+        assert_ne!(expected, FrameBounds::new(&cogiro_robot().geometry));
+        controller.set_gains(cogiro_paper_gains()).unwrap();
+        assert_eq!(controller.frame, expected);
+        let bytes = postcard::to_allocvec(&controller).unwrap();
+        let restored: AdaptiveNtsm = postcard::from_bytes(&bytes).unwrap();
+        assert_eq!(restored.frame, expected);
+        assert_eq!(restored, controller);
+        // The box is not part of the serialized state.
+        let stored = (
+            &controller.config,
+            &controller.trajectory,
+            &controller.chi_hat,
+        );
+        assert_eq!(bytes, postcard::to_allocvec(&stored).unwrap());
+    }
 
     #[test]
     fn compute_in_workspace_is_compute_or_the_workspace_refusal() {

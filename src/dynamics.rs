@@ -72,6 +72,27 @@ impl FrameMotion {
         }
     }
 
+    /// [`FrameMotion::new`] from the angular rates at hand (the controller
+    /// computes them once for J_dot x_dot too): alpha = T phi_ddot + T_dot
+    /// phi_dot with T phi_ddot by [`EulerTrig::angular_velocity`], the terms
+    /// of the product with T less its exact zeros and ones, so the same bits
+    /// (tested).
+    ///
+    /// [`EulerTrig::angular_velocity`]: crate::kinematics::EulerTrig::angular_velocity
+    fn from_rates(
+        cables: &CableState,
+        rates: &AngularRates,
+        acceleration: &Vector6<f64>,
+        gravity: &Vector3<f64>,
+    ) -> Self {
+        let euler_acceleration = acceleration.fixed_rows::<3>(3).into_owned();
+        Self {
+            omega: rates.omega,
+            alpha: cables.trig.angular_velocity(&euler_acceleration) + rates.alpha_bias,
+            accel_minus_g: acceleration.fixed_rows::<3>(0) - gravity,
+        }
+    }
+
     /// The motion at x_ddot = 0 (the bias terms of the forward dynamics),
     /// from the angular rates the right-hand side computed already.
     fn at_rest(rates: &AngularRates, gravity: &Vector3<f64>) -> Self {
@@ -160,7 +181,23 @@ pub fn platform_regressor(
     acceleration: &Vector6<f64>,
     gravity: &Vector3<f64>,
 ) -> PlatformRegressor {
-    let m = FrameMotion::new(cables, velocity, acceleration, gravity);
+    platform_regressor_with(
+        cables,
+        &cables.angular_rates(velocity),
+        acceleration,
+        gravity,
+    )
+}
+
+/// [`platform_regressor`] with `rates` = [`CableState::angular_rates`] of
+/// the velocity already at hand.
+pub fn platform_regressor_with(
+    cables: &CableState,
+    rates: &AngularRates,
+    acceleration: &Vector6<f64>,
+    gravity: &Vector3<f64>,
+) -> PlatformRegressor {
+    let m = FrameMotion::from_rates(cables, rates, acceleration, gravity);
     let r = &cables.rotation;
     let rt = r.transpose();
     let omega_p = rt * m.omega;

@@ -4,12 +4,12 @@
 
 use cogiro::dynamics::{
     forward_dynamics, parameter_vector, platform_force, platform_mass_matrix, platform_regressor,
-    regressor, OperationalSpaceModel,
+    platform_regressor_with, regressor, OperationalSpaceModel, PlatformRegressor,
 };
 use cogiro::kinematics::{rotation, CableState};
 use cogiro::ode::{integrate, Statistics, Tolerance};
 use cogiro::preset::{cogiro_robot, CableVector, InertialParameters};
-use nalgebra::{Matrix3, SVector, Vector3, Vector6};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 use proptest::prelude::*;
 
 fn workspace_pose() -> impl Strategy<Value = Vector6<f64>> {
@@ -88,8 +88,58 @@ fn block_mass_matrix(params: &InertialParameters, cables: &CableState) -> nalgeb
     e.transpose() * inner * e
 }
 
+/// Phi_p written with whole matrices: omega = T phi_dot and
+/// alpha = T phi_ddot + T_dot phi_dot, every block a plain matrix product
+/// (the form of the controller before it took the angular rates at hand).
+fn straightforward_platform_regressor(
+    cables: &CableState,
+    velocity: &Vector6<f64>,
+    acceleration: &Vector6<f64>,
+    gravity: &Vector3<f64>,
+) -> PlatformRegressor {
+    let t = &cables.euler_rate;
+    let rates = velocity.fixed_rows::<3>(3).into_owned();
+    let omega = t * rates;
+    let alpha = t * acceleration.fixed_rows::<3>(3) + cables.trig.rate_bias(&rates);
+    let accel_minus_g = acceleration.fixed_rows::<3>(0) - gravity;
+    let r = &cables.rotation;
+    let omega_p = r.transpose() * omega;
+    let alpha_p = r.transpose() * alpha;
+    let inertia_map = |w: &Vector3<f64>| {
+        SMatrix::<f64, 3, 6>::new(
+            w[0], w[1], w[2], 0.0, 0.0, 0.0, //
+            0.0, w[0], 0.0, w[1], w[2], 0.0, //
+            0.0, 0.0, w[0], 0.0, w[1], w[2],
+        )
+    };
+    let inertia_block =
+        r * (inertia_map(&alpha_p) + omega_p.cross_matrix() * inertia_map(&omega_p));
+    let moment_block = (alpha.cross_matrix() + omega.cross_matrix() * omega.cross_matrix()) * r;
+    let mut phi = PlatformRegressor::zeros();
+    phi.fixed_view_mut::<3, 3>(0, 6).copy_from(&moment_block);
+    phi.fixed_view_mut::<3, 1>(0, 9).copy_from(&accel_minus_g);
+    phi.fixed_view_mut::<3, 6>(3, 0)
+        .copy_from(&(t.transpose() * inertia_block));
+    phi.fixed_view_mut::<3, 3>(3, 6)
+        .copy_from(&(t.transpose() * (-accel_minus_g.cross_matrix() * r)));
+    phi
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// The regressor from the angular rates at hand is the whole-matrix one
+    /// bit for bit (T's zeros and ones only ever added or multiplied exactly).
+    #[test]
+    fn platform_regressor_with_rates_is_the_matrix_form_bit_for_bit(pose in workspace_pose(), v in six(1.0), a in six(2.0)) {
+        let robot = cogiro_robot();
+        let cables = CableState::new(&robot.geometry, &pose);
+        let reference = straightforward_platform_regressor(&cables, &v, &a, &robot.gravity);
+        let ours = platform_regressor_with(&cables, &cables.angular_rates(&v), &a, &robot.gravity);
+        let bits = |m: &PlatformRegressor| m.map(f64::to_bits);
+        prop_assert_eq!(bits(&ours), bits(&reference));
+        prop_assert_eq!(bits(&platform_regressor(&cables, &v, &a, &robot.gravity)), bits(&reference));
+    }
 
     #[test]
     fn platform_regressor_equals_newton_euler(pose in workspace_pose(), v in six(1.0), a in six(2.0), loaded: bool) {

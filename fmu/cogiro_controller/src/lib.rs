@@ -462,6 +462,22 @@ fn status_code(status: TensionStatus) -> i32 {
     }
 }
 
+/// Whether the torques, tensions, sliding variable and adaptation rate of
+/// `out` are all finite. Every value is tested (no early exit): the usual
+/// all-finite case is then one straight, vectorisable pass.
+fn control_is_finite(out: &ControlOutput) -> bool {
+    [
+        out.torque.as_slice(),
+        out.tension_command.as_slice(),
+        out.sliding_variable.as_slice(),
+        out.chi_hat_rate.as_slice(),
+    ]
+    .iter()
+    .fold(true, |ok, values| {
+        values.iter().fold(ok, |ok, v| ok & v.is_finite())
+    })
+}
+
 /// Why no control update is possible for the current inputs.
 enum Refusal {
     /// Not finite, or a non-finite control (absurd measurements): discard.
@@ -501,32 +517,21 @@ impl ControllerFmu {
                 pose[4]
             )));
         }
-        let out = self
-            .controller
-            .compute_in_workspace(time, pose, velocity)
-            .map_err(|j| {
-                Refusal::Implausible(format!(
-                    "input pose[{}] = {} is outside the workspace (a cable attach point leaves the frame)",
-                    j + 1,
-                    pose[j]
-                ))
-            })?;
-        let finite = [
-            out.torque.as_slice(),
-            out.tension_command.as_slice(),
-            out.sliding_variable.as_slice(),
-            out.chi_hat_rate.as_slice(),
-        ]
-        .iter()
-        .all(|values| values.iter().all(|v| v.is_finite()));
-        if !finite {
-            return Err(Refusal::Implausible(format!(
+        // The output is passed on where it was computed (one match, no
+        // re-wrapping of the 700-byte output: each was a copy).
+        match self.controller.compute_in_workspace(time, pose, velocity) {
+            Ok(out) if control_is_finite(&out) => Ok(out),
+            Ok(_) => Err(Refusal::Implausible(format!(
                 "the measured pose {:?} and velocity {:?} give a non-finite control (implausible inputs)",
                 pose.as_slice(),
                 velocity.as_slice()
-            )));
+            ))),
+            Err(j) => Err(Refusal::Implausible(format!(
+                "input pose[{}] = {} is outside the workspace (a cable attach point leaves the frame)",
+                j + 1,
+                pose[j]
+            ))),
         }
-        Ok(out)
     }
 }
 
