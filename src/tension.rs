@@ -175,8 +175,14 @@ fn limits_valid(limits: &TensionLimits) -> bool {
     limits.min.is_finite() && limits.max.is_finite() && limits.min <= limits.max
 }
 
+/// Whether every value is finite. All are tested (no early exit), so that
+/// the usual all-finite case is one straight pass the compiler vectorises.
+fn finite(values: &[f64]) -> bool {
+    values.iter().fold(true, |ok, v| ok & v.is_finite())
+}
+
 fn all_finite<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> bool {
-    m.iter().all(|v| v.is_finite())
+    finite(m.as_slice())
 }
 
 /// The rows of W, i.e. the columns of W^T, as plain arrays: the layout the
@@ -755,8 +761,7 @@ fn distribute_rows(
     wrench: &Vector6<f64>,
     limits: &TensionLimits,
 ) -> TensionSolution {
-    if !limits_valid(limits) || !rows.iter().flatten().all(|v| v.is_finite()) || !all_finite(wrench)
-    {
+    if !limits_valid(limits) || !finite(rows.as_flattened()) || !all_finite(wrench) {
         return fallback(&rows, wrench, limits, TensionStatus::InvalidInput);
     }
     let Ok(qr) = Householder::new(rows) else {
