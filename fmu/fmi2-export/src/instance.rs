@@ -455,7 +455,11 @@ impl<M: CoSimModel> Instance<M> {
         // One array: a slice copy. A refusal is worded by the general path.
         if let Some(first) = values.consecutive(vrs, ty) {
             let run = &K::store(values)[first..first + vrs.len()];
-            if run.iter().all(|&x| K::gettable(K::to_fmi(x))) {
+            // Every value tested (no early exit): one vectorised pass.
+            if run
+                .iter()
+                .fold(true, |ok, &x| ok & K::gettable(K::to_fmi(x)))
+            {
                 for (o, &x) in out.iter_mut().zip(run) {
                     *o = K::to_fmi(x);
                 }

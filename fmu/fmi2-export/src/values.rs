@@ -137,12 +137,14 @@ impl Values {
     pub(crate) fn consecutive(&self, vrs: &[u32], ty: VarType) -> Option<usize> {
         let &first = vrs.first()?;
         let slot = self.slot(first)?;
+        // Every vr is compared (no early exit): for the usual array the
+        // comparisons are one straight, vectorised pass.
         let consecutive = slot.ty == ty
             && vrs.len() <= slot.run as usize
             && vrs
                 .iter()
                 .zip(first..)
-                .all(|(&vr, expected)| vr == expected);
+                .fold(true, |ok, (&vr, expected)| ok & (vr == expected));
         consecutive.then_some(slot.index)
     }
 
