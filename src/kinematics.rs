@@ -277,8 +277,21 @@ impl FrameBounds {
     /// The frame of `geometry`'s exit points.
     pub fn new(geometry: &Geometry) -> Self {
         let base = &geometry.base_points;
-        let mut lower = base.iter().fold(base[0], |m, p| m.inf(p));
-        let upper = base.iter().fold(base[0], |m, p| m.sup(p));
+        let (mut lower, mut upper) = (base[0], base[0]);
+        // Plain comparisons, one `minsd`/`maxsd` each (the box is built
+        // twice per step): `inf`/`sup` (`f64::min`/`max`) also handle NaN,
+        // four instructions a comparison, and no exit point is NaN here
+        // (`validate_known_model` refuses a non-finite one).
+        for p in &base[1..] {
+            for j in 0..3 {
+                if p[j] < lower[j] {
+                    lower[j] = p[j];
+                }
+                if p[j] > upper[j] {
+                    upper[j] = p[j];
+                }
+            }
+        }
         lower[2] = lower[2].min(0.0);
         Self { lower, upper }
     }
@@ -308,4 +321,34 @@ impl FrameBounds {
 /// Winch angles q = R^-1 L \[rad\], eq. (4), from cable lengths and ratios.
 pub fn winch_angles(lengths: &CableVector, ratio: &CableVector) -> CableVector {
     lengths.component_div(ratio)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::preset::cogiro_geometry;
+
+    #[test]
+    fn frame_bounds_are_the_min_and_max_over_the_exit_points() {
+        // The fold of nalgebra's inf/sup that `FrameBounds::new` replaced, on
+        // the preset and on moved exit points (the extremes at other
+        // cables, some below the floor).
+        let reference = |g: &Geometry| {
+            let base = &g.base_points;
+            let mut lower = base.iter().fold(base[0], |m, p| m.inf(p));
+            let upper = base.iter().fold(base[0], |m, p| m.sup(p));
+            lower[2] = lower[2].min(0.0);
+            FrameBounds { lower, upper }
+        };
+        let preset = cogiro_geometry();
+        assert_eq!(FrameBounds::new(&preset), reference(&preset));
+        for shift in 0..CABLES {
+            let mut g = preset.clone();
+            for (i, a) in g.base_points.iter_mut().enumerate() {
+                let k = ((i + shift) % CABLES) as f64;
+                *a += Vector3::new(0.7 * k - 2.0, 1.3 - 0.4 * k, 0.9 * k - 6.5);
+            }
+            assert_eq!(FrameBounds::new(&g), reference(&g), "shift {shift}");
+        }
+    }
 }
