@@ -340,6 +340,13 @@ pub struct PlantFmu {
     plant: Plant,
     /// Whether a slack cable was reported already (warn once per episode).
     slack_reported: bool,
+    /// The outputs without feedthrough in `values` are those of the current
+    /// state: a master reads them before it sets the inputs, and the
+    /// calculation of all outputs that follows need not write them again.
+    /// Cleared by every step; not kept in a serialized state (a restored
+    /// model writes them once more).
+    #[serde(skip)]
+    kinematic_written: bool,
 }
 
 fn model_error(e: PlantError) -> ModelError {
@@ -459,6 +466,7 @@ impl CoSimModel for PlantFmu {
         Ok(Self {
             plant,
             slack_reported: false,
+            kinematic_written: false,
         })
     }
 
@@ -468,7 +476,6 @@ impl CoSimModel for PlantFmu {
         log: &mut Logger,
     ) -> Result<(), ModelError> {
         let (torque, disturbance) = inputs(values);
-        let attached = self.plant.payload_attached(self.plant.time());
         let finite = torque
             .iter()
             .chain(disturbance.iter())
@@ -495,7 +502,11 @@ impl CoSimModel for PlantFmu {
         } else if out.slack_cables == 0 {
             self.slack_reported = false;
         }
-        Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
+        if !self.kinematic_written {
+            let attached = self.plant.payload_attached(self.plant.time());
+            Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
+            self.kinematic_written = true;
+        }
         Self::write_feedthrough(values, &out);
         Ok(())
     }
@@ -505,8 +516,11 @@ impl CoSimModel for PlantFmu {
         values: &mut Values,
         _log: &mut Logger,
     ) -> Result<bool, ModelError> {
-        let attached = self.plant.payload_attached(self.plant.time());
-        Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
+        if !self.kinematic_written {
+            let attached = self.plant.payload_attached(self.plant.time());
+            Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
+            self.kinematic_written = true;
+        }
         Ok(true)
     }
 
@@ -518,6 +532,9 @@ impl CoSimModel for PlantFmu {
         _log: &mut Logger,
     ) -> Result<StepOutcome, ModelError> {
         let (torque, disturbance) = inputs(values);
+        // Whatever the outcome (a discarded step restores the state), the
+        // next calculation writes the outputs without feedthrough.
+        self.kinematic_written = false;
         // A refused step must leave the model as it was (which lets the layer
         // step in place): `Plant::step` does on error; a step that succeeds
         // but ends outside the workspace is undone from a snapshot.

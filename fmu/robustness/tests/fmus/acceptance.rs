@@ -263,3 +263,57 @@ fn plant_step_size_independence() {
     );
     assert!(dist(&p10, &p025) < 1e-6);
 }
+
+/// The plant writes its outputs without feedthrough once per state (the
+/// layer asks for them alone before the master sets the inputs, then for
+/// all outputs): reading them first or only with all the outputs gives the
+/// same values bit for bit, step after step.
+#[test]
+fn plant_state_outputs_read_first_or_with_all_are_the_same() {
+    let p = plant();
+    let b = p.binding();
+    let state: Vec<u32> = ["pose", "velocity"]
+        .iter()
+        .flat_map(|n| p.array(n, 6))
+        .chain(
+            ["cable_length", "cable_speed", "winch_angle", "winch_speed"]
+                .iter()
+                .flat_map(|n| p.array(n, 8)),
+        )
+        .collect();
+    let all: Vec<u32> = state
+        .iter()
+        .copied()
+        .chain(p.array("acceleration", 6))
+        .chain(p.array("tension", 8))
+        .collect();
+    let torque_vrs = p.array("torque", 8);
+    let holding: Vec<f64> = (1..=8).map(|i| p.start(&format!("torque[{i}]"))).collect();
+    let h = 1e-3;
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
+    let run = |read_state_first: bool| -> Vec<Vec<u64>> {
+        let i = RawInstance::ready(&p, &b);
+        let mut trace = Vec::new();
+        for k in 0..30 {
+            if read_state_first {
+                trace.push(bits(&i.reals(&state)));
+            }
+            let torque: Vec<f64> = (0..8)
+                .map(|c| holding[c] + 2.0 * ((k * 8 + c) as f64).sin())
+                .collect();
+            assert_eq!(i.set_reals(&torque_vrs, &torque), Status::Ok);
+            trace.push(bits(&i.reals(&all)));
+            let t = k as f64 * h;
+            assert!(i.do_step(t, h).is_success(), "{:?}", i.messages());
+        }
+        trace
+    };
+    let first = run(true);
+    let with_all = run(false);
+    for k in 0..30 {
+        let (alone, then_all) = (&first[2 * k], &first[2 * k + 1]);
+        assert_eq!(alone[..], then_all[..state.len()], "step {k}");
+        assert_eq!(then_all, &with_all[k], "step {k}");
+    }
+    assert_ne!(with_all[0], with_all[29], "the plant did not move");
+}
