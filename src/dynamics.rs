@@ -521,29 +521,39 @@ pub fn forward_acceleration(
     torque: &CableVector,
     disturbance: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
-    acceleration_and_winch_motion(robot, platform, cables, velocity, torque, disturbance)
-        .map(|(acceleration, _, _)| acceleration)
+    let speeds = cables.cable_speeds(velocity);
+    acceleration_and_winch_motion(
+        robot,
+        platform,
+        cables,
+        velocity,
+        &speeds,
+        torque,
+        disturbance,
+    )
+    .map(|(acceleration, _, _)| acceleration)
 }
 
-/// [`forward_acceleration`], also returning the winch motion at x_ddot = 0
-/// (speeds and friction signs, which the tensions reuse).
+/// [`forward_acceleration`] with the cable speeds J x_dot at hand, also
+/// returning the winch motion at x_ddot = 0 (speeds and friction signs,
+/// which the tensions reuse). Inlined: the integrator's right-hand side
+/// keeps only the acceleration, and the rest is then not copied out.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn acceleration_and_winch_motion(
     robot: &RobotParameters,
     platform: &InertialParameters,
     cables: &CableState,
     velocity: &Vector6<f64>,
+    cable_speeds: &CableVector,
     torque: &CableVector,
     disturbance: &Vector6<f64>,
 ) -> Result<(Vector6<f64>, CableVector, WinchMotion), DynamicsError> {
     let winches = &robot.winches;
     let rates = cables.angular_rates(velocity);
     let jdot_xdot = cables.jacobian_rate_times_velocity_with(velocity, &rates);
-    let at_rest_acceleration = WinchMotion::new(
-        winches,
-        robot.friction_speed,
-        &cables.cable_speeds(velocity),
-        &jdot_xdot,
-    );
+    let at_rest_acceleration =
+        WinchMotion::new(winches, robot.friction_speed, cable_speeds, &jdot_xdot);
     // Everything but the inertial term, and the motor torques, in one projection:
     // J^T R^-1 (Gamma + Phi_a(q, q_dot, q_ddot = R^-1 J_dot x_dot) chi_a).
     let winch_side = torque + at_rest_acceleration.winch_torque(winches);
@@ -570,8 +580,39 @@ pub fn forward_dynamics(
     torque: &CableVector,
     disturbance: &Vector6<f64>,
 ) -> Result<ForwardDynamics, DynamicsError> {
-    let (acceleration, jdot_xdot, at_rest) =
-        acceleration_and_winch_motion(robot, platform, cables, velocity, torque, disturbance)?;
+    let speeds = cables.cable_speeds(velocity);
+    forward_dynamics_with_speeds(
+        robot,
+        platform,
+        cables,
+        velocity,
+        &speeds,
+        torque,
+        disturbance,
+    )
+}
+
+/// [`forward_dynamics`] with `cable_speeds` = J x_dot (`cables.cable_speeds(velocity)`)
+/// already at hand: the plant's outputs have them from its kinematic outputs.
+#[allow(clippy::too_many_arguments)]
+pub fn forward_dynamics_with_speeds(
+    robot: &RobotParameters,
+    platform: &InertialParameters,
+    cables: &CableState,
+    velocity: &Vector6<f64>,
+    cable_speeds: &CableVector,
+    torque: &CableVector,
+    disturbance: &Vector6<f64>,
+) -> Result<ForwardDynamics, DynamicsError> {
+    let (acceleration, jdot_xdot, at_rest) = acceleration_and_winch_motion(
+        robot,
+        platform,
+        cables,
+        velocity,
+        cable_speeds,
+        torque,
+        disturbance,
+    )?;
     let winches = &robot.winches;
     // Speeds and friction signs are those at x_ddot = 0 (no second tanh).
     let motion = WinchMotion {

@@ -10,7 +10,7 @@ use nalgebra::{SVector, Vector6};
 use serde::{Deserialize, Serialize};
 
 use crate::control::{validate_known_model, ControlError};
-use crate::dynamics::{forward_acceleration, forward_dynamics, DynamicsError};
+use crate::dynamics::{forward_acceleration, forward_dynamics_with_speeds, DynamicsError};
 use crate::kinematics::{orientation_margin, winch_angles, CableState, FrameBounds};
 use crate::ode::{integrate_from, integrate_kutta3, IntegrationError, Statistics, Tolerance};
 use crate::preset::{CableVector, InertialParameters, RobotParameters};
@@ -510,11 +510,13 @@ impl Plant {
             outputs: kinematic,
         } = self.kinematics();
         let platform = self.platform_at(self.time);
-        let dynamics = forward_dynamics(
+        // The cable speeds of the kinematic outputs: the same J x_dot.
+        let dynamics = forward_dynamics_with_speeds(
             &self.config.robot,
             platform,
             cables,
             &kinematic.velocity,
+            &kinematic.cable_speeds,
             torque,
             disturbance,
         )?;
