@@ -135,7 +135,9 @@ fn build(workspace: &Path, target: &Path, cpu: Option<&str>, id: &str) -> Result
     if status.success() {
         Ok(())
     } else {
-        Err(format!("cargo build --profile fmu -p {id} failed ({status})"))
+        Err(format!(
+            "cargo build --profile fmu -p {id} failed ({status})"
+        ))
     }
 }
 
