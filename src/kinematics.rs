@@ -278,8 +278,8 @@ impl FrameBounds {
     pub fn new(geometry: &Geometry) -> Self {
         let base = &geometry.base_points;
         let (mut lower, mut upper) = (base[0], base[0]);
-        // Plain comparisons, one `minsd`/`maxsd` each (the box is built
-        // twice per step): `inf`/`sup` (`f64::min`/`max`) also handle NaN,
+        // Plain comparisons, one `minsd`/`maxsd` each (the plant builds the
+        // box at every step): `inf`/`sup` (`f64::min`/`max`) also handle NaN,
         // four instructions a comparison, and no exit point is NaN here
         // (`validate_known_model` refuses a non-finite one).
         for p in &base[1..] {
