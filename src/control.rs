@@ -117,7 +117,7 @@ fn power(x: f64, p: f64) -> f64 {
 /// The adaptive NTSM controller: configuration, trajectory and the estimate chi_hat.
 ///
 /// Serialized (an FMU state) as its configuration, trajectory and estimate
-/// only ([`StoredNtsm`]); the frame box is derived from the geometry when
+/// only (`StoredNtsm`); the frame box is derived from the geometry when
 /// built or deserialized, so that it can never disagree with it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(from = "StoredNtsm")]
