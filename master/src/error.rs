@@ -112,6 +112,16 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+
+    /// A scenario run stopped by `error` at t = `time` \[s\], with the rows
+    /// it recorded until then, so that what the run produced is not lost.
+    /// Displays as `error` itself.
+    #[error("{error}")]
+    Stopped {
+        error: Box<Error>,
+        time: f64,
+        recorded: Box<crate::recorder::Recorder>,
+    },
 }
 
 impl Error {

@@ -12,7 +12,8 @@ use std::time::{Duration, Instant};
 use clap::{Parser, Subcommand};
 use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
 use cogiro_cosim::{
-    cogiro_connections, load_connections, parse_assignment, Error, Preset, StepInfo, System, VarRef,
+    cogiro_connections, load_connections, parse_assignment, Error, Preset, Recorder, StepInfo,
+    System, VarRef,
 };
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -265,13 +266,38 @@ fn scenario(case: Case, a: &ScenarioArgs) -> Result<(), Error> {
     let mut progress = Progress::new(a.quiet);
     let res = scenario::run_with(&s, |p| progress.update(p));
     progress.finish();
-    let res = res?;
+    let res = match res {
+        Err(Error::Stopped {
+            error,
+            time,
+            recorded,
+        }) => {
+            let path = a.out.join(format!("{}-partial.csv", s.stem()));
+            save_partial(&recorded, &path, time);
+            return Err(*error);
+        }
+        res => res?,
+    };
     let files = res.save(&a.out)?;
     for f in &files {
         eprintln!("wrote {}", f.display());
     }
     print!("{}", res.summary);
     Ok(())
+}
+
+/// Saves the rows of a run that stopped at `time` (nothing lost: they show
+/// how it got there), and says so; a failure to save is reported, not raised
+/// over the run's own error.
+fn save_partial(recorded: &Recorder, path: &std::path::Path, time: f64) {
+    match recorded.save_csv(path) {
+        Ok(()) => eprintln!(
+            "the run stopped at t = {time} s: wrote the {} rows recorded until then to {}",
+            recorded.len(),
+            path.display()
+        ),
+        Err(e) => eprintln!("the run stopped at t = {time} s; cannot save its rows: {e}"),
+    }
 }
 
 fn split_pair<'a>(arg: &'a str, what: &str) -> Result<(&'a str, &'a str), Error> {
@@ -384,11 +410,17 @@ fn run(a: &RunArgs) -> Result<(), Error> {
 
     let mut progress = Progress::new(a.quiet);
     let wall = Instant::now();
-    sys.run(stop, a.step, |_, p| {
+    let ran = sys.run(stop, a.step, |_, p| {
         progress.update(&p);
         Ok(())
-    })?;
+    });
     progress.finish();
+    if let Err(error) = ran {
+        if let Some(path) = &a.csv {
+            save_partial(sys.recorder(), path, sys.time());
+        }
+        return Err(error);
+    }
     sys.terminate()?;
     let elapsed = wall.elapsed().as_secs_f64();
     let rec = sys.recorder();

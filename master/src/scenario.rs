@@ -270,6 +270,9 @@ pub fn run(s: &Scenario) -> Result<RunResult> {
 
 /// [`run`] with a progress observer, called after initialization and after
 /// every communication step.
+///
+/// An error during the run comes as [`Error::Stopped`], which carries the
+/// rows recorded until then (every `record_every`-th point).
 pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<RunResult> {
     let mut sys = build(s)?;
     let wall = Instant::now();
@@ -294,7 +297,7 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
     let layout = RowLayout::of(sys.recorder().columns())?;
     let mut summary = SummaryBuilder::new(&info);
     let mut rows_seen = 0;
-    sys.run(stop, s.step, |sys, p| {
+    let ran = sys.run(stop, s.step, |sys, p| {
         let inputs = sys.monitored().try_into().expect("the 16 summary inputs");
         summary.push(&Point::from_inputs(sys.time(), inputs));
         let rec = sys.recorder();
@@ -305,7 +308,14 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
         }
         progress(&p);
         Ok(())
-    })?;
+    });
+    if let Err(error) = ran {
+        return Err(Error::Stopped {
+            error: Box::new(error),
+            time: sys.time(),
+            recorded: Box::new(sys.take_recorder()),
+        });
+    }
     info.wall_time = wall.elapsed().as_secs_f64();
     let mut arrival_times = Vec::new();
     for i in 1..=12 {

@@ -126,3 +126,48 @@ fn case_b_paper() {
     let res = run(Case::B, GainPreset::Paper);
     check_paper(&res);
 }
+
+/// A run that an FMU stops (here the plant, when a 100 kN downward push
+/// drives the platform out of its workspace after about 0.5 s) comes back
+/// as `Error::Stopped` with the error and the rows recorded until then.
+#[test]
+fn a_stopped_run_keeps_its_rows() {
+    let (plant, controller) = common::require_cogiro_fmus();
+    let mut s = Scenario::new(Case::A, GainPreset::Tuned);
+    s.plant_fmu = plant;
+    s.controller_fmu = controller;
+    s.fmu_logging = false;
+    s.stop = Some(3.0);
+    s.sets.push((
+        cogiro_cosim::VarRef::new("plant", "wrench_disturbance[3]"),
+        "-1e5".into(),
+    ));
+    let Err(cogiro_cosim::Error::Stopped {
+        error,
+        time,
+        recorded,
+    }) = scenario::run(&s)
+    else {
+        panic!("the run should stop with Error::Stopped");
+    };
+    let message = error.to_string();
+    assert!(message.contains("plant: fmi2DoStep"), "{message}");
+    assert!(time > 0.1 && time < 3.0, "stopped at {time}");
+    // Every 10th point from t = 0 up to the last one before the failure.
+    assert_eq!(recorded.len(), (time / 0.01).floor() as usize + 1);
+    let times = recorded.time();
+    assert_eq!(times[0], 0.0);
+    let last = *times.last().unwrap();
+    assert!(
+        last <= time && time - last < 0.01,
+        "last row at {last}, stop {time}"
+    );
+    // The rows show the fall: the platform ended lower than it started.
+    let z = recorded.column("plant.pose[3]").unwrap();
+    assert!(
+        z.last().unwrap() < &(z[0] - 0.01),
+        "z from {} to {:?}",
+        z[0],
+        z.last()
+    );
+}
