@@ -54,29 +54,11 @@ struct FrameMotion {
 }
 
 impl FrameMotion {
-    fn new(
-        cables: &CableState,
-        velocity: &Vector6<f64>,
-        acceleration: &Vector6<f64>,
-        gravity: &Vector3<f64>,
-    ) -> Self {
-        let rates = velocity.fixed_rows::<3>(3).into_owned();
-        let omega = cables.euler_rate * rates;
-        let alpha =
-            cables.euler_rate * acceleration.fixed_rows::<3>(3) + cables.trig.rate_bias(&rates);
-        let accel_minus_g = acceleration.fixed_rows::<3>(0) - gravity;
-        Self {
-            omega,
-            alpha,
-            accel_minus_g,
-        }
-    }
-
-    /// [`FrameMotion::new`] from the angular rates at hand (the controller
-    /// computes them once for J_dot x_dot too): alpha = T phi_ddot + T_dot
-    /// phi_dot with T phi_ddot by [`EulerTrig::angular_velocity`], the terms
-    /// of the product with T less its exact zeros and ones, so the same bits
-    /// (tested).
+    /// The motion for x_ddot = `acceleration`, from the angular rates of the
+    /// velocity (`CableState::angular_rates`, which the controller also uses
+    /// for J_dot x_dot): alpha = T phi_ddot + T_dot phi_dot with T phi_ddot by
+    /// [`EulerTrig::angular_velocity`], the terms of the product with T less
+    /// its exact zeros and ones, so the bits of the whole-matrix form (tested).
     ///
     /// [`EulerTrig::angular_velocity`]: crate::kinematics::EulerTrig::angular_velocity
     fn from_rates(
@@ -236,7 +218,12 @@ pub fn platform_force(
 ) -> Vector6<f64> {
     RotatedInertia::new(params, cables).newton_euler(
         cables,
-        &FrameMotion::new(cables, velocity, acceleration, gravity),
+        &FrameMotion::from_rates(
+            cables,
+            &cables.angular_rates(velocity),
+            acceleration,
+            gravity,
+        ),
     )
 }
 

@@ -340,13 +340,6 @@ pub struct PlantFmu {
     plant: Plant,
     /// Whether a slack cable was reported already (warn once per episode).
     slack_reported: bool,
-    /// The outputs without feedthrough in `values` are those of the current
-    /// state: a master reads them before it sets the inputs, and the
-    /// calculation of all outputs that follows need not write them again.
-    /// Cleared by every step; not kept in a serialized state (a restored
-    /// model writes them once more).
-    #[serde(skip)]
-    kinematic_written: bool,
 }
 
 fn model_error(e: PlantError) -> ModelError {
@@ -413,6 +406,49 @@ fn inputs(values: &Values) -> (cogiro::preset::CableVector, Vector6<f64>) {
 }
 
 impl PlantFmu {
+    /// The feedthrough outputs for the inputs in `values`, the slack cables
+    /// reported once per episode; false, with nothing written, when an input
+    /// is not finite (the outputs keep their last valid values, and the next
+    /// doStep refuses the input).
+    fn write_feedthrough_outputs(
+        &mut self,
+        values: &mut Values,
+        log: &mut Logger,
+    ) -> Result<bool, ModelError> {
+        let (torque, disturbance) = inputs(values);
+        let finite = torque
+            .iter()
+            .chain(disturbance.iter())
+            .all(|v| v.is_finite());
+        if !finite {
+            log.warning("an input is not finite: outputs keep their last valid values");
+            return Ok(false);
+        }
+        let out = self
+            .plant
+            .feedthrough_outputs(&torque, &disturbance)
+            .map_err(model_error)?;
+        if out.slack_cables > 0 && !self.slack_reported {
+            log.warning(&format!(
+                "t = {}: {} cable(s) would go slack (negative rigid-cable tension {:.1} N)",
+                self.plant.time(),
+                out.slack_cables,
+                out.tensions.min()
+            ));
+            self.slack_reported = true;
+        } else if out.slack_cables == 0 {
+            self.slack_reported = false;
+        }
+        Self::write_feedthrough(values, &out);
+        Ok(true)
+    }
+
+    /// The outputs without feedthrough, from the plant's kept kinematics.
+    fn write_state_outputs(&self, values: &mut Values) {
+        let attached = self.plant.payload_attached(self.plant.time());
+        Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
+    }
+
     /// The outputs with direct feedthrough.
     fn write_feedthrough(values: &mut Values, o: &FeedthroughOutputs) {
         let r = vrs();
@@ -466,7 +502,6 @@ impl CoSimModel for PlantFmu {
         Ok(Self {
             plant,
             slack_reported: false,
-            kinematic_written: false,
         })
     }
 
@@ -475,39 +510,9 @@ impl CoSimModel for PlantFmu {
         values: &mut Values,
         log: &mut Logger,
     ) -> Result<(), ModelError> {
-        let (torque, disturbance) = inputs(values);
-        let finite = torque
-            .iter()
-            .chain(disturbance.iter())
-            .all(|v| v.is_finite());
-        if !finite {
-            // Keep the last valid outputs; the next doStep refuses the input.
-            log.warning("an input is not finite: outputs keep their last valid values");
-            return Ok(());
+        if self.write_feedthrough_outputs(values, log)? {
+            self.write_state_outputs(values);
         }
-        // The two parts written separately: the kinematic ones from the
-        // plant's kept values, not copied into a whole `PlantOutputs`.
-        let out = self
-            .plant
-            .feedthrough_outputs(&torque, &disturbance)
-            .map_err(model_error)?;
-        if out.slack_cables > 0 && !self.slack_reported {
-            log.warning(&format!(
-                "t = {}: {} cable(s) would go slack (negative rigid-cable tension {:.1} N)",
-                self.plant.time(),
-                out.slack_cables,
-                out.tensions.min()
-            ));
-            self.slack_reported = true;
-        } else if out.slack_cables == 0 {
-            self.slack_reported = false;
-        }
-        if !self.kinematic_written {
-            let attached = self.plant.payload_attached(self.plant.time());
-            Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
-            self.kinematic_written = true;
-        }
-        Self::write_feedthrough(values, &out);
         Ok(())
     }
 
@@ -516,11 +521,16 @@ impl CoSimModel for PlantFmu {
         values: &mut Values,
         _log: &mut Logger,
     ) -> Result<bool, ModelError> {
-        if !self.kinematic_written {
-            let attached = self.plant.payload_attached(self.plant.time());
-            Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
-            self.kinematic_written = true;
-        }
+        self.write_state_outputs(values);
+        Ok(true)
+    }
+
+    fn calculate_feedthrough_outputs(
+        &mut self,
+        values: &mut Values,
+        log: &mut Logger,
+    ) -> Result<bool, ModelError> {
+        self.write_feedthrough_outputs(values, log)?;
         Ok(true)
     }
 
@@ -532,9 +542,6 @@ impl CoSimModel for PlantFmu {
         _log: &mut Logger,
     ) -> Result<StepOutcome, ModelError> {
         let (torque, disturbance) = inputs(values);
-        // Whatever the outcome (a discarded step restores the state), the
-        // next calculation writes the outputs without feedthrough.
-        self.kinematic_written = false;
         // A refused step must leave the model as it was (which lets the layer
         // step in place): `Plant::step` does on error; a step that succeeds
         // but ends outside the workspace is undone from a snapshot.

@@ -376,7 +376,17 @@ impl<M: CoSimModel> Instance<M> {
                     return Err(self.fail(&format!("{}: internal error: no model", call.name())));
                 };
                 let mut logger = Logger { log: &self.log };
-                match model.calculate_outputs(&mut self.core.values, &mut logger) {
+                let values = &mut self.core.values;
+                // The outputs without feedthrough current: only the others.
+                let calculated = match self.core.state_outputs_current {
+                    true => model.calculate_feedthrough_outputs(values, &mut logger),
+                    false => Ok(false),
+                }
+                .and_then(|done| match done {
+                    true => Ok(()),
+                    false => model.calculate_outputs(values, &mut logger),
+                });
+                match calculated {
                     Ok(()) => {
                         self.core.dirty = false;
                         self.core.state_outputs_current = true;

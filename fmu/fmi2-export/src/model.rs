@@ -229,6 +229,21 @@ pub trait CoSimModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'sta
         Ok(false)
     }
 
+    /// Write only the outputs with direct feedthrough. Called instead of
+    /// [`CoSimModel::calculate_outputs`] when the others are current: written
+    /// for the present state by either calculation, with only inputs set
+    /// since (a master reads a plant's state, then sets its new inputs).
+    /// Return `Ok(false)` (the default) to have the layer call
+    /// `calculate_outputs` instead.
+    fn calculate_feedthrough_outputs(
+        &mut self,
+        values: &mut Values,
+        log: &mut Logger,
+    ) -> Result<bool, ModelError> {
+        let _ = (values, log);
+        Ok(false)
+    }
+
     /// True when [`CoSimModel::do_step`] leaves the model and `values`
     /// unchanged whenever it returns `Discard` or `Err`. The layer then steps
     /// in place instead of on copies, which saves two clones per step.

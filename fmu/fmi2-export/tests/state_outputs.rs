@@ -1,7 +1,9 @@
 //! Lazy outputs in two parts: a get that asks only for outputs without
 //! direct feedthrough calls `calculate_state_outputs` (when the model has
 //! it), anything else `calculate_outputs`; setting inputs leaves the
-//! no-feedthrough outputs current. Counted with a wrapper of the example
+//! no-feedthrough outputs current, and a model that can write its
+//! feedthrough outputs alone is then asked for those only
+//! (`calculate_feedthrough_outputs`). Counted with a wrapper of the example
 //! oscillator.
 
 mod common;
@@ -16,6 +18,7 @@ use serde::{Deserialize, Serialize};
 thread_local! {
     static FULL: Cell<u32> = const { Cell::new(0) };
     static STATE: Cell<u32> = const { Cell::new(0) };
+    static FEEDTHROUGH: Cell<u32> = const { Cell::new(0) };
 }
 
 fn counts() -> (u32, u32) {
@@ -23,11 +26,11 @@ fn counts() -> (u32, u32) {
 }
 
 /// The oscillator, counting its output calculations; with `SPLIT` it also
-/// writes x and v alone.
+/// writes x and v alone, with `FEED` the feedthrough output a alone.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-struct Counting<const SPLIT: bool>(Oscillator);
+struct Counting<const SPLIT: bool, const FEED: bool = false>(Oscillator);
 
-impl<const SPLIT: bool> CoSimModel for Counting<SPLIT> {
+impl<const SPLIT: bool, const FEED: bool> CoSimModel for Counting<SPLIT, FEED> {
     const TRANSACTIONAL_STEP: bool = false;
 
     fn info() -> ModelInfo {
@@ -62,6 +65,21 @@ impl<const SPLIT: bool> CoSimModel for Counting<SPLIT> {
         self.0.calculate_outputs(&mut scratch, log)?;
         values.set_real(r.x, scratch.real(r.x));
         values.set_real(r.v, scratch.real(r.v));
+        Ok(true)
+    }
+    fn calculate_feedthrough_outputs(
+        &mut self,
+        values: &mut Values,
+        log: &mut Logger,
+    ) -> Result<bool, ModelError> {
+        if !FEED {
+            return Ok(false);
+        }
+        FEEDTHROUGH.set(FEEDTHROUGH.get() + 1);
+        let r = &layout().1;
+        let mut scratch = values.clone();
+        self.0.calculate_outputs(&mut scratch, log)?;
+        values.set_real(r.a, scratch.real(r.a));
         Ok(true)
     }
     fn do_step(
@@ -142,4 +160,34 @@ fn a_model_without_state_outputs_calculates_everything() {
     assert_eq!(counts(), (before.0 + 1, before.1), "x does not depend on F");
     f.real(r.a);
     assert_eq!(counts(), (before.0 + 2, before.1));
+}
+
+#[test]
+fn with_the_state_outputs_current_only_the_feedthrough_ones_are_calculated() {
+    let r = &layout().1;
+    let f = Fmu::<Counting<true, true>>::ready(0.0);
+    let reference = Fmu::<Counting<false>>::ready(0.0);
+    assert_eq!(f.do_step(0.0, 0.1), fmi2OK);
+    assert_eq!(reference.do_step(0.0, 0.1), fmi2OK);
+    let (full, feed) = (FULL.get(), FEEDTHROUGH.get());
+
+    // The master's exchange: the state, the new input, the feedthrough output.
+    let (_, xv) = f.get_real(&[r.x, r.v]);
+    assert_eq!(f.set_real(&[r.f], &[3.0]), fmi2OK);
+    let a = f.real(r.a);
+    assert_eq!((FULL.get(), FEEDTHROUGH.get()), (full, feed + 1), "a alone");
+    assert_eq!(reference.set_real(&[r.f], &[3.0]), fmi2OK);
+    let (_, expected) = reference.get_real(&[r.x, r.v, r.a]);
+    assert_eq!([xv[0], xv[1], a], [expected[0], expected[1], expected[2]]);
+
+    // After a step the state outputs are not current: everything (the
+    // counters are shared with the reference, which counted its own get).
+    assert_eq!(f.do_step(0.1, 0.1), fmi2OK);
+    let (full, feed) = (FULL.get(), FEEDTHROUGH.get());
+    f.real(r.a);
+    assert_eq!((FULL.get(), FEEDTHROUGH.get()), (full + 1, feed));
+    // A tunable parameter may change every output: everything again.
+    assert_eq!(f.set_real(&[r.k], &[5.0]), fmi2OK);
+    f.real(r.a);
+    assert_eq!((FULL.get(), FEEDTHROUGH.get()), (full + 2, feed));
 }
