@@ -1,9 +1,18 @@
-//! Dormand-Prince 5(4) integrator with error control, allocation-free.
+//! The plant's explicit Runge-Kutta integrators, allocation-free.
 //!
-//! Used by the plant: the step is chosen from the local error estimate of the
-//! embedded 4th-order solution, so the plant stays accurate and stable for any
-//! communication step a master chooses (the smooth Coulomb friction makes the
-//! system stiff near rest; the controller then simply takes smaller steps).
+//! - [`integrate_kutta32`]: Kutta's third-order method with error control,
+//!   the embedded second-order midpoint solution as estimate (the plant's
+//!   default). Three evaluations per step, the cost of the fixed-step method
+//!   whenever the tolerance accepts the whole communication step.
+//! - [`integrate`] / [`integrate_from`]: Dormand-Prince 5(4) with error
+//!   control, seven evaluations per step (six with FSAL).
+//! - [`integrate_kutta3`]: Kutta's third-order method in fixed substeps.
+//!
+//! With error control the step is chosen from the local error estimate, so
+//! the plant stays accurate and stable for any communication step a master
+//! chooses (the smooth Coulomb friction makes the system stiff near rest;
+//! the control then simply takes smaller steps). Both error-controlled
+//! methods share one step-size control (`integrate_adaptive`).
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -129,6 +138,168 @@ pub fn integrate_from<const N: usize, E, F>(
 where
     F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
 {
+    integrate_adaptive::<DormandPrince, N, E, F>(f, t0, t1, y0, dy0, tolerance, step, stats)
+}
+
+/// Integrates y' = f(t, y) from `t0` to `t1` with Kutta's third-order method
+/// and error control, and returns y(t1). `dy0` and `step` as for
+/// [`integrate_from`].
+///
+/// The error estimate is the difference to the embedded second-order
+/// midpoint solution y + h k2, which costs no evaluation: a step takes three
+/// evaluations (two when `dy0` is known), like [`integrate_kutta3`], and a
+/// step that meets the tolerance gives the same bits as [`integrate_kutta3`]'s
+/// substep of the same size. The method is not "first same as last": after
+/// an accepted substep inside the interval the next one evaluates its start.
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_kutta32<const N: usize, E, F>(
+    f: F,
+    t0: f64,
+    t1: f64,
+    y0: &SVector<f64, N>,
+    dy0: Option<&SVector<f64, N>>,
+    tolerance: &Tolerance,
+    step: &mut f64,
+    stats: &mut Statistics,
+) -> Result<SVector<f64, N>, IntegrationError<E>>
+where
+    F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+{
+    integrate_adaptive::<Kutta32, N, E, F>(f, t0, t1, y0, dy0, tolerance, step, stats)
+}
+
+/// One tried step of an embedded pair.
+struct Trial<const N: usize> {
+    /// The higher-order solution at the end of the step.
+    y: SVector<f64, N>,
+    /// Its estimated local error (difference to the embedded solution).
+    error: SVector<f64, N>,
+    /// f at the end of the step, when the method evaluates it anyway.
+    end_derivative: Option<SVector<f64, N>>,
+}
+
+/// An explicit Runge-Kutta method with an embedded error estimate.
+trait EmbeddedPair {
+    /// -1 / (q + 1) for an error estimate of order q + 1 in h: the step
+    /// factor is 0.9 norm^EXPONENT.
+    const EXPONENT: f64;
+
+    /// One step of size `h` from (t, y) with k1 = f(t, y), landing at `t_new`.
+    fn trial<const N: usize, E>(
+        rhs: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>,
+        t: f64,
+        y: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+        t_new: f64,
+    ) -> Result<Trial<N>, IntegrationError<E>>;
+}
+
+/// Dormand-Prince 5(4), first same as last.
+struct DormandPrince;
+
+impl EmbeddedPair for DormandPrince {
+    const EXPONENT: f64 = -0.2;
+
+    #[inline(always)]
+    fn trial<const N: usize, E>(
+        rhs: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>,
+        t: f64,
+        y: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+        t_new: f64,
+    ) -> Result<Trial<N>, IntegrationError<E>> {
+        let k1 = *k1;
+        let k2 = rhs(t + C2 * h, &(y + k1 * (A21 * h)))?;
+        let k3 = rhs(t + C3 * h, &(y + (k1 * A31 + k2 * A32) * h))?;
+        let k4 = rhs(t + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h))?;
+        let k5 = rhs(
+            t + C5 * h,
+            &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h),
+        )?;
+        let k6 = rhs(
+            t + h,
+            &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h),
+        )?;
+        let y_new = y + (k1 * B1 + k3 * B3 + k4 * B4 + k5 * B5 + k6 * B6) * h;
+        let k7 = rhs(t_new, &y_new)?;
+        let error = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
+        Ok(Trial {
+            y: y_new,
+            error,
+            end_derivative: Some(k7),
+        })
+    }
+}
+
+/// Kutta's third-order method with the midpoint method as embedded
+/// second-order solution.
+struct Kutta32;
+
+impl EmbeddedPair for Kutta32 {
+    const EXPONENT: f64 = -1.0 / 3.0;
+
+    #[inline(always)]
+    fn trial<const N: usize, E>(
+        rhs: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>,
+        t: f64,
+        y: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+        _t_new: f64,
+    ) -> Result<Trial<N>, IntegrationError<E>> {
+        let (k2, k3) = kutta3_stages(rhs, t, y, k1, h)?;
+        Ok(Trial {
+            y: y + kutta3_increment(k1, &k2, &k3, h),
+            // y3 - (y + h k2) = h/6 (k1 - 2 k2 + k3)
+            error: (k1 - k2 * 2.0 + k3) * (h / 6.0),
+            end_derivative: None,
+        })
+    }
+}
+
+/// The second and third stages of Kutta's method from (t, y) with k1.
+#[inline(always)]
+fn kutta3_stages<const N: usize, E>(
+    rhs: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>,
+    t: f64,
+    y: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    h: f64,
+) -> Result<(SVector<f64, N>, SVector<f64, N>), IntegrationError<E>> {
+    let k2 = rhs(t + 0.5 * h, &(y + k1 * (0.5 * h)))?;
+    let k3 = rhs(t + h, &(y + (k2 * 2.0 - k1) * h))?;
+    Ok((k2, k3))
+}
+
+/// Kutta's third-order increment h/6 (k1 + 4 k2 + k3).
+#[inline(always)]
+fn kutta3_increment<const N: usize>(
+    k1: &SVector<f64, N>,
+    k2: &SVector<f64, N>,
+    k3: &SVector<f64, N>,
+    h: f64,
+) -> SVector<f64, N> {
+    (k1 + k2 * 4.0 + k3) * (h / 6.0)
+}
+
+/// The step-size control shared by the embedded pairs.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn integrate_adaptive<P: EmbeddedPair, const N: usize, E, F>(
+    f: F,
+    t0: f64,
+    t1: f64,
+    y0: &SVector<f64, N>,
+    dy0: Option<&SVector<f64, N>>,
+    tolerance: &Tolerance,
+    step: &mut f64,
+    stats: &mut Statistics,
+) -> Result<SVector<f64, N>, IntegrationError<E>>
+where
+    F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+{
     let mut rhs = tag_time(f);
     let span = t1 - t0;
     let mut t = t0;
@@ -150,24 +321,10 @@ where
         // Land exactly on t1, and avoid a sliver of a last step.
         let last = h >= remaining * (1.0 - 1e-12) || remaining - h < 1e-3 * h;
         let h_try = if last { remaining } else { h };
-        let k2 = rhs(t + C2 * h_try, &(y + k1 * (A21 * h_try)))?;
-        let k3 = rhs(t + C3 * h_try, &(y + (k1 * A31 + k2 * A32) * h_try))?;
-        let k4 = rhs(
-            t + C4 * h_try,
-            &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h_try),
-        )?;
-        let k5 = rhs(
-            t + C5 * h_try,
-            &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h_try),
-        )?;
-        let k6 = rhs(
-            t + h_try,
-            &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h_try),
-        )?;
-        let y_new = y + (k1 * B1 + k3 * B3 + k4 * B4 + k5 * B5 + k6 * B6) * h_try;
         let t_new = if last { t1 } else { t + h_try };
-        let k7 = rhs(t_new, &y_new)?;
-        let error = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h_try;
+        let trial = P::trial(&mut rhs, t, &y, &k1, h_try, t_new)?;
+        let y_new = trial.y;
+        let error = trial.error;
         let mut sum = 0.0;
         for i in 0..N {
             let scale = tolerance.absolute + tolerance.relative * y[i].abs().max(y_new[i].abs());
@@ -181,11 +338,10 @@ where
             stats.accepted += 1;
             t = t_new;
             y = y_new;
-            k1 = k7; // first same as last
             let factor = if norm == 0.0 {
                 5.0
             } else {
-                (0.9 * norm.powf(-0.2)).clamp(0.2, 5.0)
+                (0.9 * norm.powf(P::EXPONENT)).clamp(0.2, 5.0)
             };
             let proposal = h_try * factor;
             if last {
@@ -197,10 +353,14 @@ where
                 *step = if h_try < h { h.max(proposal) } else { proposal };
                 return Ok(y);
             }
+            k1 = match trial.end_derivative {
+                Some(k) => k, // first same as last
+                None => rhs(t, &y)?,
+            };
             h = proposal;
         } else {
             stats.rejected += 1;
-            h = h_try * (0.9 * norm.powf(-0.2)).max(0.2);
+            h = h_try * (0.9 * norm.powf(P::EXPONENT)).max(0.2);
         }
         if h <= 1e-14 * t.abs().max(1.0) {
             return Err(IntegrationError::StepSizeUnderflow { time: t, step: h });
@@ -253,9 +413,8 @@ where
             (0, Some(d)) => *d,
             _ => rhs(t, &y)?,
         };
-        let k2 = rhs(t + 0.5 * h, &(y + k1 * (0.5 * h)))?;
-        let k3 = rhs(t + h, &(y + (k2 * 2.0 - k1) * h))?;
-        y += (k1 + k2 * 4.0 + k3) * (h / 6.0);
+        let (k2, k3) = kutta3_stages(&mut rhs, t, &y, &k1, h)?;
+        y += kutta3_increment(&k1, &k2, &k3, h);
         stats.accepted += 1;
     }
     if !y.iter().all(|v| v.is_finite()) {

@@ -12,7 +12,9 @@ use serde::{Deserialize, Serialize};
 use crate::control::{validate_known_model, ControlError};
 use crate::dynamics::{forward_acceleration, forward_dynamics_with_speeds, DynamicsError};
 use crate::kinematics::{orientation_margin, winch_angles, CableState, FrameBounds};
-use crate::ode::{integrate_from, integrate_kutta3, IntegrationError, Statistics, Tolerance};
+use crate::ode::{
+    integrate_from, integrate_kutta3, integrate_kutta32, IntegrationError, Statistics, Tolerance,
+};
 use crate::preset::{CableVector, InertialParameters, RobotParameters};
 
 /// State of the integrator: \[x; x_dot\].
@@ -43,7 +45,8 @@ pub struct PlantConfig {
     pub pose_start: Vector6<f64>,
     /// Initial pose rates \[m/s, rad/s\].
     pub velocity_start: Vector6<f64>,
-    /// Error tolerances of the integrator (used by [`Solver::DormandPrince`]).
+    /// Error tolerances of the integrator (used by [`Solver::Kutta32`] and
+    /// [`Solver::DormandPrince`]).
     pub tolerance: Tolerance,
     /// How a step is integrated.
     pub solver: Solver,
@@ -64,6 +67,11 @@ pub enum Solver {
         /// Largest substep \[s\].
         max_step: f64,
     },
+    /// Kutta's third-order Runge-Kutta with error control (`tolerance`), the
+    /// embedded midpoint solution as error estimate: three right-hand sides
+    /// per substep (two when the master read the outputs first), and a step
+    /// the tolerance accepts whole is [`Solver::Kutta3`]'s step to the bit.
+    Kutta32,
 }
 
 /// Smallest `max_step` \[s\] [`Plant::new`] accepts for [`Solver::Kutta3`].
@@ -675,6 +683,16 @@ impl Plant {
                 Solver::Kutta3 { max_step } => {
                     integrate_kutta3(rhs, t, cut, &state, start.as_ref(), max_step, &mut stats)
                 }
+                Solver::Kutta32 => integrate_kutta32(
+                    rhs,
+                    t,
+                    cut,
+                    &state,
+                    start.as_ref(),
+                    &self.config.tolerance,
+                    &mut step_hint,
+                    &mut stats,
+                ),
             };
             state = integrated.map_err(|e| match e {
                 IntegrationError::RightHandSide { source, .. } => source,
@@ -722,8 +740,12 @@ mod tests {
         }
     }
 
-    fn solvers() -> [Solver; 2] {
-        [Solver::DormandPrince, Solver::Kutta3 { max_step: H }]
+    fn solvers() -> [Solver; 3] {
+        [
+            Solver::DormandPrince,
+            Solver::Kutta3 { max_step: H },
+            Solver::Kutta32,
+        ]
     }
 
     /// Torques that hold the platform, plus a push that makes it move.

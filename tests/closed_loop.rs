@@ -134,6 +134,11 @@ fn overestimated_mass_lifts_then_the_estimate_falls() {
 fn first_segment(solver: Solver, steps: usize) -> Vec<Vector6<f64>> {
     let mut plant = plant_config();
     plant.solver = solver;
+    first_segment_of(plant, steps)
+}
+
+/// [`first_segment`] for any plant configuration.
+fn first_segment_of(plant: PlantConfig, steps: usize) -> Vec<Vector6<f64>> {
     let mut controller = controller_config(true_parameters());
     controller.trajectory = cogiro_trajectory();
     let mut lp = ClosedLoop::new(plant, controller, 0.0).unwrap();
@@ -146,6 +151,13 @@ fn first_segment(solver: Solver, steps: usize) -> Vec<Vector6<f64>> {
         .collect()
 }
 
+fn largest_difference(a: &[Vector6<f64>], b: &[Vector6<f64>]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(a, b)| (a - b).amax())
+        .fold(0.0, f64::max)
+}
+
 #[test]
 fn fixed_step_solver_follows_the_error_controlled_one() {
     // 4 s, starting from rest and accelerating towards x1: stiff friction near
@@ -153,11 +165,7 @@ fn fixed_step_solver_follows_the_error_controlled_one() {
     let steps = 4000;
     let reference = first_segment(Solver::DormandPrince, steps);
     let fixed = first_segment(Solver::Kutta3 { max_step: 1e-3 }, steps);
-    let worst = reference
-        .iter()
-        .zip(&fixed)
-        .map(|(a, b)| (a - b).amax())
-        .fold(0.0, f64::max);
+    let worst = largest_difference(&reference, &fixed);
     let moved = (reference[steps - 1] - reference[0])
         .fixed_rows::<3>(0)
         .norm();
@@ -169,6 +177,47 @@ fn fixed_step_solver_follows_the_error_controlled_one() {
         "RK3 at 1 ms drifts {worst:e} from Dormand-Prince"
     );
     assert!(worst > 0.0, "the two solvers cannot agree to the last bit");
+}
+
+#[test]
+fn error_controlled_rk3_follows_dormand_prince_and_a_stiffer_friction() {
+    // The plant FMU's default: Kutta 3(2) at tolerance 1e-6 / 1e-6.
+    let loose = Tolerance {
+        relative: 1e-6,
+        absolute: 1e-6,
+    };
+    let steps = 4000;
+    let reference = first_segment(Solver::DormandPrince, steps);
+    let mut plant = plant_config();
+    plant.solver = Solver::Kutta32;
+    plant.tolerance = loose;
+    let kutta32 = first_segment_of(plant.clone(), steps);
+    let worst = largest_difference(&reference, &kutta32);
+    println!("Kutta 3(2): largest pose difference {worst:e}");
+    // Observed 8.3e-7 m (RK3 at 1 ms: 9.1e-7 m; the tolerance accepts most
+    // 1 ms steps whole).
+    assert!(
+        worst < 5e-6,
+        "Kutta 3(2) drifts {worst:e} from Dormand-Prince"
+    );
+    assert!(worst > 0.0);
+
+    // Ten times sharper Coulomb friction: winch time constant about 0.07 ms,
+    // so the fixed step is refused at 1 ms, while the error control stays
+    // stable and close to Dormand-Prince by shortening its substeps.
+    plant.robot.friction_speed = 0.005;
+    let mut fixed = plant.clone();
+    fixed.solver = Solver::Kutta3 { max_step: 1e-3 };
+    assert!(cogiro::plant::Plant::new(fixed).is_err());
+    let steps = 1000;
+    let stiff = first_segment_of(plant.clone(), steps);
+    plant.solver = Solver::DormandPrince;
+    plant.tolerance = plant_config().tolerance;
+    let stiff_reference = first_segment_of(plant, steps);
+    let worst = largest_difference(&stiff_reference, &stiff);
+    println!("Kutta 3(2), friction_speed 0.005: largest pose difference {worst:e}");
+    // Observed 7.7e-9 m: with 1 ms substeps (|h lambda| ~ 35) it would blow up.
+    assert!(worst < 5e-6, "{worst:e}");
 }
 
 #[test]
