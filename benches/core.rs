@@ -93,6 +93,21 @@ fn bench(c: &mut Criterion) {
                 .unwrap()
         })
     });
+    // The plant FMU's default: Kutta 3(2) at its default tolerance.
+    let mut config = plant.config().clone();
+    config.solver = Solver::Kutta32;
+    config.tolerance = Tolerance {
+        relative: 1e-6,
+        absolute: 1e-6,
+    };
+    let mut kutta32 = Plant::new(config).unwrap();
+    c.bench_function("plant_step_1ms_at_rest_kutta32", |b| {
+        b.iter(|| {
+            kutta32
+                .step(black_box(&holding), &Vector6::zeros(), 1e-3)
+                .unwrap()
+        })
+    });
 }
 
 criterion_group!(benches, bench);

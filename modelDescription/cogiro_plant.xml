@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo cable-driven parallel robot (plant)" guid="{d64690d6-c320-df2c-c442-3d7320497781}" description="CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo cable-driven parallel robot (plant)" guid="{5e059845-58f5-a988-f608-6fc05006d7ff}" description="CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="cogiro_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -56,7 +56,7 @@
     <Category name="logStatusFatal" description="Log messages with status fmi2Fatal"/>
     <Category name="logAll" description="Log all messages (debug)"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="108.30885286770429" tolerance="1e-8" stepSize="0.001"/>
+  <DefaultExperiment startTime="0.0" stopTime="108.30885286770429" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="torque[1]" valueReference="0" description="Motor torque, positive when winding the cable in (at rest without friction torque = r tension)" causality="input" variability="continuous">
       <Real start="6.597694283133789" unit="N.m"/>
@@ -415,11 +415,11 @@
     <ScalarVariable name="friction_speed" valueReference="118" description="Coulomb friction regularisation: sign(q_dot) is replaced by tanh(q_dot / friction_speed)" causality="parameter" variability="fixed">
       <Real start="0.05" unit="rad/s" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tolerance" valueReference="119" description="Relative error tolerance of the plant's Dormand-Prince 5(4) integrator" causality="parameter" variability="fixed">
-      <Real start="1e-8" min="0.0"/>
+    <ScalarVariable name="tolerance" valueReference="119" description="Relative error tolerance of the plant's error-controlled integrators (solver = 1 or 3)" causality="parameter" variability="fixed">
+      <Real start="1e-6" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="absolute_tolerance" valueReference="120" description="Absolute error tolerance of the integrator, on pose [m, rad] and rates [m/s, rad/s]" causality="parameter" variability="fixed">
-      <Real start="1e-9" min="0.0"/>
+      <Real start="1e-6" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_start[1]" valueReference="121" description="Initial pose (x)" causality="parameter" variability="fixed">
       <Real start="0.0" unit="m"/>
@@ -637,11 +637,17 @@
     <ScalarVariable name="payload_attached" valueReference="192" description="Whether the payload is on the platform" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="193" description="Integrator: 1 = Dormand-Prince 5(4) with error control (tolerance, absolute_tolerance); 2 = Kutta's 3rd-order Runge-Kutta in fixed substeps of at most max_step (faster, no error control)" causality="parameter" variability="fixed">
-      <Integer start="1"/>
+    <ScalarVariable name="solver" valueReference="193" description="Integrator: 1 = Dormand-Prince 5(4) with error control (tolerance, absolute_tolerance); 2 = Kutta's 3rd-order Runge-Kutta in fixed substeps of at most max_step (no error control); 3 = Kutta's 3rd-order Runge-Kutta with error control (tolerance, absolute_tolerance), the midpoint solution as estimate (default)" causality="parameter" variability="fixed">
+      <Integer start="3"/>
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="194" description="Largest substep of the fixed-step integrator (solver = 2): from 1e-6 s up to its stability limit, about 1.3 ms for Table 3's winches" causality="parameter" variability="fixed">
       <Real start="0.001" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="integrator_steps" valueReference="195" description="Substeps the integrator accepted since initialization (saturates at 2^31 - 1)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="integrator_rejected_steps" valueReference="196" description="Substeps the error control rejected and retried shorter since initialization (solver = 1 or 3)" causality="output" variability="discrete">
+      <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -706,6 +712,8 @@
       <Unknown index="191" dependencies=""/>
       <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="193" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="134"/>
@@ -768,6 +776,8 @@
       <Unknown index="191"/>
       <Unknown index="192"/>
       <Unknown index="193"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Times the whole Case B run (trajectory + 2 s at 1 ms, tuned gains) through
 # the Rust master and both FMUs (master/benches/case_b.rs, release), then the
-# same run through the fmpy master, each with the plant's two solvers
-# (solver = 1: Dormand-Prince 5(4), the default; solver = 2: RK3, 1 ms).
+# same run through the fmpy master, each with the plant's three solvers
+# (solver = 3: Kutta 3(2) with error control, the default; solver = 1:
+# Dormand-Prince 5(4); solver = 2: RK3 in fixed 1 ms substeps), at the FMU's
+# default tolerance.
 # On a CPU of level x86-64-v3 (AVX2, FMA, BMI2, MOVBE), also the Rust master
 # with FMUs built for that level (fmu-packager --target-cpu x86-64-v3, into
 # build/fmus-x86-64-v3), after checking that they give the same results bit
@@ -47,9 +49,9 @@ else
 fi
 if [ -f scripts/cosim_fmpy.py ] && [ -x .venv/bin/python ]; then
   # Same work as the Rust master's (cosim case-b): Case B, tuned gains, 1 ms,
-  # the 16 summary inputs read at every step, the 98 recorded variables every
-  # 10th step, in memory, no CSV; for both plant solvers.
-  for solver in 1 2; do
+  # the 16 summary inputs read at every step, the 100 recorded variables every
+  # 10th step, in memory, no CSV; for the three plant solvers.
+  for solver in 3 1 2; do
     echo "== fmpy master (scripts/cosim_fmpy.py case-b --preset tuned --set plant.solver=$solver, whole run)"
     start=$(date +%s.%N)
     line=$(.venv/bin/python scripts/cosim_fmpy.py case-b --preset tuned -q --set plant.solver=$solver 2>&1 >/dev/null | grep '^simulated')

@@ -322,7 +322,8 @@ class _Readout:
 #: The variables ``cosim case-a/case-b`` records (the Rust master's ``scenario::RECORDED``).
 RECORDED = [
     "plant.pose", "plant.velocity", "plant.tension", "plant.slack_cables",
-    "plant.payload_attached", "controller.torque", "controller.tension_command",
+    "plant.payload_attached", "plant.integrator_steps", "plant.integrator_rejected_steps",
+    "controller.torque", "controller.tension_command",
     "controller.pose_desired", "controller.velocity_desired", "controller.tracking_error",
     "controller.sliding_variable", "controller.chi_hat", "controller.tension_status",
     "controller.wrench_residual",

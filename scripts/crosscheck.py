@@ -107,8 +107,12 @@ def make_reference(stop=REF_STOP, step=REF_STEP, every=REF_EVERY, case="b", out_
             rows = np.append(rows, len(t) - 1)
         _write(d / f"{model}_ref.csv", ["time"] + [c.split(".", 1)[1] for c in out_cols],
                np.column_stack([t[rows]] + [res[c][rows] for c in out_cols]))
+        # The plant's default tolerance, which the closed loop ran with (the
+        # plant takes it from its parameters, not from the master; the
+        # controller integrates nothing).
+        rel_tol = read_model_description(str(PLANT_FMU)).defaultExperiment.tolerance
         (d / f"{model}_ref.opt").write_text(
-            f"StartTime, 0.0\nStopTime, {stop!r}\nStepSize, {step!r}\nRelTol, 1e-8\n")
+            f"StartTime, 0.0\nStopTime, {stop!r}\nStepSize, {step!r}\nRelTol, {rel_tol}\n")
         written += [d / f"{model}_in.csv", d / f"{model}_ref.csv", d / f"{model}_ref.opt"]
     return written
 

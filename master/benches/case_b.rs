@@ -45,8 +45,9 @@ fn main() {
         }
     }
     let configurations = [
-        ("plant solver 1 (Dormand-Prince 5(4), default)", None),
-        ("plant solver 2 (RK3, 1 ms substeps)", Some("2")),
+        ("plant solver 3 (Kutta 3(2), error control, default)", None),
+        ("plant solver 1 (Dormand-Prince 5(4))", Some("1")),
+        ("plant solver 2 (RK3, fixed 1 ms substeps)", Some("2")),
     ];
     for (label, solver) in configurations {
         let mut s = s.clone();

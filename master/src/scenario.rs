@@ -33,13 +33,15 @@ use crate::summary::{Point, RowLayout, RunInfo, Summary, SummaryBuilder, INPUTS}
 use crate::system::{FmuOptions, StepInfo, System};
 
 /// The variables recorded (arrays expanded), in this order after `time`: what
-/// the summary and the paper's figures need.
+/// the summary and the paper's figures need, and the plant integrator's work.
 pub const RECORDED: &[&str] = &[
     "plant.pose",
     "plant.velocity",
     "plant.tension",
     "plant.slack_cables",
     "plant.payload_attached",
+    "plant.integrator_steps",
+    "plant.integrator_rejected_steps",
     "controller.torque",
     "controller.tension_command",
     "controller.pose_desired",

@@ -89,11 +89,7 @@ fn compare(
         .map(|(name, value)| (VarRef::new("plant", *name), value.to_string()))
         .collect();
     let sys = scenario::build(&s).unwrap();
-    let tolerance = Tolerance {
-        relative: plant_start(&sys, "tolerance"),
-        absolute: plant_start(&sys, "absolute_tolerance"),
-    };
-    // The solver as the FMU's start values (and the sets above) choose it.
+    // The integrator as the FMU's start values (and the sets above) choose it.
     let set_or_start = |name: &str| -> f64 {
         plant_sets
             .iter()
@@ -101,11 +97,16 @@ fn compare(
             .map(|(_, v)| v.parse().unwrap())
             .unwrap_or_else(|| plant_start(&sys, name))
     };
+    let tolerance = Tolerance {
+        relative: set_or_start("tolerance"),
+        absolute: set_or_start("absolute_tolerance"),
+    };
     let solver = match set_or_start("solver") as i32 {
         1 => Solver::DormandPrince,
         2 => Solver::Kutta3 {
             max_step: set_or_start("max_step"),
         },
+        3 => Solver::Kutta32,
         other => panic!("unknown solver {other}"),
     };
     drop(sys);
@@ -190,6 +191,21 @@ fn case_b_tuned_equals_library() {
 fn case_a_paper_20s_equals_library() {
     let (pos, ang, n) = compare(Case::A, GainPreset::Paper, Some(20.0), &[]);
     assert_eq!(n, 20_001);
+    assert!(pos <= 1e-9, "position differs by {pos} m");
+    assert!(ang <= 1e-9, "angles differ by {ang} rad");
+}
+
+#[test]
+fn case_b_tuned_dormand_prince_equals_library() {
+    // The plant's Dormand-Prince solver chosen through its parameters, at
+    // the tolerance of a reference run.
+    let sets = [
+        ("solver", "1"),
+        ("tolerance", "1e-8"),
+        ("absolute_tolerance", "1e-9"),
+    ];
+    let (pos, ang, n) = compare(Case::B, GainPreset::Tuned, None, &sets);
+    assert!(n > 100_000);
     assert!(pos <= 1e-9, "position differs by {pos} m");
     assert!(ang <= 1e-9, "angles differ by {ang} rad");
 }

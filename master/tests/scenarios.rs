@@ -92,6 +92,24 @@ fn case_b_tuned() {
         assert!(r <= 2.0, "{s}");
         assert!(c.window_end - c.time >= 2.0 - 1e-9, "{s}");
     }
+    // The plant's default integrator, Kutta 3(2) at its default tolerance,
+    // takes the 1 ms step whole almost everywhere: the cost of the fixed
+    // step, with error control (observed 109 238 accepted, 134 rejected
+    // for 108 310 steps, two of them split at the payload instants).
+    let work = |name: &str| *res.recorder.column(name).unwrap().last().unwrap();
+    let (accepted, rejected) = (
+        work("plant.integrator_steps"),
+        work("plant.integrator_rejected_steps"),
+    );
+    let steps = (s.points - 1) as f64;
+    assert!(
+        accepted >= steps + 2.0,
+        "{accepted} substeps for {steps} steps"
+    );
+    assert!(
+        accepted + rejected <= 1.02 * steps,
+        "{accepted} accepted and {rejected} rejected substeps for {steps} steps"
+    );
     // The payload flag of the plant follows the schedule.
     let attached = res.recorder.column("plant.payload_attached").unwrap();
     let time = res.recorder.time();

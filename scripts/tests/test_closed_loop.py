@@ -64,7 +64,7 @@ def test_cli(fmus, tmp_path):
     assert r.returncode == 0, r.stderr
     assert "real time" in r.stderr and "wall" in r.stderr and "max position error" in r.stderr
     res = read_csv(out)
-    assert res.data.shape == (51, 99)
+    assert res.data.shape == (51, 101)
     assert np.allclose(res.time, np.arange(51) * 0.01, rtol=0, atol=1e-12)
     # Every output at every point.
     r = subprocess.run([sys.executable, str(ROOT / "scripts" / "cosim_fmpy.py"), "case-a",
@@ -72,7 +72,7 @@ def test_cli(fmus, tmp_path):
                         "--csv-every", "1", "--all-outputs"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     full = read_csv(out)
-    assert full.data.shape == (501, 137)
+    assert full.data.shape == (501, 139)
     # The default rows are every 10th row of the full run, RECORDED columns.
     cols = [full.columns.index(c) for c in res.columns]
     assert np.array_equal(full.data[::10][:, cols], res.data)

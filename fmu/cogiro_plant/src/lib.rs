@@ -29,15 +29,22 @@ use serde::{Deserialize, Serialize};
 /// The model identifier: the binary is `binaries/linux64/cogiro_plant.so`.
 pub const MODEL_IDENTIFIER: &str = "cogiro_plant";
 
-/// Default relative tolerance of the plant's integrator.
-pub const DEFAULT_TOLERANCE: f64 = 1e-8;
+/// Default relative tolerance of the plant's integrator. Chosen for the
+/// default solver: 1 um (or 1 urad, 1 um/s) per step on the estimate of the
+/// embedded second-order solution lets Kutta 3(2) take the 1 ms
+/// communication step whole (Case B: 1.008 substeps per ms), and the
+/// third-order solution it keeps stays within 0.4 um of a Dormand-Prince
+/// reference at 1e-10 (docs/model.md, section 5).
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 /// Default absolute tolerance of the plant's integrator \[m, rad, m/s, rad/s\].
-pub const DEFAULT_ABSOLUTE_TOLERANCE: f64 = 1e-9;
+pub const DEFAULT_ABSOLUTE_TOLERANCE: f64 = 1e-6;
 
-/// `solver` = 1: Dormand-Prince 5(4) with error control (the default).
+/// `solver` = 1: Dormand-Prince 5(4) with error control.
 pub const SOLVER_DORMAND_PRINCE: i32 = 1;
 /// `solver` = 2: Kutta's third-order Runge-Kutta in fixed substeps.
 pub const SOLVER_KUTTA3: i32 = 2;
+/// `solver` = 3: Kutta's third-order Runge-Kutta with error control (the default).
+pub const SOLVER_KUTTA32: i32 = 3;
 /// Default `max_step` of the fixed-step solver \[s\].
 pub const DEFAULT_MAX_STEP: f64 = 1e-3;
 
@@ -71,6 +78,8 @@ pub struct Vrs {
     pub winch_speed: VrRange,
     pub slack_cables: u32,
     pub payload_attached: u32,
+    pub integrator_steps: u32,
+    pub integrator_rejected_steps: u32,
 }
 
 /// The default payload schedule: attach at x3, release at x6 (the paper's Case B).
@@ -179,7 +188,7 @@ fn build_layout() -> (VariableTable, Vrs) {
         Var::real("tolerance", Parameter, Fixed)
             .start(DEFAULT_TOLERANCE)
             .min(0.0)
-            .description("Relative error tolerance of the plant's Dormand-Prince 5(4) integrator"),
+            .description("Relative error tolerance of the plant's error-controlled integrators (solver = 1 or 3)"),
     );
     let absolute_tolerance = t.add(
         Var::real("absolute_tolerance", Parameter, Fixed)
@@ -288,8 +297,8 @@ fn build_layout() -> (VariableTable, Vrs) {
     // references above stay as they were.
     let solver = t.add(
         Var::integer("solver", Parameter, Fixed)
-            .start(SOLVER_DORMAND_PRINCE)
-            .description("Integrator: 1 = Dormand-Prince 5(4) with error control (tolerance, absolute_tolerance); 2 = Kutta's 3rd-order Runge-Kutta in fixed substeps of at most max_step (faster, no error control)"),
+            .start(SOLVER_KUTTA32)
+            .description("Integrator: 1 = Dormand-Prince 5(4) with error control (tolerance, absolute_tolerance); 2 = Kutta's 3rd-order Runge-Kutta in fixed substeps of at most max_step (no error control); 3 = Kutta's 3rd-order Runge-Kutta with error control (tolerance, absolute_tolerance), the midpoint solution as estimate (default)"),
     );
     let max_step = t.add(
         Var::real("max_step", Parameter, Fixed)
@@ -297,6 +306,19 @@ fn build_layout() -> (VariableTable, Vrs) {
             .min(0.0)
             .unit("s")
             .description("Largest substep of the fixed-step integrator (solver = 2): from 1e-6 s up to its stability limit, about 1.3 ms for Table 3's winches"),
+    );
+    // The integrator's work, for choosing a solver and a tolerance.
+    let integrator_steps = t.add(
+        Var::integer("integrator_steps", Output, Discrete)
+            .no_feedthrough()
+            .description(
+                "Substeps the integrator accepted since initialization (saturates at 2^31 - 1)",
+            ),
+    );
+    let integrator_rejected_steps = t.add(
+        Var::integer("integrator_rejected_steps", Output, Discrete)
+            .no_feedthrough()
+            .description("Substeps the error control rejected and retried shorter since initialization (solver = 1 or 3)"),
     );
     let vrs = Vrs {
         torque,
@@ -326,6 +348,8 @@ fn build_layout() -> (VariableTable, Vrs) {
         winch_speed,
         slack_cables,
         payload_attached,
+        integrator_steps,
+        integrator_rejected_steps,
     };
     (t, vrs)
 }
@@ -386,11 +410,12 @@ pub fn config_from_values(values: &Values) -> Result<PlantConfig, ModelError> {
         solver: match values.integer(r.solver) {
             SOLVER_DORMAND_PRINCE => Solver::DormandPrince,
             SOLVER_KUTTA3 => Solver::Kutta3 { max_step },
+            SOLVER_KUTTA32 => Solver::Kutta32,
             other => {
                 return Err(ModelError::bad_value(
                     "solver",
                     other,
-                    "must be 1 (Dormand-Prince 5(4)) or 2 (Kutta's RK3, fixed step)",
+                    "must be 1 (Dormand-Prince 5(4)), 2 (Kutta's RK3, fixed step) or 3 (Kutta's RK3 with error control)",
                 ))
             }
         },
@@ -447,6 +472,11 @@ impl PlantFmu {
     fn write_state_outputs(&self, values: &mut Values) {
         let attached = self.plant.payload_attached(self.plant.time());
         Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
+        let r = vrs();
+        let stats = self.plant.statistics();
+        let count = |n: u64| i32::try_from(n).unwrap_or(i32::MAX);
+        values.set_integer(r.integrator_steps, count(stats.accepted));
+        values.set_integer(r.integrator_rejected_steps, count(stats.rejected));
     }
 
     /// The outputs with direct feedthrough.

@@ -229,7 +229,7 @@ fn bad_solver_choices_are_refused_with_a_message() {
     // (solver, max_step, words of the message)
     let cases: &[(i32, f64, &[&str])] = &[
         (0, 1e-3, &["solver", "0"]),
-        (3, 1e-3, &["solver", "3"]),
+        (4, 1e-3, &["solver", "4"]),
         // Above RK3's stability limit for Table 3's winches (1.3 ms).
         (2, 5e-3, &["max_step", "0.005", "stability limit"]),
         (2, 1e-9, &["max_step", "1e-6"]),
@@ -253,10 +253,14 @@ fn bad_solver_choices_are_refused_with_a_message() {
             );
         }
     }
-    // And the fixed-step solver inside its limit initializes.
-    let i = RawInstance::new(&fmu, &b);
-    assert_eq!(i.setup(0.0), Status::Ok);
-    assert_eq!(i.enter_init(), Status::Ok);
-    assert_eq!(i.set_integers(&[solver], &[2]), Status::Ok);
-    assert!(i.exit_init().is_success(), "{:?}", i.messages());
+    // And every solver initializes: the fixed-step one inside its limit, and
+    // the error-controlled ones with a max_step they do not use.
+    for (choice, step) in [(1, 5e-3), (2, 1e-3), (3, 5e-3)] {
+        let i = RawInstance::new(&fmu, &b);
+        assert_eq!(i.setup(0.0), Status::Ok);
+        assert_eq!(i.enter_init(), Status::Ok);
+        assert_eq!(i.set_integers(&[solver], &[choice]), Status::Ok);
+        assert_eq!(i.set_reals(&[max_step], &[step]), Status::Ok);
+        assert!(i.exit_init().is_success(), "{choice}: {:?}", i.messages());
+    }
 }
