@@ -52,6 +52,7 @@ from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2Real, fmi2Integer, fmi2Boolean, fmi2ValueReference
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -64,6 +65,7 @@ __all__ = [
     "ClosedLoop",
     "RECORDED",
     "Result",
+    "RunStopped",
     "SUMMARY_INPUTS",
     "run_closed_loop",
     "load_preset",
@@ -222,6 +224,34 @@ def read_csv(path) -> Result:
     return Result(columns=header, data=data)
 
 
+class RunStopped(RuntimeError):
+    """An FMU stopped a run: ``call`` (``"fmi2DoStep"``, ``"fmi2GetReal"``, ...) on
+    ``instance`` (``"plant"``/``"controller"``) returned ``status`` (2 = fmi2Discard,
+    3 = fmi2Error, 4 = fmi2Fatal) at the communication point ``time`` [s].
+
+    ``result`` is the :class:`Result` of the run until then (the rows recorded,
+    the monitored points read, ``info["steps"]`` the steps done), as the Rust
+    master's ``Error::Stopped`` keeps them. The fmpy exception is ``__cause__``.
+    """
+
+    _STATUS = {2: "fmi2Discard", 3: "fmi2Error", 4: "fmi2Fatal", 5: "fmi2Pending"}
+
+    def __init__(self, instance: str, call: str, status: int, time: float, result: Result):
+        name = self._STATUS.get(status, f"status {status}")
+        super().__init__(f"{instance}: {call} returned {name} at t = {time}")
+        self.instance, self.call, self.status = instance, call, status
+        self.time, self.result = time, result
+
+
+class _CallFailed(Exception):
+    """An FMI call of the run failed (fmpy raised ``error``): which instance,
+    for :meth:`ClosedLoop.run` to turn into :class:`RunStopped`."""
+
+    def __init__(self, instance: str, error: FMICallException):
+        super().__init__(f"{instance}: {error}")
+        self.instance, self.error = instance, error
+
+
 # --------------------------------------------------------------------------
 # the master
 
@@ -275,8 +305,14 @@ class _Link:
 
     def transfer(self):
         s, d = self.src.fmu, self.dst.fmu
-        s.fmi2GetReal(s.component, self.svr, self.n, self.buf)
-        d.fmi2SetReal(d.component, self.dvr, self.n, self.buf)
+        try:
+            s.fmi2GetReal(s.component, self.svr, self.n, self.buf)
+        except FMICallException as e:
+            raise _CallFailed(self.src.name, e) from e
+        try:
+            d.fmi2SetReal(d.component, self.dvr, self.n, self.buf)
+        except FMICallException as e:
+            raise _CallFailed(self.dst.name, e) from e
 
 
 class _Readout:
@@ -300,7 +336,7 @@ class _Readout:
                 m = by_name[inst]
                 svs += [(m, v) for v in m.vars.expand(var)]
         self.columns = [f"{m.name}.{v.name}" for m, v in svs]
-        self.reads = []  # (fmu, get function name, vrs, n, buffer, column positions)
+        self.reads = []  # (instance, fmu, get function name, vrs, n, buffer, column positions)
         for m in members:
             for type_name, (ctype, get) in self._TYPES.items():
                 cols = [i for i, (mm, v) in enumerate(svs) if mm is m and v.type == type_name]
@@ -310,12 +346,16 @@ class _Readout:
                 where = cols
                 if cols == list(range(cols[0], cols[-1] + 1)):
                     where = slice(cols[0], cols[-1] + 1)  # contiguous: a cheaper copy
-                self.reads.append((m.fmu, get, vrs, len(cols), (ctype * len(cols))(), where))
+                self.reads.append((m.name, m.fmu, get, vrs, len(cols), (ctype * len(cols))(),
+                                   where))
 
     def read(self, row: np.ndarray):
         """Fill ``row`` (one value per column; Integer and Boolean as numbers)."""
-        for f, get, vrs, n, buf, where in self.reads:
-            getattr(f, get)(f.component, vrs, n, buf)
+        for name, f, get, vrs, n, buf, where in self.reads:
+            try:
+                getattr(f, get)(f.component, vrs, n, buf)
+            except FMICallException as e:
+                raise _CallFailed(name, e) from e
             row[where] = buf
 
 
@@ -407,6 +447,10 @@ class ClosedLoop:
         ``plant_params``/``controller_params``: extra start values (dicts),
         applied after the case and the preset. ``observer(k, t, loop)`` is
         called after initialization (k = 0) and after every step.
+
+        When an FMI call fails from the first exchange on (an ``fmi2DoStep``, a
+        get or a set), raises :class:`RunStopped` with what was recorded until
+        then; the instances stay usable for the next ``run``.
         """
         stop = self.default_stop() if stop is None else float(stop)
         h = float(step)
@@ -421,77 +465,109 @@ class ClosedLoop:
             "plant": {**_case_starts(case), **(plant_params or {})},
             "controller": {**load_preset(preset), **(controller_params or {})},
         }
+        total = _n_steps(start, stop, h)
+        recorded = _Readout(self.members, record)
+        data = np.empty((total // record_every + 2, 1 + len(recorded.columns)))
+        watched = _Readout(self.members, monitor) if monitor else None
+        mon = np.empty((total + 1, len(watched.columns))) if watched else None
+        # What is filled so far: a stopped run returns exactly that.
+        nrec = n_mon = steps = 0
+        t = start
+        initialized = False
+        bar = None
         wall0 = _time.perf_counter()
+
+        def result():
+            wall = _time.perf_counter() - wall0
+            return Result(
+                columns=["time"] + recorded.columns,
+                data=data[:nrec].copy(),
+                monitor=mon[:n_mon].copy() if watched else None,
+                monitor_columns=watched.columns if watched else [],
+                wall_time=wall,
+                info={"case": case, "preset": preset, "step": h, "stop": stop, "steps": steps,
+                      "real_time_factor": (t - start) / wall if wall > 0 else math.inf},
+            )
+
         for m in self.members:
             m.fmu.setupExperiment(tolerance=None, startTime=start, stopTime=stop)
             _set_values(m.fmu, m.vars, starts[m.name])
             m.fmu.enterInitializationMode()
-        self._exchange()
-        for m in self.members:
-            m.fmu.exitInitializationMode()
-        self._exchange()
-
-        total = _n_steps(start, stop, h)
-        n_rows = total // record_every + 2
-        recorded = _Readout(self.members, record)
-        data = np.empty((n_rows, 1 + len(recorded.columns)))
-        data[0, 0] = start
-        recorded.read(data[0, 1:])
-        nrec = 1
-        watched = _Readout(self.members, monitor) if monitor else None
-        mon = np.empty((total + 1, len(watched.columns))) if watched else None
-        if watched:
-            watched.read(mon[0])
-        if observer:
-            observer(0, start, self)
-        bar = None
-        if progress:
-            from tqdm import tqdm
-
-            bar = tqdm(total=total, unit="step", mininterval=0.5, leave=False)
-        pf, cf = p.fmu, c.fmu
-        p_step, c_step = pf.fmi2DoStep, cf.fmi2DoStep
-        pc, cc = pf.component, cf.component
-        t = start
-        exchange, read_row = self._exchange, recorded.read
-        read_monitor = watched.read if watched else None
-        for k in range(total):
-            t_next = stop if k + 1 == total else start + (k + 1) * h
-            hk = t_next - t
-            st = p_step(pc, t, hk, 1)
-            if st > 1:
-                raise RuntimeError(f"plant: fmi2DoStep returned status {st} at t = {t}")
-            st = c_step(cc, t, hk, 1)
-            if st > 1:
-                raise RuntimeError(f"controller: fmi2DoStep returned status {st} at t = {t}")
-            t = t_next
-            exchange()
-            if read_monitor:
-                read_monitor(mon[k + 1])
-            if (k + 1) % record_every == 0 or k + 1 == total:
-                row = data[nrec]
-                row[0] = t
-                read_row(row[1:])
-                nrec += 1
+        try:
+            self._exchange()
+            for m in self.members:
+                m.fmu.exitInitializationMode()
+            initialized = True
+            self._exchange()
+            data[0, 0] = start
+            recorded.read(data[0, 1:])
+            nrec = 1
+            if watched:
+                watched.read(mon[0])
+                n_mon = 1
             if observer:
-                observer(k + 1, t, self)
-            if bar is not None and (k & 63) == 63:
-                bar.update(64)
-        if bar is not None:
-            bar.close()
+                observer(0, start, self)
+            if progress:
+                from tqdm import tqdm
+
+                bar = tqdm(total=total, unit="step", mininterval=0.5, leave=False)
+            pf, cf = p.fmu, c.fmu
+            p_step, c_step = pf.fmi2DoStep, cf.fmi2DoStep
+            pc, cc = pf.component, cf.component
+            exchange, read_row = self._exchange, recorded.read
+            read_monitor = watched.read if watched else None
+            for k in range(total):
+                t_next = stop if k + 1 == total else start + (k + 1) * h
+                hk = t_next - t
+                # fmpy raises on a status above fmi2Warning (its return is then OK/Warning).
+                try:
+                    p_step(pc, t, hk, 1)
+                except FMICallException as e:
+                    raise _CallFailed(p.name, e) from e
+                try:
+                    c_step(cc, t, hk, 1)
+                except FMICallException as e:
+                    raise _CallFailed(c.name, e) from e
+                t = t_next
+                steps = k + 1
+                exchange()
+                if read_monitor:
+                    read_monitor(mon[n_mon])
+                    n_mon += 1
+                if steps % record_every == 0 or steps == total:
+                    row = data[nrec]
+                    row[0] = t
+                    read_row(row[1:])
+                    nrec += 1
+                if observer:
+                    observer(steps, t, self)
+                if bar is not None and (k & 63) == 63:
+                    bar.update(64)
+        except _CallFailed as failed:
+            stopped = RunStopped(failed.instance, failed.error.function, failed.error.status, t,
+                                 result())
+            if initialized:
+                self._terminate_after(failed.instance, failed.error.status, stopped)
+            raise stopped from failed.error
+        finally:
+            if bar is not None:
+                bar.close()
         for m in self.members:
             m.fmu.terminate()
-        wall = _time.perf_counter() - wall0
-        sim = t - start
-        return Result(
-            columns=["time"] + recorded.columns,
-            data=data[:nrec].copy(),
-            monitor=mon,
-            monitor_columns=watched.columns if watched else [],
-            wall_time=wall,
-            info={"case": case, "preset": preset, "step": h, "stop": stop,
-                  "steps": total, "real_time_factor": sim / wall if wall > 0 else math.inf},
-        )
+        return result()
+
+    def _terminate_after(self, instance, status, stopped: RunStopped):
+        """fmi2Terminate what the FMI state machine allows after ``instance``
+        failed with ``status``: every instance but one in fmi2Error/fmi2Fatal
+        (there only fmi2Reset/fmi2FreeInstance are allowed). A refusal becomes
+        a note on ``stopped``, which it must not replace."""
+        for m in self.members:
+            if m.name == instance and status > 2:
+                continue
+            try:
+                m.fmu.terminate()
+            except FMICallException as e:
+                stopped.add_note(f"{m.name}: fmi2Terminate failed too ({e})")
 
 
 def run_closed_loop(plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FMU, case="b",
