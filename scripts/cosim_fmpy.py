@@ -605,12 +605,30 @@ def main(argv=None):
         target, value = s.split("=", 1)
         inst, var = target.split(".", 1)
         params[inst][var] = _parse_value(value)
-    res = run_closed_loop(a.plant, a.controller, case=a.case, preset=a.preset, step=a.step,
-                          stop=a.stop, plant_params=params["plant"],
-                          controller_params=params["controller"],
-                          record_every=max(1, a.csv_every),
-                          record=None if a.all_outputs else RECORDED, monitor=SUMMARY_INPUTS,
-                          progress=not a.quiet and sys.stderr.isatty())
+    try:
+        res = run_closed_loop(a.plant, a.controller, case=a.case, preset=a.preset, step=a.step,
+                              stop=a.stop, plant_params=params["plant"],
+                              controller_params=params["controller"],
+                              record_every=max(1, a.csv_every),
+                              record=None if a.all_outputs else RECORDED,
+                              monitor=SUMMARY_INPUTS,
+                              progress=not a.quiet and sys.stderr.isatty())
+    except RunStopped as stopped:
+        # The rows show how the run got there: keep them, as the Rust master does.
+        rows = len(stopped.result.data)
+        if a.csv:
+            try:
+                stopped.result.save_csv(a.csv)
+                print(f"the run stopped at t = {stopped.time} s: wrote the {rows} rows recorded "
+                      f"until then to {a.csv}", file=sys.stderr)
+            except OSError as e:  # reported, not raised over the run's own error
+                print(f"the run stopped at t = {stopped.time} s; cannot save its rows: {e}",
+                      file=sys.stderr)
+        else:
+            print(f"the run stopped at t = {stopped.time} s after {rows} recorded rows "
+                  f"(no --csv: not written)", file=sys.stderr)
+        print(f"error: {stopped}", file=sys.stderr)
+        return 1
     if a.csv:
         res.save_csv(a.csv)
         print(f"wrote {a.csv}", file=sys.stderr)

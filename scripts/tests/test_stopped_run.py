@@ -1,10 +1,14 @@
 """A run that an FMU stops keeps the rows recorded until then, as in the Rust
 master (``Error::Stopped``; master/tests/scenarios.rs, a_stopped_run_keeps_its_rows)."""
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from cosim_fmpy import RECORDED, SUMMARY_INPUTS, ClosedLoop, RunStopped, run_closed_loop
+from conftest import ROOT
+from cosim_fmpy import RECORDED, SUMMARY_INPUTS, ClosedLoop, RunStopped, read_csv, run_closed_loop
 
 # The Rust test's run: Case A, tuned, stop 3 s, every 10th point recorded, and
 # a 100 kN downward push that drives the platform out of its workspace. The
@@ -66,3 +70,26 @@ def test_a_failed_get_during_the_exchange_stops_the_run(fmus):
         assert stop.result.info["steps"] == 26
         del loop.controller.fmu.fmi2GetReal  # fmpy's own again
         assert len(loop.run(case="a", preset="tuned", stop=0.05).data) == 51
+
+
+def test_cli_writes_the_partial_csv(fmus, tmp_path):
+    out = tmp_path / "pushed.csv"
+    cmd = [sys.executable, str(ROOT / "scripts" / "cosim_fmpy.py"), "case-a", "--stop", "3",
+           "--set", "plant.wrench_disturbance[3]=-1e5"]
+    r = subprocess.run(cmd + ["--csv", str(out)], capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 1, r.stderr
+    assert (f"the run stopped at t = 0.522 s: wrote the 53 rows recorded until then to {out}"
+            in r.stderr)
+    assert "error: plant: fmi2DoStep returned fmi2Discard at t = 0.522" in r.stderr
+    # The file holds exactly the rows of the stopped run.
+    with pytest.raises(RunStopped) as caught:
+        run_closed_loop(*fmus, plant_params=PUSH, **RUN)
+    written = read_csv(out)
+    assert written.columns == caught.value.result.columns
+    assert np.array_equal(written.data, caught.value.result.data)
+    # Without --csv the CLI writes no file, stopped or not, and says so.
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 1, r.stderr
+    assert "the run stopped at t = 0.522 s after 53 recorded rows (no --csv: not written)" \
+        in r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["pushed.csv"]
