@@ -1,4 +1,6 @@
 """Each FMU alone with fmpy.simulate_fmu reproduces the closed loop."""
+import xml.etree.ElementTree as ET
+
 import numpy as np
 import pytest
 
@@ -12,7 +14,10 @@ def test_layout(model):
     for suffix in ("_in.csv", "_ref.csv", "_ref.opt"):
         assert (d / f"{model}{suffix}").is_file()
     opt = crosscheck.read_opt(d / f"{model}_ref.opt")
-    assert opt == {"StartTime": 0.0, "StopTime": 5.0, "StepSize": 0.001, "RelTol": 1e-8}
+    # RelTol: the plant's default tolerance, which the closed loop ran with.
+    plant_md = ET.parse(ROOT / "modelDescription" / "cogiro_plant.xml").getroot()
+    tolerance = float(plant_md.find("DefaultExperiment").get("tolerance"))
+    assert opt == {"StartTime": 0.0, "StopTime": 5.0, "StepSize": 0.001, "RelTol": tolerance}
 
 
 @pytest.fixture(scope="module")

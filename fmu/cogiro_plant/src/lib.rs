@@ -362,9 +362,15 @@ fn vrs() -> &'static Vrs {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct PlantFmu {
     plant: Plant,
-    /// Whether a slack cable was reported already (warn once per episode).
-    slack_reported: bool,
+    /// Last time \[s\] a cable was found slack, if ever: one warning per
+    /// episode, and slack points less than [`SLACK_QUIET_TIME`] apart are
+    /// one episode (a cable hovering at zero tension goes slack and taut at
+    /// alternate steps, which would otherwise warn at every other step).
+    last_slack_time: Option<f64>,
 }
+
+/// Taut time \[s\] after which a slack cable is a new episode, warned again.
+pub const SLACK_QUIET_TIME: f64 = 0.1;
 
 fn model_error(e: PlantError) -> ModelError {
     ModelError::new(e.to_string())
@@ -453,16 +459,21 @@ impl PlantFmu {
             .plant
             .feedthrough_outputs(&torque, &disturbance)
             .map_err(model_error)?;
-        if out.slack_cables > 0 && !self.slack_reported {
-            log.warning(&format!(
-                "t = {}: {} cable(s) would go slack (negative rigid-cable tension {:.1} N)",
-                self.plant.time(),
-                out.slack_cables,
-                out.tensions.min()
-            ));
-            self.slack_reported = true;
-        } else if out.slack_cables == 0 {
-            self.slack_reported = false;
+        if out.slack_cables > 0 {
+            let t = self.plant.time();
+            let new_episode = self
+                .last_slack_time
+                .is_none_or(|last| !(t - last <= SLACK_QUIET_TIME));
+            if new_episode {
+                log.warning(&format!(
+                    "t = {t}: {} cable(s) would go slack (negative rigid-cable tension {:.1} N); \
+                     not reported again until the cables stay taut for {SLACK_QUIET_TIME} s \
+                     (slack_cables counts every point)",
+                    out.slack_cables,
+                    out.tensions.min()
+                ));
+            }
+            self.last_slack_time = Some(t);
         }
         Self::write_feedthrough(values, &out);
         Ok(true)
@@ -531,7 +542,7 @@ impl CoSimModel for PlantFmu {
         plant.set_time(start_time);
         Ok(Self {
             plant,
-            slack_reported: false,
+            last_slack_time: None,
         })
     }
 

@@ -198,6 +198,47 @@ fn slack_cable_is_indicated_and_warned() {
     assert!(i.do_step(0.0, 0.01).is_success());
 }
 
+/// A cable that hovers at zero tension (slack and taut at alternate steps) is
+/// one episode and one warning; after the quiet time taut, a new one.
+#[test]
+fn a_cable_hovering_at_zero_tension_is_warned_once_per_episode() {
+    let fmu = plant();
+    let b = fmu.binding();
+    let i = RawInstance::ready(&fmu, &b);
+    let torque = fmu.array("torque", 8);
+    let slack_cables = fmu.vr("slack_cables");
+    let taut = i.reals(&torque);
+    let mut slack = taut.clone();
+    slack[0] = 1e3;
+    let warnings = |i: &RawInstance| {
+        i.messages()
+            .iter()
+            .filter(|m| m.contains("would go slack"))
+            .count()
+    };
+    let h = 1e-3;
+    let mut t = 0.0;
+    let mut step_with = |input: &[f64], t: &mut f64| {
+        assert_eq!(i.set_reals(&torque, input), Status::Ok);
+        let n = i.integer(slack_cables);
+        assert!(i.do_step(*t, h).is_success());
+        *t += h;
+        n
+    };
+    for k in 0..40 {
+        let slack_now = step_with(if k % 2 == 0 { &slack } else { &taut }, &mut t) > 0;
+        assert_eq!(slack_now, k % 2 == 0, "step {k}");
+    }
+    assert_eq!(warnings(&i), 1, "{:?}", i.messages());
+    // Taut for longer than the quiet time (0.1 s, cogiro_plant's
+    // SLACK_QUIET_TIME): the next slack point warns again.
+    for _ in 0..110 {
+        assert_eq!(step_with(&taut, &mut t), 0);
+    }
+    assert!(step_with(&slack, &mut t) > 0);
+    assert_eq!(warnings(&i), 2, "{:?}", i.messages());
+}
+
 /// Near the Euler-angle singularity: a clear error, before the maths breaks.
 #[test]
 fn near_singular_orientation_is_a_clear_error() {
