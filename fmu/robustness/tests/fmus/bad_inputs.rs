@@ -218,7 +218,7 @@ fn a_cable_hovering_at_zero_tension_is_warned_once_per_episode() {
     };
     let h = 1e-3;
     let mut t = 0.0;
-    let mut step_with = |input: &[f64], t: &mut f64| {
+    let step_with = |input: &[f64], t: &mut f64| {
         assert_eq!(i.set_reals(&torque, input), Status::Ok);
         let n = i.integer(slack_cables);
         assert!(i.do_step(*t, h).is_success());
