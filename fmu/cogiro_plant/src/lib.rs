@@ -463,7 +463,7 @@ impl PlantFmu {
             let t = self.plant.time();
             let new_episode = self
                 .last_slack_time
-                .is_none_or(|last| !(t - last <= SLACK_QUIET_TIME));
+                .is_none_or(|last| t - last > SLACK_QUIET_TIME);
             if new_episode {
                 log.warning(&format!(
                     "t = {t}: {} cable(s) would go slack (negative rigid-cable tension {:.1} N); \
