@@ -268,14 +268,19 @@ class _Member:
         self.path = str(path)
         self.md = read_model_description(self.path)
         self.unzipdir = extract(self.path, unzipdir=unzip_dir)
-        self.vars = _Vars(self.md)
-        self.fmu = FMU2Slave(
-            guid=self.md.guid,
-            unzipDirectory=self.unzipdir,
-            modelIdentifier=self.md.coSimulation.modelIdentifier,
-            instanceName=name,
-        )
-        self.fmu.instantiate(visible=False, loggingOn=False)
+        try:
+            self.vars = _Vars(self.md)
+            self.fmu = FMU2Slave(
+                guid=self.md.guid,
+                unzipDirectory=self.unzipdir,
+                modelIdentifier=self.md.coSimulation.modelIdentifier,
+                instanceName=name,
+            )
+            self.fmu.instantiate(visible=False, loggingOn=False)
+        except BaseException:
+            # Nothing of a member that could not be made stays behind.
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
+            raise
         self.fresh = True
         self.outputs = [v for v in self.md.modelVariables if v.causality == "output"]
 
@@ -398,7 +403,11 @@ class ClosedLoop:
 
     def __init__(self, plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FMU):
         self.plant = _Member("plant", plant_fmu)
-        self.controller = _Member("controller", controller_fmu)
+        try:
+            self.controller = _Member("controller", controller_fmu)
+        except BaseException:
+            self.plant.close()  # the plant must not outlive a loop that failed
+            raise
         self.members = [self.plant, self.controller]
         # level 0: no direct feedthrough (state at t_k); level 1: feedthrough
         self.levels = [
@@ -410,8 +419,15 @@ class ClosedLoop:
         return self.plant.default_stop() or 1.0
 
     def close(self):
+        """Free every member, even when one fails; then raise the first failure."""
+        first = None
         for m in self.members:
-            m.close()
+            try:
+                m.close()
+            except Exception as e:  # the first one is raised below
+                first = first or e
+        if first is not None:
+            raise first
 
     def __enter__(self):
         return self

@@ -1,11 +1,13 @@
 """The fmpy closed loop (scripts/cosim_fmpy.py) against the Rust master."""
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from conftest import ROOT, run_rust
+import cosim_fmpy
 from cosim_fmpy import RECORDED, SUMMARY_INPUTS, ClosedLoop, read_csv, run_closed_loop
 
 
@@ -93,3 +95,35 @@ def test_monitor_and_record_selection(fmus):
     assert len(res.time) == 1 + 7 + 1 and res.time[-1] == full.time[-1]
     cols = [full.columns.index(c) for c in res.columns]
     assert np.array_equal(res.data, full.data[[0, 7, 14, 21, 28, 35, 42, 49, 50]][:, cols])
+
+
+def _spy_on_close(monkeypatch, fail_for=()):
+    """Record which members close (their unzip folder too); fail for names in ``fail_for``."""
+    closed = []
+    original = cosim_fmpy._Member.close
+
+    def close(self):
+        closed.append((self.name, self.unzipdir))
+        original(self)
+        if self.name in fail_for:
+            raise RuntimeError(f"{self.name}: freeInstance failed")
+
+    monkeypatch.setattr(cosim_fmpy._Member, "close", close)
+    return closed
+
+
+def test_a_controller_that_cannot_load_frees_the_plant(fmus, tmp_path, monkeypatch):
+    closed = _spy_on_close(monkeypatch)
+    with pytest.raises(Exception):
+        ClosedLoop(fmus[0], tmp_path / "missing.fmu")
+    assert [name for name, _ in closed] == ["plant"]
+    assert not any(Path(d).exists() for _, d in closed)
+
+
+def test_close_frees_every_member_and_raises_the_first_failure(fmus, monkeypatch):
+    closed = _spy_on_close(monkeypatch, fail_for=("plant",))
+    loop = ClosedLoop(*fmus)
+    with pytest.raises(RuntimeError, match="plant: freeInstance failed"):
+        loop.close()
+    assert [name for name, _ in closed] == ["plant", "controller"]
+    assert not any(Path(d).exists() for _, d in closed)
