@@ -120,7 +120,10 @@ pub enum Error {
     Stopped {
         error: Box<Error>,
         time: f64,
+        /// The rows kept in memory (empty when they were streamed).
         recorded: Box<crate::recorder::Recorder>,
+        /// The CSV file the rows were streamed to, and how many, if they were.
+        csv: Option<(PathBuf, usize)>,
     },
 }
 

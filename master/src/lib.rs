@@ -42,7 +42,7 @@ pub use connections::{
 pub use error::{Error, Result};
 pub use model::{Causality, VariableInfo};
 pub use preset::{parse_assignment, Preset, PresetEntry};
-pub use recorder::{format_f64, ColumnStats, Recorder};
+pub use recorder::{format_f64, ColumnStats, CsvStream, Recorder};
 pub use scenario::{Case, GainPreset, RunResult, Scenario};
 pub use schedule::{schedule, Feedthrough, Link};
 pub use summary::{LoadChange, RunInfo, Summary};

@@ -12,8 +12,7 @@ use std::time::{Duration, Instant};
 use clap::{Parser, Subcommand};
 use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
 use cogiro_cosim::{
-    cogiro_connections, load_connections, parse_assignment, Error, Preset, Recorder, StepInfo,
-    System, VarRef,
+    cogiro_connections, load_connections, parse_assignment, Error, Preset, StepInfo, System, VarRef,
 };
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -263,40 +262,54 @@ fn scenario(case: Case, a: &ScenarioArgs) -> Result<(), Error> {
     for set in &a.sets {
         s.sets.push(parse_assignment(set)?);
     }
+    // The rows go to disk as they come (constant memory); the file gets its
+    // name when the run is over: <stem>.csv, or <stem>-partial.csv when an
+    // FMU stopped it. A process that dies leaves <stem>.csv.part.
+    let csv = a.out.join(format!("{}.csv", s.stem()));
+    let part = a.out.join(format!("{}.csv.part", s.stem()));
+    s.stream_csv = Some(part.clone());
     let mut progress = Progress::new(a.quiet);
     let res = scenario::run_with(&s, |p| progress.update(p));
     progress.finish();
     let res = match res {
         Err(Error::Stopped {
-            error,
-            time,
-            recorded,
+            error, time, csv, ..
         }) => {
-            let path = a.out.join(format!("{}-partial.csv", s.stem()));
-            save_partial(&recorded, &path, time);
+            let partial = a.out.join(format!("{}-partial.csv", s.stem()));
+            keep_partial(csv, &partial, time);
             return Err(*error);
         }
         res => res?,
     };
-    let files = res.save(&a.out)?;
-    for f in &files {
+    std::fs::rename(&part, &csv).map_err(|source| Error::Io {
+        path: csv.clone(),
+        source,
+    })?;
+    eprintln!("wrote {}", csv.display());
+    for f in res.save(&a.out)? {
         eprintln!("wrote {}", f.display());
     }
     print!("{}", res.summary);
     Ok(())
 }
 
-/// Saves the rows of a run that stopped at `time` (nothing lost: they show
-/// how it got there), and says so; a failure to save is reported, not raised
-/// over the run's own error.
-fn save_partial(recorded: &Recorder, path: &std::path::Path, time: f64) {
-    match recorded.save_csv(path) {
-        Ok(()) => eprintln!(
-            "the run stopped at t = {time} s: wrote the {} rows recorded until then to {}",
-            recorded.len(),
-            path.display()
-        ),
-        Err(e) => eprintln!("the run stopped at t = {time} s; cannot save its rows: {e}"),
+/// Gives the streamed rows of a run that stopped at `time` their final name
+/// (nothing lost: they show how it got there), and says so; a failure is
+/// reported, not raised over the run's own error.
+fn keep_partial(streamed: Option<(PathBuf, usize)>, path: &std::path::Path, time: f64) {
+    match streamed {
+        Some((part, rows)) => match std::fs::rename(&part, path) {
+            Ok(()) => eprintln!(
+                "the run stopped at t = {time} s: wrote the {rows} rows recorded until then to {}",
+                path.display()
+            ),
+            Err(e) => eprintln!(
+                "the run stopped at t = {time} s; its {rows} rows are in {} (cannot rename it to {}: {e})",
+                part.display(),
+                path.display()
+            ),
+        },
+        None => eprintln!("the run stopped at t = {time} s before it recorded a row"),
     }
 }
 
@@ -408,6 +421,17 @@ fn run(a: &RunArgs) -> Result<(), Error> {
         log::debug!("exchange level {i}: {}", list.join(", "));
     }
 
+    // The rows go to FILE.part as they come, kept in memory only for the
+    // column statistics of --summary; FILE gets its name at the end, also
+    // when an FMU stopped the run.
+    let part = a.csv.as_ref().map(|path| {
+        let mut part = path.clone().into_os_string();
+        part.push(".part");
+        PathBuf::from(part)
+    });
+    if let Some(part) = &part {
+        sys.stream_rows(part, a.summary);
+    }
     let mut progress = Progress::new(a.quiet);
     let wall = Instant::now();
     let ran = sys.run(stop, a.step, |_, p| {
@@ -417,13 +441,16 @@ fn run(a: &RunArgs) -> Result<(), Error> {
     progress.finish();
     if let Err(error) = ran {
         if let Some(path) = &a.csv {
-            save_partial(sys.recorder(), path, sys.time());
+            let streamed = sys.finish_stream().unwrap_or_else(|e| {
+                eprintln!("{e}");
+                None
+            });
+            keep_partial(streamed, path, sys.time());
         }
         return Err(error);
     }
     sys.terminate()?;
     let elapsed = wall.elapsed().as_secs_f64();
-    let rec = sys.recorder();
     let sim = sys.time() - a.start;
     eprintln!(
         "simulated {sim} s in {elapsed:.3} s wall ({:.1}x real time), {} rows x {} columns",
@@ -432,13 +459,17 @@ fn run(a: &RunArgs) -> Result<(), Error> {
         } else {
             f64::INFINITY
         },
-        rec.len(),
-        rec.columns().len()
+        sys.rows_recorded(),
+        sys.recorder().columns().len()
     );
-    if let Some(path) = &a.csv {
-        rec.save_csv(path)?;
+    if let (Some(path), Some((part, _))) = (&a.csv, sys.finish_stream()?) {
+        std::fs::rename(&part, path).map_err(|source| Error::Io {
+            path: path.clone(),
+            source,
+        })?;
         eprintln!("wrote {}", path.display());
     }
+    let rec = sys.recorder();
     if a.summary {
         println!(
             "{:<32} {:>14} {:>14} {:>14} {:>14} {:>14}",

@@ -1,7 +1,8 @@
 //! Recorded time series and CSV output.
 
+use std::fs::File;
 use std::io::{self, BufWriter, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
 
@@ -152,26 +153,10 @@ impl Recorder {
     /// Write CSV: a header line, then one line per row, full f64 precision.
     pub fn write_csv<W: Write>(&self, w: W) -> io::Result<()> {
         let mut w = BufWriter::new(w);
-        let mut first = true;
-        for c in &self.columns {
-            if !first {
-                w.write_all(b",")?;
-            }
-            first = false;
-            write_csv_field(&mut w, c)?;
-        }
-        w.write_all(b"\n")?;
+        write_header(&mut w, &self.columns)?;
         let mut buf = String::new();
         for row in self.rows() {
-            buf.clear();
-            for (i, v) in row.iter().enumerate() {
-                if i > 0 {
-                    buf.push(',');
-                }
-                push_f64(&mut buf, *v);
-            }
-            buf.push('\n');
-            w.write_all(buf.as_bytes())?;
+            write_row(&mut w, &mut buf, row)?;
         }
         w.flush()
     }
@@ -185,6 +170,84 @@ impl Recorder {
         let f = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
         self.write_csv(f).map_err(|e| Error::io(path, e))
     }
+}
+
+/// Recorded rows written to a CSV file as they come, in the format of
+/// [`Recorder::write_csv`]: memory stays constant however long the run, and
+/// a run that stops (or a process that dies) leaves the rows written so far
+/// (up to the buffer's 64 KiB when the process dies).
+#[derive(Debug)]
+pub struct CsvStream {
+    path: PathBuf,
+    out: BufWriter<File>,
+    line: String,
+    rows: usize,
+}
+
+impl CsvStream {
+    /// Create (or truncate) the file at `path`, its parent directory too, and
+    /// write the header.
+    pub fn create(path: impl AsRef<Path>, columns: &[String]) -> Result<CsvStream> {
+        let path = path.as_ref().to_path_buf();
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        }
+        let file = File::create(&path).map_err(|e| Error::io(&path, e))?;
+        let mut out = BufWriter::with_capacity(1 << 16, file);
+        write_header(&mut out, columns).map_err(|e| Error::io(&path, e))?;
+        Ok(CsvStream {
+            path,
+            out,
+            line: String::new(),
+            rows: 0,
+        })
+    }
+
+    /// Append one row (time first, as the header).
+    pub fn push_row(&mut self, row: &[f64]) -> Result<()> {
+        write_row(&mut self.out, &mut self.line, row).map_err(|e| Error::io(&self.path, e))?;
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Rows written so far.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// The file written.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Flush and close the file; returns its path and the number of rows.
+    pub fn finish(mut self) -> Result<(PathBuf, usize)> {
+        self.out.flush().map_err(|e| Error::io(&self.path, e))?;
+        Ok((self.path, self.rows))
+    }
+}
+
+fn write_header<W: Write>(w: &mut W, columns: &[String]) -> io::Result<()> {
+    for (i, c) in columns.iter().enumerate() {
+        if i > 0 {
+            w.write_all(b",")?;
+        }
+        write_csv_field(w, c)?;
+    }
+    w.write_all(b"\n")
+}
+
+/// One CSV line of `row`, formatted in `line` (reused, to allocate once).
+fn write_row<W: Write>(w: &mut W, line: &mut String, row: &[f64]) -> io::Result<()> {
+    line.clear();
+    for (i, v) in row.iter().enumerate() {
+        if i > 0 {
+            line.push(',');
+        }
+        push_f64(line, *v);
+    }
+    line.push('\n');
+    w.write_all(line.as_bytes())
 }
 
 fn write_csv_field<W: Write>(w: &mut W, s: &str) -> io::Result<()> {
@@ -210,5 +273,36 @@ fn push_f64(buf: &mut String, v: f64) {
         let _ = write!(buf, "{v}");
     } else {
         let _ = write!(buf, "{v:e}");
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_stream_writes_what_the_recorder_writes() {
+        let columns = ["time", "a,b", "say \"hi\"", "c"].map(String::from);
+        let rows = [
+            [0.0, 1.5, -2e-7, f64::NAN],
+            [1e-3, 1e17, f64::INFINITY, -0.0],
+        ];
+        let mut recorder = Recorder::new(columns[1..].iter().cloned());
+        let path = std::env::temp_dir().join(format!("cogiro-stream-{}.csv", std::process::id()));
+        let mut stream = CsvStream::create(&path, recorder.columns()).unwrap();
+        for row in &rows {
+            recorder.push_row(row);
+            stream.push_row(row).unwrap();
+        }
+        assert_eq!(stream.rows(), 2);
+        assert_eq!(stream.finish().unwrap(), (path.clone(), 2));
+        let mut expected = Vec::new();
+        recorder.write_csv(&mut expected).unwrap();
+        let written = std::fs::read(&path).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        assert_eq!(
+            String::from_utf8(written).unwrap(),
+            String::from_utf8(expected).unwrap()
+        );
     }
 }

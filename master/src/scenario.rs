@@ -179,6 +179,12 @@ pub struct Scenario {
     /// Record every N-th communication point (first and last always; default
     /// 10). The summary uses every point whatever N is.
     pub record_every: usize,
+    /// Stream the recorded rows to this CSV file as they come instead of
+    /// keeping them in memory (default `None`: in memory). Memory then stays
+    /// constant however long the run, and a stopped run leaves its rows in
+    /// the file; [`RunResult::recorder`] stays empty and [`RunResult::csv`]
+    /// names the file.
+    pub stream_csv: Option<PathBuf>,
 }
 
 impl Scenario {
@@ -195,6 +201,7 @@ impl Scenario {
             fmu_logging: true,
             sets: Vec::new(),
             record_every: 10,
+            stream_csv: None,
         }
     }
 
@@ -208,8 +215,11 @@ impl Scenario {
 #[derive(Debug)]
 pub struct RunResult {
     /// The [`RECORDED`] variables at every `record_every`-th communication
-    /// point (first and last always).
+    /// point (first and last always); empty when they were streamed.
     pub recorder: Recorder,
+    /// The CSV file the rows were streamed to ([`Scenario::stream_csv`]) and
+    /// the number of rows in it.
+    pub csv: Option<(PathBuf, usize)>,
     /// Parameters read back from the FMUs, wall time.
     pub info: RunInfo,
     /// The figures of merit.
@@ -219,19 +229,25 @@ pub struct RunResult {
 }
 
 impl RunResult {
-    /// Write `<dir>/<case>-<preset>.csv` (the recorded rows),
-    /// `<stem>-summary.txt` and `<stem>-summary.json`. Returns the three paths.
-    pub fn save(&self, dir: impl AsRef<Path>) -> Result<[PathBuf; 3]> {
+    /// Write `<dir>/<case>-<preset>.csv` (the recorded rows, unless they
+    /// were streamed to [`RunResult::csv`]), `<stem>-summary.txt` and
+    /// `<stem>-summary.json`. Returns the paths written.
+    pub fn save(&self, dir: impl AsRef<Path>) -> Result<Vec<PathBuf>> {
         let dir = dir.as_ref();
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
         let stem = format!("{}-{}", self.info.case, self.info.preset);
-        let csv = dir.join(format!("{stem}.csv"));
-        self.recorder.save_csv(&csv)?;
+        let mut written = Vec::new();
+        if self.csv.is_none() {
+            let csv = dir.join(format!("{stem}.csv"));
+            self.recorder.save_csv(&csv)?;
+            written.push(csv);
+        }
         let txt = dir.join(format!("{stem}-summary.txt"));
         std::fs::write(&txt, self.summary.to_string()).map_err(|e| Error::io(&txt, e))?;
         let json = dir.join(format!("{stem}-summary.json"));
         std::fs::write(&json, self.summary.to_json() + "\n").map_err(|e| Error::io(&json, e))?;
-        Ok([csv, txt, json])
+        written.extend([txt, json]);
+        Ok(written)
     }
 }
 
@@ -277,6 +293,9 @@ pub fn run(s: &Scenario) -> Result<RunResult> {
 /// rows recorded until then (every `record_every`-th point).
 pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<RunResult> {
     let mut sys = build(s)?;
+    if let Some(path) = &s.stream_csv {
+        sys.stream_rows(path, false);
+    }
     let wall = Instant::now();
     sys.setup_experiment(0.0, None)?;
     sys.initialize()?;
@@ -302,22 +321,29 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
     let ran = sys.run(stop, s.step, |sys, p| {
         let inputs = sys.monitored().try_into().expect("the 16 summary inputs");
         summary.push(&Point::from_inputs(sys.time(), inputs));
-        let rec = sys.recorder();
-        if rec.len() > rows_seen {
-            rows_seen = rec.len();
-            let row = rec.last_row().expect("a recorded row");
+        if sys.rows_recorded() > rows_seen {
+            rows_seen = sys.rows_recorded();
+            let row = sys.last_row().expect("a recorded row");
             summary.count_non_finite(layout.others(row));
         }
         progress(&p);
         Ok(())
     });
     if let Err(error) = ran {
+        // The streamed rows are flushed; a failure to do so is told, not
+        // raised over the run's own error.
+        let csv = sys.finish_stream().unwrap_or_else(|e| {
+            log::error!("{e}");
+            None
+        });
         return Err(Error::Stopped {
             error: Box::new(error),
             time: sys.time(),
             recorded: Box::new(sys.take_recorder()),
+            csv,
         });
     }
+    let csv = sys.finish_stream()?;
     info.wall_time = wall.elapsed().as_secs_f64();
     let mut arrival_times = Vec::new();
     for i in 1..=12 {
@@ -329,6 +355,7 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
     sys.terminate()?;
     Ok(RunResult {
         recorder: sys.take_recorder(),
+        csv,
         summary: summary.finish(info.wall_time),
         info,
         arrival_times,

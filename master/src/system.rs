@@ -12,7 +12,7 @@ use crate::connections::{expand_connections, Connection, VarRef};
 use crate::error::{Error, Result};
 use crate::model::{Causality, ModelInfo, VariableInfo};
 use crate::preset::{split_list, Preset};
-use crate::recorder::Recorder;
+use crate::recorder::{CsvStream, Recorder};
 use crate::schedule::{schedule, Link};
 use crate::value::{Value, VarKind};
 
@@ -252,6 +252,12 @@ pub struct System {
     monitored: Vec<VarRef>,
     record_every: usize,
     recorder: Recorder,
+    /// Whether recorded rows are kept in `recorder` (else only streamed).
+    keep_rows: bool,
+    /// Where recorded rows are streamed, from `initialize` on.
+    stream_path: Option<PathBuf>,
+    stream: Option<CsvStream>,
+    rows_recorded: usize,
     plan: Plan,
     phase: Phase,
     t0: f64,
@@ -275,6 +281,10 @@ impl System {
             monitored: Vec::new(),
             record_every: 1,
             recorder: Recorder::default(),
+            keep_rows: true,
+            stream_path: None,
+            stream: None,
+            rows_recorded: 0,
             plan: Plan::default(),
             phase: Phase::Instantiated,
             t0: 0.0,
@@ -639,6 +649,33 @@ impl System {
         self.record_every = n.max(1);
     }
 
+    /// Write every recorded row to the CSV file at `path` as it is recorded
+    /// (the file is created at `initialize`, in the format of
+    /// [`Recorder::write_csv`]); with `keep_rows` false the rows are not kept
+    /// in memory as well, so that memory stays constant however long the run
+    /// ([`System::recorder`] then stays empty). Call
+    /// [`System::finish_stream`] at the end, also after a failed run.
+    pub fn stream_rows(&mut self, path: impl Into<PathBuf>, keep_rows: bool) {
+        self.stream_path = Some(path.into());
+        self.keep_rows = keep_rows;
+    }
+
+    /// Flush and close the stream of [`System::stream_rows`]: its path and
+    /// the rows written, or None without a stream.
+    pub fn finish_stream(&mut self) -> Result<Option<(PathBuf, usize)>> {
+        self.stream.take().map(CsvStream::finish).transpose()
+    }
+
+    /// Rows recorded so far (kept in memory or not).
+    pub fn rows_recorded(&self) -> usize {
+        self.rows_recorded
+    }
+
+    /// The row recorded last (time first), kept in memory or not.
+    pub fn last_row(&self) -> Option<&[f64]> {
+        (self.rows_recorded > 0).then_some(&self.plan.record.values[..])
+    }
+
     /// Start and (optional) stop time given to `fmi2SetupExperiment`.
     pub fn setup_experiment(&mut self, t0: f64, stop: Option<f64>) -> Result<()> {
         if self.phase != Phase::Instantiated {
@@ -786,6 +823,11 @@ impl System {
         let monitor = self.readout(&monitored, 0, &[])?;
         let record = self.readout(&self.resolve(&recorded)?, 1, &monitored)?;
         self.recorder = Recorder::new(recorded.iter().map(|r| r.to_string()));
+        self.rows_recorded = 0;
+        self.stream = match &self.stream_path {
+            Some(path) => Some(CsvStream::create(path, self.recorder.columns())?),
+            None => None,
+        };
         self.plan = Plan {
             stages,
             real_buf: vec![0.0; n],
@@ -883,7 +925,13 @@ impl System {
         } = &mut self.plan;
         record.values[0] = t;
         record.fill(&mut self.members, (real_buf, int_buf), &monitor.values, t)?;
-        self.recorder.push_row(&record.values);
+        if self.keep_rows {
+            self.recorder.push_row(&record.values);
+        }
+        if let Some(stream) = &mut self.stream {
+            stream.push_row(&record.values)?;
+        }
+        self.rows_recorded += 1;
         Ok(())
     }
 
@@ -972,7 +1020,9 @@ impl System {
             ratio.ceil() as usize
         };
         // One row per recorded step, and the forced last one.
-        self.recorder.reserve_rows(total / self.record_every + 1);
+        if self.keep_rows {
+            self.recorder.reserve_rows(total / self.record_every + 1);
+        }
         observer(
             self,
             StepInfo {

@@ -164,6 +164,7 @@ fn a_stopped_run_keeps_its_rows() {
         error,
         time,
         recorded,
+        csv: None,
     }) = scenario::run(&s)
     else {
         panic!("the run should stop with Error::Stopped");
@@ -188,4 +189,87 @@ fn a_stopped_run_keeps_its_rows() {
         z[0],
         z.last()
     );
+}
+
+/// The summary as JSON without its wall-clock figures.
+fn summary_without_wall_time(res: &RunResult) -> String {
+    res.summary
+        .to_json()
+        .lines()
+        .filter(|l| !l.contains("wall_time") && !l.contains("real_time_factor"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Rows streamed to a CSV as they come are the rows a run keeps in memory,
+/// byte for byte, with nothing kept in memory; the summary is the same.
+#[test]
+fn streamed_rows_equal_the_rows_kept_in_memory() {
+    let (plant, controller) = common::require_cogiro_fmus();
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("streamed");
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut s = Scenario::new(Case::B, GainPreset::Tuned);
+    s.plant_fmu = plant;
+    s.controller_fmu = controller;
+    s.fmu_logging = false;
+    s.stop = Some(5.0);
+    let kept = scenario::run(&s).unwrap();
+    let written = kept.save(dir.join("kept")).unwrap();
+    assert_eq!(written.len(), 3, "{written:?}");
+    let streamed_path = dir.join("streamed.csv");
+    s.stream_csv = Some(streamed_path.clone());
+    let streamed = scenario::run(&s).unwrap();
+    assert_eq!(
+        streamed.csv,
+        Some((streamed_path.clone(), kept.recorder.len()))
+    );
+    assert_eq!(streamed.recorder.len(), 0, "rows kept in memory too");
+    assert_eq!(
+        std::fs::read(&streamed_path).unwrap(),
+        std::fs::read(&written[0]).unwrap()
+    );
+    assert_eq!(
+        summary_without_wall_time(&streamed),
+        summary_without_wall_time(&kept)
+    );
+    // save() does not write the CSV again (nor an empty one).
+    let saved = streamed.save(dir.join("summary-only")).unwrap();
+    assert!(
+        saved.iter().all(|p| !p.to_string_lossy().ends_with(".csv")),
+        "{saved:?}"
+    );
+}
+
+/// A streamed run that an FMU stops leaves the rows recorded until then in
+/// its file, the same rows a run in memory keeps.
+#[test]
+fn a_stopped_streamed_run_leaves_its_rows_in_the_file() {
+    let (plant, controller) = common::require_cogiro_fmus();
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("stopped-streamed.csv");
+    let mut s = Scenario::new(Case::A, GainPreset::Tuned);
+    s.plant_fmu = plant;
+    s.controller_fmu = controller;
+    s.fmu_logging = false;
+    s.stop = Some(3.0);
+    s.sets.push((
+        cogiro_cosim::VarRef::new("plant", "wrench_disturbance[3]"),
+        "-1e5".into(),
+    ));
+    let Err(cogiro_cosim::Error::Stopped { recorded, .. }) = scenario::run(&s) else {
+        panic!("the run should stop");
+    };
+    s.stream_csv = Some(path.clone());
+    let Err(cogiro_cosim::Error::Stopped {
+        recorded: in_memory,
+        csv,
+        ..
+    }) = scenario::run(&s)
+    else {
+        panic!("the streamed run should stop");
+    };
+    assert_eq!(in_memory.len(), 0);
+    assert_eq!(csv, Some((path.clone(), recorded.len())));
+    let mut expected = Vec::new();
+    recorded.write_csv(&mut expected).unwrap();
+    assert_eq!(std::fs::read(&path).unwrap(), expected);
 }
