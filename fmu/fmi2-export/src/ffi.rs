@@ -24,7 +24,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 use crate::instance::{Core, Instance, Res};
-use crate::log::Log;
+use crate::log::{Category, Log};
 use crate::model::CoSimModel;
 use crate::state::Call;
 use crate::types::*;
@@ -82,7 +82,7 @@ impl LogSink {
 
 // ------------------------------------------------------------------ guards
 
-fn panic_message(payload: &(dyn Any + Send)) -> String {
+pub(crate) fn panic_message(payload: &(dyn Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
         (*s).to_owned()
     } else if let Some(s) = payload.downcast_ref::<String>() {
@@ -229,45 +229,30 @@ pub fn get_version() -> fmi2String {
 /// which would crash the importer at the next thread exit. Pinned, a later
 /// `dlopen` of the same path gets the same library back.
 #[cfg(all(target_os = "linux", not(test)))]
-fn pin_library() {
-    use std::ffi::{c_char, c_int};
+pub(crate) fn pin_library() {
     use std::sync::Once;
-    #[repr(C)]
-    struct DlInfo {
-        dli_fname: *const c_char,
-        dli_fbase: *mut c_void,
-        dli_sname: *const c_char,
-        dli_saddr: *mut c_void,
-    }
-    extern "C" {
-        fn dladdr(addr: *const c_void, info: *mut DlInfo) -> c_int;
-        fn dlopen(filename: *const c_char, flags: c_int) -> *mut c_void;
-    }
-    const RTLD_LAZY: c_int = 0x0001;
-    const RTLD_NOLOAD: c_int = 0x0004;
-    const RTLD_NODELETE: c_int = 0x1000;
     static PINNED: Once = Once::new();
     PINNED.call_once(|| {
-        let mut info = DlInfo {
-            dli_fname: ptr::null(),
-            dli_fbase: ptr::null_mut(),
-            dli_sname: ptr::null(),
-            dli_saddr: ptr::null_mut(),
+        let Some(path) = crate::dispatch::own_library_path() else {
+            return;
         };
-        // SAFETY: dladdr only reads the address (of a function of this
-        // object) and fills `info`; dlopen with RTLD_NOLOAD only promotes the
-        // already loaded object named by dladdr to NODELETE (one reference
-        // more, never released: the point).
+        let Ok(path) = CString::new(path.into_os_string().into_encoded_bytes()) else {
+            return;
+        };
+        // SAFETY: dlopen with RTLD_NOLOAD only promotes the already loaded
+        // object named by dladdr to NODELETE (one reference more, never
+        // released: the point); it loads and initialises nothing.
         unsafe {
-            if dladdr(pin_library as *const c_void, &mut info) != 0 && !info.dli_fname.is_null() {
-                dlopen(info.dli_fname, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
-            }
+            libc::dlopen(
+                path.as_ptr(),
+                libc::RTLD_LAZY | libc::RTLD_NOLOAD | libc::RTLD_NODELETE,
+            );
         }
     });
 }
 
 #[cfg(not(all(target_os = "linux", not(test))))]
-fn pin_library() {}
+pub(crate) fn pin_library() {}
 
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: CoSimModel>(
@@ -346,6 +331,11 @@ pub unsafe fn instantiate<M: CoSimModel>(
                 ),
                 logging_on != fmi2False,
             );
+            // Which binary runs (the portable or the x86-64-v3 build, and
+            // why): once per instance, with loggingOn only.
+            if log.enabled(Category::All) {
+                log.emit(Category::All, &crate::dispatch::running_message());
+            }
             Box::into_raw(Box::new(Instance::<M>::new(info, table, log))) as fmi2Component
         }
     )

@@ -58,6 +58,40 @@ fn instantiate_refuses_wrong_guid_and_type() {
     assert!(c.is_null());
 }
 
+/// The code of this test is linked into its executable, portable: the
+/// message names the executable and why the x86-64-v3 build does not run
+/// (there is none next to it). The real FMUs are tested in fmu/robustness.
+#[cfg(all(target_os = "linux", target_arch = "x86_64"))]
+#[test]
+fn instantiate_logs_which_build_runs_with_logging_on_only() {
+    let quiet = Fmu::<Oscillator>::new(false);
+    assert!(quiet.messages().is_empty(), "{:?}", quiet.messages());
+
+    let f = Fmu::<Oscillator>::new(true);
+    let exe = std::env::current_exe().unwrap();
+    let running = format!("running the portable x86-64 build ({}): ", exe.display());
+    use std::arch::is_x86_feature_detected as has;
+    let v3 = has!("avx2") && has!("bmi1") && has!("bmi2") && has!("fma") && has!("f16c");
+    let v3 = v3 && has!("lzcnt") && has!("movbe") && has!("xsave") && has!("sse4.2");
+    let why = if std::env::var_os("FMI2_EXPORT_CPU_DISPATCH").is_some_and(|v| v == "0") {
+        "disabled by FMI2_EXPORT_CPU_DISPATCH=0"
+    } else if !v3 {
+        "CPU lacks "
+    } else {
+        "no x86-64-v3 build next to this binary"
+    };
+    let records = f.log.records();
+    assert_eq!(records.len(), 1, "{records:?}");
+    assert!(
+        records[0].message.starts_with(&format!("{running}{why}")),
+        "{records:?}"
+    );
+    assert_eq!(
+        (records[0].status, records[0].category.as_str()),
+        (0, "logAll")
+    );
+}
+
 #[test]
 fn version_and_platform() {
     // SAFETY: static NUL-terminated strings.
