@@ -2,8 +2,8 @@
 //!
 //! ```text
 //! fmu-packager [--out DIR] [--no-build] [--workspace DIR] [--target-dir DIR]
-//!              [--target-cpu CPU] [--lib PATH] [--xml PATH] [--doc PATH]
-//!              MODEL_IDENTIFIER...
+//!              [--target-cpu CPU | --no-cpu-dispatch] [--lib PATH] [--lib-v3 PATH]
+//!              [--xml PATH] [--doc PATH] MODEL_IDENTIFIER...
 //! ```
 //! For each identifier `<id>`: `cargo build --profile fmu -p <id>` (unless
 //! `--no-build`; the workspace's `fmu` profile is release with fat LTO), then
@@ -11,16 +11,30 @@
 //! - `modelDescription.xml` from `<workspace>/modelDescription/<id>.xml`
 //!   (or `--xml`), whose `CoSimulation/@modelIdentifier` must be `<id>`,
 //! - `binaries/linux64/<id>.so` from `<target>/fmu/lib<id>.so` (or `--lib`),
+//!   portable x86-64: the binary FMI importers load,
+//! - `binaries/linux64/<id>.x86-64-v3.so`, the same model built with
+//!   `-C target-cpu=x86-64-v3` (AVX2, FMA, BMI; Intel since 2013, AMD since
+//!   2015) in `<target>/cpu-x86-64-v3`, from
+//!   `<target>/cpu-x86-64-v3/fmu/lib<id>.so` (or `--lib-v3`). The portable
+//!   binary forwards every call to it where the CPU has those features (the
+//!   run-time dispatch of fmi2-export; same results bit for bit). Built by
+//!   default on x86-64 Linux; `--no-cpu-dispatch` leaves it out,
 //! - `documentation/index.html` from `<workspace>/fmu/<id>/doc/index.html`
 //!   (or `--doc`) if it exists, else a page generated from the model description.
 //!
-//! `--target-cpu CPU` builds for a CPU level (`-C target-cpu=CPU`, e.g.
-//! `x86-64-v3`: AVX2, FMA, BMI; Intel since 2013, AMD since 2015) in
-//! `<target>/cpu-CPU`, so that the portable build is kept. Such an FMU runs
-//! only on CPUs of that level (it refuses to instantiate elsewhere, best
-//! effort); the default is portable x86-64.
+//! `--no-build` takes both binaries from the target directories (an error if
+//! one is missing). `--lib PATH` packages a given portable binary and no
+//! x86-64-v3 sibling, unless `--lib-v3 PATH` gives that too; `--lib-v3`
+//! alone takes the sibling from PATH and builds (or, with `--no-build`,
+//! takes) the portable binary as usual.
 //!
-//! `--lib/--xml/--doc` take a single identifier. Exit status 1 on any error.
+//! `--target-cpu CPU` builds one binary for a CPU level (`-C
+//! target-cpu=CPU`) in `<target>/cpu-CPU`, so that the portable build is
+//! kept, and packages no sibling. Such an FMU runs only on CPUs of that
+//! level (it refuses to instantiate elsewhere, best effort).
+//!
+//! `--lib/--lib-v3/--xml/--doc` take a single identifier. Exit status 1 on
+//! any error.
 
 use std::fs;
 use std::io::Write;
@@ -35,7 +49,17 @@ use zip::{CompressionMethod, ZipWriter};
 
 const USAGE: &str =
     "usage: fmu-packager [--out DIR] [--no-build] [--workspace DIR] [--target-dir DIR] \
-[--target-cpu CPU] [--lib PATH] [--xml PATH] [--doc PATH] MODEL_IDENTIFIER...";
+[--target-cpu CPU | --no-cpu-dispatch] [--lib PATH] [--lib-v3 PATH] [--xml PATH] [--doc PATH] \
+MODEL_IDENTIFIER...";
+
+/// The CPU level of the sibling binary the portable one dispatches to (its
+/// `-C target-cpu` and the infix of its name, as fmi2-export's dispatch
+/// expects: `<id>.x86-64-v3.so`).
+const SIBLING_CPU: &str = "x86-64-v3";
+
+/// Whether the FMU gets the x86-64-v3 sibling by default: where the
+/// packager builds x86-64 Linux binaries (it builds for its own host).
+const DISPATCH_BY_DEFAULT: bool = cfg!(all(target_os = "linux", target_arch = "x86_64"));
 
 #[derive(Debug, Default)]
 struct Args {
@@ -44,7 +68,9 @@ struct Args {
     workspace: Option<PathBuf>,
     target_dir: Option<PathBuf>,
     target_cpu: Option<String>,
+    no_cpu_dispatch: bool,
     lib: Option<PathBuf>,
+    lib_v3: Option<PathBuf>,
     xml: Option<PathBuf>,
     doc: Option<PathBuf>,
     ids: Vec<String>,
@@ -74,6 +100,8 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, String> {
                 a.target_cpu = Some(cpu);
             }
             "--lib" => a.lib = Some(value("--lib")?),
+            "--lib-v3" => a.lib_v3 = Some(value("--lib-v3")?),
+            "--no-cpu-dispatch" => a.no_cpu_dispatch = true,
             "--xml" => a.xml = Some(value("--xml")?),
             "--doc" => a.doc = Some(value("--doc")?),
             "--no-build" => a.no_build = true,
@@ -85,8 +113,17 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, String> {
     if a.ids.is_empty() {
         return Err(format!("no model identifier given\n{USAGE}"));
     }
-    if a.ids.len() > 1 && (a.lib.is_some() || a.xml.is_some() || a.doc.is_some()) {
-        return Err("--lib, --xml and --doc take a single model identifier".to_owned());
+    if a.ids.len() > 1
+        && (a.lib.is_some() || a.lib_v3.is_some() || a.xml.is_some() || a.doc.is_some())
+    {
+        return Err("--lib, --lib-v3, --xml and --doc take a single model identifier".to_owned());
+    }
+    if a.lib_v3.is_some() && (a.target_cpu.is_some() || a.no_cpu_dispatch) {
+        return Err(
+            "--lib-v3 gives the x86-64-v3 sibling: not with --target-cpu or \
+                    --no-cpu-dispatch"
+                .to_owned(),
+        );
     }
     for id in &a.ids {
         let c_ident = id
@@ -242,17 +279,34 @@ fn generated_doc(d: &Described) -> String {
     )
 }
 
-fn write_fmu(path: &Path, xml: &[u8], so: &[u8], id: &str, doc: &[u8]) -> Result<(), String> {
+/// The contents of one `.fmu`.
+struct FmuFiles<'a> {
+    xml: &'a [u8],
+    /// The portable binary, `binaries/linux64/<id>.so`.
+    so: &'a [u8],
+    /// The x86-64-v3 sibling, `binaries/linux64/<id>.x86-64-v3.so`.
+    sibling: Option<&'a [u8]>,
+    doc: &'a [u8],
+}
+
+fn write_fmu(path: &Path, id: &str, files: &FmuFiles) -> Result<(), String> {
     let tmp = path.with_extension("fmu.tmp");
     let file =
         fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
     let mut zip = ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated);
-    let entries: [(String, &[u8], u32); 3] = [
-        ("modelDescription.xml".to_owned(), xml, 0o644),
-        (format!("binaries/linux64/{id}.so"), so, 0o755),
-        ("documentation/index.html".to_owned(), doc, 0o644),
+    let mut entries: Vec<(String, &[u8], u32)> = vec![
+        ("modelDescription.xml".to_owned(), files.xml, 0o644),
+        (format!("binaries/linux64/{id}.so"), files.so, 0o755),
     ];
+    if let Some(sibling) = files.sibling {
+        entries.push((
+            format!("binaries/linux64/{id}.{SIBLING_CPU}.so"),
+            sibling,
+            0o755,
+        ));
+    }
+    entries.push(("documentation/index.html".to_owned(), files.doc, 0o644));
     for (name, data, mode) in entries {
         zip.start_file(name.as_str(), opts.unix_permissions(mode))
             .and_then(|()| zip.write_all(data).map_err(Into::into))
@@ -264,32 +318,66 @@ fn write_fmu(path: &Path, xml: &[u8], so: &[u8], id: &str, doc: &[u8]) -> Result
         .map_err(|e| format!("cannot move {} to {}: {e}", tmp.display(), path.display()))
 }
 
+/// A shared library's bytes, checked to be ELF; `hint` says how to get it.
+fn read_library(path: &Path, hint: &str) -> Result<Vec<u8>, String> {
+    let so = read(path, "shared library").map_err(|e| format!("{e}\n  ({hint})"))?;
+    if !so.starts_with(b"\x7fELF") {
+        return Err(format!("{} is not an ELF shared library", path.display()));
+    }
+    Ok(so)
+}
+
 fn package(a: &Args, workspace: &Path, out: &Path, id: &str) -> Result<PathBuf, String> {
-    let mut target = a
+    let base_target = a
         .target_dir
         .clone()
         .or_else(|| std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from))
         .unwrap_or_else(|| workspace.join("target"));
-    if let Some(cpu) = &a.target_cpu {
-        target = target.join(format!("cpu-{cpu}"));
-    }
+    let target = match &a.target_cpu {
+        Some(cpu) => base_target.join(format!("cpu-{cpu}")),
+        None => base_target.clone(),
+    };
+    // The x86-64-v3 sibling: given (--lib-v3), or built next to a portable
+    // build, or none (--target-cpu, --no-cpu-dispatch, --lib alone, or a
+    // host other than x86-64 Linux).
+    let sibling_target = base_target.join(format!("cpu-{SIBLING_CPU}"));
+    let build_sibling = a.lib_v3.is_none()
+        && a.lib.is_none()
+        && a.target_cpu.is_none()
+        && !a.no_cpu_dispatch
+        && DISPATCH_BY_DEFAULT;
     if !a.no_build && a.lib.is_none() {
         build(workspace, &target, a.target_cpu.as_deref(), id)?;
+    }
+    if !a.no_build && build_sibling {
+        build(workspace, &sibling_target, Some(SIBLING_CPU), id)?;
     }
     let lib = a
         .lib
         .clone()
         .unwrap_or_else(|| target.join("fmu").join(format!("lib{id}.so")));
+    let sibling_lib = a
+        .lib_v3
+        .clone()
+        .or_else(|| build_sibling.then(|| sibling_target.join("fmu").join(format!("lib{id}.so"))));
     let xml_path = a
         .xml
         .clone()
         .unwrap_or_else(|| workspace.join("modelDescription").join(format!("{id}.xml")));
-    let so = read(&lib, "shared library").map_err(|e| {
-        format!("{e}\n  (build it with `cargo build --profile fmu -p {id}` or pass --lib)")
-    })?;
-    if !so.starts_with(b"\x7fELF") {
-        return Err(format!("{} is not an ELF shared library", lib.display()));
-    }
+    let so = read_library(
+        &lib,
+        &format!("build it with `cargo build --profile fmu -p {id}` or pass --lib"),
+    )?;
+    let sibling = match &sibling_lib {
+        Some(path) => Some(read_library(
+            path,
+            &format!(
+                "build it with `fmu-packager --target-cpu {SIBLING_CPU} {id}`, pass --lib-v3, \
+                 or leave it out with --no-cpu-dispatch"
+            ),
+        )?),
+        None => None,
+    };
     let xml = read(&xml_path, "model description")?;
     let text = std::str::from_utf8(&xml)
         .map_err(|e| format!("{} is not UTF-8: {e}", xml_path.display()))?;
@@ -318,7 +406,13 @@ fn package(a: &Args, workspace: &Path, out: &Path, id: &str) -> Result<PathBuf, 
     };
     fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let path = out.join(format!("{id}.fmu"));
-    write_fmu(&path, &xml, &so, id, &doc)?;
+    let files = FmuFiles {
+        xml: &xml,
+        so: &so,
+        sibling: sibling.as_deref(),
+        doc: &doc,
+    };
+    write_fmu(&path, id, &files)?;
     Ok(path)
 }
 
@@ -383,6 +477,19 @@ mod tests {
         assert!(args(&["--target-cpu", "x86-64 -C opt-level=0", "a"])
             .unwrap_err()
             .contains("not a CPU name"));
+        let a = args(&["--no-cpu-dispatch", "a"]).unwrap();
+        assert!(a.no_cpu_dispatch && a.lib_v3.is_none());
+        let a = args(&["--lib", "p.so", "--lib-v3", "v3.so", "a"]).unwrap();
+        assert_eq!(a.lib_v3, Some(PathBuf::from("v3.so")));
+        assert!(args(&["--lib-v3", "v3.so", "a", "b"])
+            .unwrap_err()
+            .contains("single model identifier"));
+        for conflict in [["--no-cpu-dispatch", ""], ["--target-cpu", "x86-64-v3"]] {
+            let mut given = vec!["--lib-v3", "v3.so"];
+            given.extend(conflict.iter().filter(|s| !s.is_empty()));
+            given.push("a");
+            assert!(args(&given).unwrap_err().contains("not with"), "{given:?}");
+        }
     }
 
     #[test]
@@ -397,21 +504,74 @@ mod tests {
         assert!(describe("<a/>").is_err());
     }
 
-    #[test]
-    fn packages_and_reports_missing_files() {
-        let dir = std::env::temp_dir().join(format!("fmu-packager-test-{}", std::process::id()));
+    /// The sorted entry names of a written FMU (its binaries must be
+    /// executable).
+    fn entries(path: &Path) -> Vec<String> {
+        let mut z = zip::ZipArchive::new(fs::File::open(path).unwrap()).unwrap();
+        let mut names: Vec<String> = z.file_names().map(str::to_owned).collect();
+        names.sort();
+        for name in names.iter().filter(|n| n.ends_with(".so")) {
+            let so = z.by_name(name).unwrap();
+            assert_eq!(so.unix_mode().map(|m| m & 0o777), Some(0o755), "{name}");
+        }
+        names
+    }
+
+    /// A workspace with the model description of `m` and, where asked, its
+    /// portable and x86-64-v3 binaries in the target directories.
+    fn workspace(name: &str, portable: bool, sibling: bool) -> PathBuf {
+        let dir =
+            std::env::temp_dir().join(format!("fmu-packager-test-{name}-{}", std::process::id()));
         let ws = dir.join("ws");
         fs::create_dir_all(ws.join("modelDescription")).unwrap();
+        fs::write(ws.join("modelDescription/m.xml"), XML).unwrap();
         fs::create_dir_all(ws.join("target/fmu")).unwrap();
-        let a = Args {
+        fs::create_dir_all(ws.join("target/cpu-x86-64-v3/fmu")).unwrap();
+        if portable {
+            fs::write(ws.join("target/fmu/libm.so"), b"\x7fELF portable").unwrap();
+        }
+        if sibling {
+            fs::write(ws.join("target/cpu-x86-64-v3/fmu/libm.so"), b"\x7fELF v3").unwrap();
+        }
+        dir
+    }
+
+    fn no_build(ws: &Path) -> Args {
+        Args {
             no_build: true,
-            workspace: Some(ws.clone()),
+            workspace: Some(ws.to_owned()),
             ..Args::default()
+        }
+    }
+
+    const PORTABLE_ONLY: [&str; 3] = [
+        "binaries/linux64/m.so",
+        "documentation/index.html",
+        "modelDescription.xml",
+    ];
+    const WITH_SIBLING: [&str; 4] = [
+        "binaries/linux64/m.so",
+        "binaries/linux64/m.x86-64-v3.so",
+        "documentation/index.html",
+        "modelDescription.xml",
+    ];
+
+    #[test]
+    fn packages_and_reports_missing_files() {
+        let dir = workspace("missing", false, true);
+        let ws = dir.join("ws");
+        let a = Args {
+            no_cpu_dispatch: true,
+            ..no_build(&ws)
         };
         let out = dir.join("out");
         let e = package(&a, &ws, &out, "m").unwrap_err();
         assert!(e.contains("shared library") && e.contains("libm.so"), "{e}");
+        fs::write(ws.join("target/fmu/libm.so"), b"not ELF").unwrap();
+        let e = package(&a, &ws, &out, "m").unwrap_err();
+        assert!(e.contains("is not an ELF shared library"), "{e}");
         fs::write(ws.join("target/fmu/libm.so"), b"\x7fELF fake").unwrap();
+        fs::remove_file(ws.join("modelDescription/m.xml")).unwrap();
         let e = package(&a, &ws, &out, "m").unwrap_err();
         assert!(
             e.contains("model description") && e.contains("m.xml"),
@@ -427,20 +587,78 @@ mod tests {
             .contains("is 'other', not 'm'"));
         fs::write(ws.join("modelDescription/m.xml"), XML).unwrap();
         let path = package(&a, &ws, &out, "m").unwrap();
+        assert_eq!(entries(&path), PORTABLE_ONLY);
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn packages_the_x86_64_v3_sibling_by_default() {
+        let dir = workspace("sibling", true, true);
+        let ws = dir.join("ws");
+        let out = dir.join("out");
+        let path = package(&no_build(&ws), &ws, &out, "m").unwrap();
         let mut z = zip::ZipArchive::new(fs::File::open(&path).unwrap()).unwrap();
-        let mut names: Vec<String> = z.file_names().map(str::to_owned).collect();
-        names.sort();
+        if !DISPATCH_BY_DEFAULT {
+            assert_eq!(entries(&path), PORTABLE_ONLY);
+            return fs::remove_dir_all(&dir).unwrap();
+        }
+        assert_eq!(entries(&path), WITH_SIBLING);
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(
+            &mut z.by_name("binaries/linux64/m.x86-64-v3.so").unwrap(),
+            &mut bytes,
+        )
+        .unwrap();
         assert_eq!(
-            names,
-            [
-                "binaries/linux64/m.so",
-                "documentation/index.html",
-                "modelDescription.xml"
-            ]
+            bytes, b"\x7fELF v3",
+            "the sibling comes from target/cpu-x86-64-v3"
         );
-        let so = z.by_name("binaries/linux64/m.so").unwrap();
-        assert_eq!(so.unix_mode().map(|m| m & 0o777), Some(0o755));
-        drop(so);
+
+        // --no-cpu-dispatch and --target-cpu: one binary.
+        let one = Args {
+            no_cpu_dispatch: true,
+            ..no_build(&ws)
+        };
+        assert_eq!(
+            entries(&package(&one, &ws, &out, "m").unwrap()),
+            PORTABLE_ONLY
+        );
+        let v3 = Args {
+            target_cpu: Some("x86-64-v3".to_owned()),
+            ..no_build(&ws)
+        };
+        assert_eq!(
+            entries(&package(&v3, &ws, &out, "m").unwrap()),
+            PORTABLE_ONLY
+        );
+
+        // --lib alone: no sibling; with --lib-v3: that one.
+        fs::write(dir.join("given.so"), b"\x7fELF given").unwrap();
+        fs::write(dir.join("given-v3.so"), b"\x7fELF given v3").unwrap();
+        let lib = Args {
+            lib: Some(dir.join("given.so")),
+            ..no_build(&ws)
+        };
+        assert_eq!(
+            entries(&package(&lib, &ws, &out, "m").unwrap()),
+            PORTABLE_ONLY
+        );
+        let both = Args {
+            lib_v3: Some(dir.join("given-v3.so")),
+            ..lib
+        };
+        assert_eq!(
+            entries(&package(&both, &ws, &out, "m").unwrap()),
+            WITH_SIBLING
+        );
+
+        // --no-build without the sibling: an error that says how to get it.
+        fs::remove_file(ws.join("target/cpu-x86-64-v3/fmu/libm.so")).unwrap();
+        let e = package(&no_build(&ws), &ws, &out, "m").unwrap_err();
+        assert!(
+            e.contains("cpu-x86-64-v3/fmu/libm.so") && e.contains("--no-cpu-dispatch"),
+            "{e}"
+        );
         fs::remove_dir_all(&dir).unwrap();
     }
 }
