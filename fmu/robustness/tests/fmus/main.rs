@@ -9,4 +9,5 @@ mod bad_inputs;
 mod bad_parameters;
 mod call_sequences;
 mod concurrency;
+mod cpu_dispatch;
 mod valgrind;

@@ -1,0 +1,87 @@
+//! The FMUs' run-time CPU dispatch end to end: `cosim case-b` in two child
+//! processes (the decision, and its environment variable, are per process),
+//! one that runs the x86-64-v3 builds and one with
+//! `FMI2_EXPORT_CPU_DISPATCH=0`, which runs the portable ones. Each says so
+//! in its FMU log, and the two give the same Case B bit for bit.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+const ENV_VAR: &str = "FMI2_EXPORT_CPU_DISPATCH";
+
+fn cpu_is_x86_64_v3() -> bool {
+    use std::arch::is_x86_feature_detected as has;
+    let v2 = has!("sse3") && has!("ssse3") && has!("sse4.1") && has!("sse4.2") && has!("popcnt");
+    let v3 = has!("avx") && has!("avx2") && has!("bmi1") && has!("bmi2") && has!("f16c");
+    v2 && v3 && has!("cmpxchg16b") && has!("fma") && has!("lzcnt") && has!("movbe") && has!("xsave")
+}
+
+/// `cosim case-b --stop 5` into `out`, with the dispatch variable set to
+/// `dispatch` (None: removed); its stderr, where the FMU messages go.
+fn case_b(plant: &Path, controller: &Path, out: &Path, dispatch: Option<&str>) -> String {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_cosim"));
+    command
+        .args(["case-b", "--preset", "tuned", "--stop", "5", "--quiet"])
+        .arg("--plant")
+        .arg(plant)
+        .arg("--controller")
+        .arg(controller)
+        .arg("--out")
+        .arg(out)
+        .env("RUST_LOG", "info");
+    match dispatch {
+        Some(value) => command.env(ENV_VAR, value),
+        None => command.env_remove(ENV_VAR),
+    };
+    let output = command.output().expect("cosim runs");
+    let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+    assert!(output.status.success(), "cosim failed: {stderr}");
+    stderr
+}
+
+/// The summary without its wall-clock fields.
+fn summary_without_timing(dir: &Path) -> String {
+    std::fs::read_to_string(dir.join("case-b-tuned-summary.json"))
+        .unwrap()
+        .lines()
+        .filter(|l| !l.contains("wall_time_s") && !l.contains("real_time_factor"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn case_b_is_bit_identical_with_and_without_the_x86_64_v3_builds() {
+    let (plant, controller) = common::require_cogiro_fmus();
+    if !cpu_is_x86_64_v3() {
+        eprintln!("SKIP: this CPU is not x86-64-v3: both runs would be the portable build");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let (on, off) = (dir.path().join("on"), dir.path().join("off"));
+    let log_on = case_b(&plant, &controller, &on, None);
+    let log_off = case_b(&plant, &controller, &off, Some("0"));
+    for id in ["cogiro_plant", "cogiro_controller"] {
+        let runs_v3 = |line: &str| {
+            line.contains("running the x86-64-v3 build (")
+                && line.ends_with(&format!("/binaries/linux64/{id}.x86-64-v3.so)"))
+        };
+        assert!(log_on.lines().any(runs_v3), "{id}: {log_on}");
+        let runs_portable = |line: &str| {
+            line.contains("running the portable x86-64 build (")
+                && line.ends_with(&format!(
+                    "/binaries/linux64/{id}.so): disabled by FMI2_EXPORT_CPU_DISPATCH=0"
+                ))
+        };
+        assert!(log_off.lines().any(runs_portable), "{id}: {log_off}");
+    }
+    let csv = |d: &Path| std::fs::read(d.join("case-b-tuned.csv")).unwrap();
+    let (csv_on, csv_off) = (csv(&on), csv(&off));
+    assert!(csv_on.len() > 100_000, "{} bytes", csv_on.len());
+    assert!(
+        csv_on == csv_off,
+        "Case B CSVs differ between the x86-64-v3 and the portable builds"
+    );
+    assert_eq!(summary_without_timing(&on), summary_without_timing(&off));
+}
