@@ -5,48 +5,44 @@
 # (solver = 3: Kutta 3(2) with error control, the default; solver = 1:
 # Dormand-Prince 5(4); solver = 2: RK3 in fixed 1 ms substeps), at the FMU's
 # default tolerance.
-# On a CPU of level x86-64-v3 (AVX2, FMA, BMI2, MOVBE), also the Rust master
-# with FMUs built for that level (fmu-packager --target-cpu x86-64-v3, into
-# build/fmus-x86-64-v3), after checking that they give the same results bit
-# for bit (same CSV and summary as the portable FMUs, from cosim case-b).
+# The default FMUs carry a portable binary and an x86-64-v3 build of it,
+# which the portable one runs where the CPU has AVX2, FMA, BMI (fmi2-export's
+# run-time dispatch): the Rust master is timed with the dispatch on and with
+# FMI2_EXPORT_CPU_DISPATCH=0 (the portable code), after checking that the two
+# give the same results bit for bit (same Case B CSV and summary from cosim
+# case-b). The fmpy master runs with the dispatch on.
 # Usage: scripts/bench.sh [RUNS]   (needs build/fmus/*.fmu: scripts/setup.sh)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 runs=${1:-3}
-echo "== Rust master, portable x86-64 FMUs (cargo bench -p cogiro-cosim --bench case_b -- $runs)"
-cargo bench -q -p cogiro-cosim --bench case_b -- "$runs"
 
-v3=(avx2 fma bmi1 bmi2 movbe f16c abm)
-has_v3=1
-for flag in "${v3[@]}"; do
-  grep -qw "$flag" /proc/cpuinfo || has_v3=0
-done
-if [ "$has_v3" = 1 ]; then
-  echo "== FMUs for x86-64-v3 (fmu-packager --target-cpu x86-64-v3 --out build/fmus-x86-64-v3)"
-  cargo run -q --release -p fmu-packager -- --target-cpu x86-64-v3 --out build/fmus-x86-64-v3 \
-    cogiro_plant cogiro_controller >/dev/null
-  tmp=$(mktemp -d)
-  trap 'rm -rf "$tmp"' EXIT
-  for build in fmus fmus-x86-64-v3; do
-    cargo run -q --release -p cogiro-cosim -- case-b --preset tuned --quiet \
-      --plant "build/$build/cogiro_plant.fmu" --controller "build/$build/cogiro_controller.fmu" \
-      --out "$tmp/$build" >/dev/null
-    # The summary without its wall-clock fields.
-    grep -v -e wall_time_s -e real_time_factor "$tmp/$build/case-b-tuned-summary.json" >"$tmp/$build.json"
-  done
-  if cmp -s "$tmp/fmus/case-b-tuned.csv" "$tmp/fmus-x86-64-v3/case-b-tuned.csv" \
-    && cmp -s "$tmp/fmus.json" "$tmp/fmus-x86-64-v3.json"; then
-    echo "x86-64-v3 FMUs: Case B CSV and summary identical to the portable FMUs'"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for dispatch in on off; do
+  if [ "$dispatch" = on ]; then
+    env=(env -u FMI2_EXPORT_CPU_DISPATCH)
   else
-    echo "x86-64-v3 FMUs: Case B results DIFFER from the portable FMUs'" >&2
-    exit 1
+    env=(env FMI2_EXPORT_CPU_DISPATCH=0)
   fi
-  echo "== Rust master, x86-64-v3 FMUs (COGIRO_FMU_DIR=build/fmus-x86-64-v3)"
-  COGIRO_FMU_DIR="$here/build/fmus-x86-64-v3" cargo bench -q -p cogiro-cosim --bench case_b -- "$runs"
+  # The FMUs say at instantiate (loggingOn) which of their builds runs.
+  "${env[@]}" RUST_LOG=info cargo run -q --release -p cogiro-cosim -- case-b --preset tuned --quiet \
+    --out "$tmp/$dispatch" >/dev/null 2>"$tmp/$dispatch.log"
+  echo "dispatch $dispatch: $(grep -o 'running the [^(]* build' "$tmp/$dispatch.log" | sort -u | paste -sd ';')"
+  # The summary without its wall-clock fields.
+  grep -v -e wall_time_s -e real_time_factor "$tmp/$dispatch/case-b-tuned-summary.json" >"$tmp/$dispatch.json"
+done
+if cmp -s "$tmp/on/case-b-tuned.csv" "$tmp/off/case-b-tuned.csv" && cmp -s "$tmp/on.json" "$tmp/off.json"; then
+  echo "dispatch on and off: Case B CSV and summary identical"
 else
-  echo "== this CPU is not x86-64-v3: the x86-64-v3 FMUs were not timed"
+  echo "dispatch on and off: Case B results DIFFER" >&2
+  exit 1
 fi
+
+echo "== Rust master, default FMUs, dispatch on (cargo bench -p cogiro-cosim --bench case_b -- $runs)"
+env -u FMI2_EXPORT_CPU_DISPATCH cargo bench -q -p cogiro-cosim --bench case_b -- "$runs"
+echo "== Rust master, default FMUs, FMI2_EXPORT_CPU_DISPATCH=0: the portable code"
+FMI2_EXPORT_CPU_DISPATCH=0 cargo bench -q -p cogiro-cosim --bench case_b -- "$runs"
 if [ -f scripts/cosim_fmpy.py ] && [ -x .venv/bin/python ]; then
   # Same work as the Rust master's (cosim case-b): Case B, tuned gains, 1 ms,
   # the 16 summary inputs read at every step, the 100 recorded variables every

@@ -10,6 +10,9 @@
 //! written. The wall time covers loading the FMUs (unzip, dlopen),
 //! initialization, the run and the summary. `COGIRO_FMU_DIR=DIR` takes the
 //! two FMUs from DIR instead (e.g. a `fmu-packager --target-cpu` build).
+//! The default FMUs run their x86-64-v3 build where the CPU has it;
+//! `FMI2_EXPORT_CPU_DISPATCH=0` times their portable code (scripts/bench.sh
+//! does both).
 
 use std::time::Instant;
 
@@ -31,9 +34,10 @@ fn main() {
         s.controller_fmu = dir.join("cogiro_controller.fmu");
     }
     println!(
-        "FMUs: {} and {}",
+        "FMUs: {} and {} (FMI2_EXPORT_CPU_DISPATCH={})",
         s.plant_fmu.display(),
-        s.controller_fmu.display()
+        s.controller_fmu.display(),
+        std::env::var("FMI2_EXPORT_CPU_DISPATCH").unwrap_or_else(|_| "unset".to_owned())
     );
     for f in [&s.plant_fmu, &s.controller_fmu] {
         if !f.exists() {
