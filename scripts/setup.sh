@@ -35,6 +35,6 @@ if [ ! -f "$stamp" ] || [ scripts/requirements.txt -nt "$stamp" ]; then
 fi
 
 if [ "${1:-}" != "--no-fmus" ]; then
-  echo "setup: building the FMUs into build/fmus"
+  echo "setup: building the FMUs into build/fmus (each model twice: portable and x86-64-v3)"
   cargo run -q --release -p fmu-packager -- --out build/fmus cogiro_plant cogiro_controller
 fi

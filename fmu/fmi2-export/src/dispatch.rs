@@ -20,7 +20,9 @@
 //! instantiate log says why (`running_message`). The sibling is never
 //! unloaded: its function pointers stay valid for the process. The two
 //! builds give the same results bit for bit (rustc never contracts
-//! `a * b + c` into an FMA, so wider instructions change no rounding).
+//! `a * b + c` into an FMA, so wider instructions change no rounding). The
+//! price is the size of the FMU, which holds two binaries (about twice as
+//! large), and one atomic load and a branch per call in the portable code.
 //!
 //! In a binary compiled for AVX2 (the sibling itself, or a `fmu-packager
 //! --target-cpu x86-64-v3` FMU) the decision is compiled out: it never
