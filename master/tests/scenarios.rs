@@ -9,12 +9,30 @@ mod common;
 
 use cogiro_cosim::scenario::{self, Case, GainPreset, RunResult, Scenario};
 
-fn run(case: Case, preset: GainPreset) -> RunResult {
+/// `case` with `preset` on the built FMUs, their logging off.
+fn scenario_of(case: Case, preset: GainPreset) -> Scenario {
     let (plant, controller) = common::require_cogiro_fmus();
     let mut s = Scenario::new(case, preset);
     s.plant_fmu = plant;
     s.controller_fmu = controller;
     s.fmu_logging = false;
+    s
+}
+
+/// Case A for 3 s with a 100 kN downward push on the platform, which drives
+/// it out of its workspace after about 0.5 s: the plant stops the run.
+fn pushed_out_of_the_workspace() -> Scenario {
+    let mut s = scenario_of(Case::A, GainPreset::Tuned);
+    s.stop = Some(3.0);
+    s.sets.push((
+        cogiro_cosim::VarRef::new("plant", "wrench_disturbance[3]"),
+        "-1e5".into(),
+    ));
+    s
+}
+
+fn run(case: Case, preset: GainPreset) -> RunResult {
+    let s = scenario_of(case, preset);
     let res = scenario::run(&s).unwrap_or_else(|e| panic!("{} failed: {e}", s.stem()));
     let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("scenarios");
     res.save(&out).unwrap();
@@ -150,16 +168,7 @@ fn case_b_paper() {
 /// as `Error::Stopped` with the error and the rows recorded until then.
 #[test]
 fn a_stopped_run_keeps_its_rows() {
-    let (plant, controller) = common::require_cogiro_fmus();
-    let mut s = Scenario::new(Case::A, GainPreset::Tuned);
-    s.plant_fmu = plant;
-    s.controller_fmu = controller;
-    s.fmu_logging = false;
-    s.stop = Some(3.0);
-    s.sets.push((
-        cogiro_cosim::VarRef::new("plant", "wrench_disturbance[3]"),
-        "-1e5".into(),
-    ));
+    let s = pushed_out_of_the_workspace();
     let Err(cogiro_cosim::Error::Stopped {
         error,
         time,
@@ -205,13 +214,9 @@ fn summary_without_wall_time(res: &RunResult) -> String {
 /// byte for byte, with nothing kept in memory; the summary is the same.
 #[test]
 fn streamed_rows_equal_the_rows_kept_in_memory() {
-    let (plant, controller) = common::require_cogiro_fmus();
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("streamed");
     let _ = std::fs::remove_dir_all(&dir);
-    let mut s = Scenario::new(Case::B, GainPreset::Tuned);
-    s.plant_fmu = plant;
-    s.controller_fmu = controller;
-    s.fmu_logging = false;
+    let mut s = scenario_of(Case::B, GainPreset::Tuned);
     s.stop = Some(5.0);
     let kept = scenario::run(&s).unwrap();
     let written = kept.save(dir.join("kept")).unwrap();
@@ -244,17 +249,8 @@ fn streamed_rows_equal_the_rows_kept_in_memory() {
 /// its file, the same rows a run in memory keeps.
 #[test]
 fn a_stopped_streamed_run_leaves_its_rows_in_the_file() {
-    let (plant, controller) = common::require_cogiro_fmus();
     let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("stopped-streamed.csv");
-    let mut s = Scenario::new(Case::A, GainPreset::Tuned);
-    s.plant_fmu = plant;
-    s.controller_fmu = controller;
-    s.fmu_logging = false;
-    s.stop = Some(3.0);
-    s.sets.push((
-        cogiro_cosim::VarRef::new("plant", "wrench_disturbance[3]"),
-        "-1e5".into(),
-    ));
+    let mut s = pushed_out_of_the_workspace();
     let Err(cogiro_cosim::Error::Stopped { recorded, .. }) = scenario::run(&s) else {
         panic!("the run should stop");
     };
