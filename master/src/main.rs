@@ -279,7 +279,13 @@ fn scenario(case: Case, a: &ScenarioArgs) -> Result<(), Error> {
             keep_partial(csv, &partial, time);
             return Err(*error);
         }
-        res => res?,
+        Err(error) => {
+            // Failed before its first step (loading, start values,
+            // initialization): the file holds no row worth keeping.
+            let _ = std::fs::remove_file(&part);
+            return Err(error);
+        }
+        Ok(res) => res,
     };
     std::fs::rename(&part, &csv).map_err(|source| Error::Io {
         path: csv.clone(),
