@@ -294,21 +294,40 @@ fn write_fmu(path: &Path, id: &str, files: &FmuFiles) -> Result<(), String> {
     let file =
         fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
     let mut zip = ZipWriter::new(file);
-    let opts = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated);
-    let mut entries: Vec<(String, &[u8], u32)> = vec![
-        ("modelDescription.xml".to_owned(), files.xml, 0o644),
-        (format!("binaries/linux64/{id}.so"), files.so, 0o755),
+    // The binaries are stored, not deflated: an importer unzips the FMU at
+    // every load, and inflating the two binaries cost more than the rest of
+    // loading (68 M instructions, about 10 ms of a 20-30 ms load), for
+    // files 2.3 times smaller. The text files are deflated.
+    let (text, binary) = (
+        SimpleFileOptions::default().compression_method(CompressionMethod::Deflated),
+        SimpleFileOptions::default().compression_method(CompressionMethod::Stored),
+    );
+    let mut entries: Vec<(String, &[u8], SimpleFileOptions)> = vec![
+        (
+            "modelDescription.xml".to_owned(),
+            files.xml,
+            text.unix_permissions(0o644),
+        ),
+        (
+            format!("binaries/linux64/{id}.so"),
+            files.so,
+            binary.unix_permissions(0o755),
+        ),
     ];
     if let Some(sibling) = files.sibling {
         entries.push((
             format!("binaries/linux64/{id}.{SIBLING_CPU}.so"),
             sibling,
-            0o755,
+            binary.unix_permissions(0o755),
         ));
     }
-    entries.push(("documentation/index.html".to_owned(), files.doc, 0o644));
-    for (name, data, mode) in entries {
-        zip.start_file(name.as_str(), opts.unix_permissions(mode))
+    entries.push((
+        "documentation/index.html".to_owned(),
+        files.doc,
+        text.unix_permissions(0o644),
+    ));
+    for (name, data, opts) in entries {
+        zip.start_file(name.as_str(), opts)
             .and_then(|()| zip.write_all(data).map_err(Into::into))
             .map_err(|e| format!("cannot write {name} into {}: {e}", tmp.display()))?;
     }
@@ -505,14 +524,19 @@ mod tests {
     }
 
     /// The sorted entry names of a written FMU (its binaries must be
-    /// executable).
+    /// executable and stored, the text files deflated).
     fn entries(path: &Path) -> Vec<String> {
         let mut z = zip::ZipArchive::new(fs::File::open(path).unwrap()).unwrap();
         let mut names: Vec<String> = z.file_names().map(str::to_owned).collect();
         names.sort();
-        for name in names.iter().filter(|n| n.ends_with(".so")) {
-            let so = z.by_name(name).unwrap();
-            assert_eq!(so.unix_mode().map(|m| m & 0o777), Some(0o755), "{name}");
+        for name in &names {
+            let entry = z.by_name(name).unwrap();
+            if name.ends_with(".so") {
+                assert_eq!(entry.unix_mode().map(|m| m & 0o777), Some(0o755), "{name}");
+                assert_eq!(entry.compression(), CompressionMethod::Stored, "{name}");
+            } else {
+                assert_eq!(entry.compression(), CompressionMethod::Deflated, "{name}");
+            }
         }
         names
     }
