@@ -112,8 +112,8 @@ fn case_b_tuned() {
     }
     // The plant's default integrator, Kutta 3(2) at its default tolerance,
     // takes the 1 ms step whole almost everywhere: the cost of the fixed
-    // step, with error control (observed 109 238 accepted, 134 rejected
-    // for 108 310 steps, two of them split at the payload instants).
+    // step, with error control (observed 109 237 accepted, 134 rejected
+    // for 108 309 steps, two of them split at the payload instants).
     let work = |name: &str| *res.recorder.column(name).unwrap().last().unwrap();
     let (accepted, rejected) = (
         work("plant.integrator_steps"),
