@@ -32,9 +32,10 @@ pub const MODEL_IDENTIFIER: &str = "cogiro_plant";
 /// Default relative tolerance of the plant's integrator. Chosen for the
 /// default solver: 1 um (or 1 urad, 1 um/s) per step on the estimate of the
 /// embedded second-order solution lets Kutta 3(2) take the 1 ms
-/// communication step whole (Case B: 1.008 substeps per ms), and the
+/// communication step whole (Case B: 1.0085 substeps per ms), and the
 /// third-order solution it keeps stays within 0.4 um of a Dormand-Prince
-/// reference at 1e-10 (docs/model.md, section 5).
+/// reference at 1e-10 until t = 99 s, 2.5 um over the whole run, where the
+/// closed loop is sensitive to round-off (docs/model.md, section 5).
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 /// Default absolute tolerance of the plant's integrator \[m, rad, m/s, rad/s\].
 pub const DEFAULT_ABSOLUTE_TOLERANCE: f64 = 1e-6;

@@ -121,11 +121,18 @@ fn dispatch_enabled(value: Option<&OsStr>) -> bool {
     value.is_none_or(|v| v.to_str().map(str::trim) != Some("0"))
 }
 
+/// The file name of the x86-64-v3 build of the binary `<stem>.so`:
+/// `<stem>.x86-64-v3.so`. The packager names the file so (`fmu-packager`
+/// calls this), and the dispatch looks for it.
+pub fn sibling_file_name(stem: &str) -> String {
+    format!("{stem}.{SIBLING_CPU}.so")
+}
+
 /// `<directory>/<stem>.x86-64-v3.so` for this binary's `<directory>/<stem>.so`
 /// (None for a path without a file name).
 fn sibling_path(own: &Path) -> Option<PathBuf> {
     let stem = own.file_stem()?.to_string_lossy();
-    Some(own.with_file_name(format!("{stem}.{SIBLING_CPU}.so")))
+    Some(own.with_file_name(sibling_file_name(&stem)))
 }
 
 /// Checks 1 to 3 of the module docs, in that order: the sibling to load, or

@@ -52,10 +52,10 @@ const USAGE: &str =
 [--target-cpu CPU | --no-cpu-dispatch] [--lib PATH] [--lib-v3 PATH] [--xml PATH] [--doc PATH] \
 MODEL_IDENTIFIER...";
 
-/// The CPU level of the sibling binary the portable one dispatches to (its
-/// `-C target-cpu` and the infix of its name, as fmi2-export's dispatch
-/// expects: `<id>.x86-64-v3.so`).
-const SIBLING_CPU: &str = "x86-64-v3";
+// The CPU level of the sibling binary the portable one dispatches to (its
+// `-C target-cpu`) and its file name: from fmi2-export's dispatch, which
+// looks for that name.
+use fmi2_export::dispatch::{sibling_file_name, SIBLING_CPU};
 
 /// Whether the FMU gets the x86-64-v3 sibling by default: where the
 /// packager builds x86-64 Linux binaries (it builds for its own host).
@@ -316,7 +316,7 @@ fn write_fmu(path: &Path, id: &str, files: &FmuFiles) -> Result<(), String> {
     ];
     if let Some(sibling) = files.sibling {
         entries.push((
-            format!("binaries/linux64/{id}.{SIBLING_CPU}.so"),
+            format!("binaries/linux64/{}", sibling_file_name(id)),
             sibling,
             binary.unix_permissions(0o755),
         ));
