@@ -31,9 +31,11 @@ pub type PlatformRegressor = SMatrix<f64, 6, PLATFORM_PARAMETERS>;
 pub type Regressor = SMatrix<f64, 6, PARAMETERS>;
 
 /// Smooth Coulomb sign tanh(q_dot / friction_speed), see docs/model.md.
-#[inline]
+/// The branch-free tanh of [`crate::elementary`], so that the eight winches'
+/// signs are computed together in vector registers.
+#[inline(always)]
 pub fn smooth_sign(speed: f64, friction_speed: f64) -> f64 {
-    (speed / friction_speed).tanh()
+    crate::elementary::tanh(speed / friction_speed)
 }
 
 /// Maps a base-frame wrench \[f; n\] (n about the platform origin) \[N, N m\]

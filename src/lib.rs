@@ -9,6 +9,7 @@
 pub mod closed_loop;
 pub mod control;
 pub mod dynamics;
+pub mod elementary;
 pub mod kinematics;
 pub mod ode;
 pub mod plant;
