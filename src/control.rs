@@ -92,25 +92,22 @@ pub struct ControlOutput {
     pub wrench_residual: f64,
 }
 
-/// `|x|^p sign(x)`, with 0 at 0.
+/// `|x|^p sign(x)` entry by entry, with 0 at 0.
 #[inline]
-fn signed_power(x: f64, p: f64) -> f64 {
-    if x == 0.0 {
-        0.0
-    } else {
-        power(x.abs(), p).copysign(x)
-    }
+fn signed_power(x: &Vector6<f64>, p: f64) -> Vector6<f64> {
+    power(&x.abs(), p).zip_map(x, |y, x| if x == 0.0 { 0.0 } else { y.copysign(x) })
 }
 
-/// `x^p` for x >= 0, with a square root for the common p = 1/2 (gamma = 1.5
-/// gives it in the law): `powf` was 4.5 % of a whole Case B run in a profile,
-/// about a quarter of the controller's share.
+/// `x^p` entry by entry for x >= 0: a square root for the common p = 1/2
+/// (gamma = 1.5 gives it in the law), else the six powers at once in vector
+/// registers (`elementary::powf_vector`): glibc's `powf` was 4.5 % of a
+/// whole Case B run in a profile, about a quarter of the controller's share.
 #[inline]
-fn power(x: f64, p: f64) -> f64 {
+fn power(x: &Vector6<f64>, p: f64) -> Vector6<f64> {
     if p == 0.5 {
-        x.sqrt()
+        x.map(f64::sqrt)
     } else {
-        x.powf(p)
+        crate::elementary::powf_vector(x, p)
     }
 }
 
@@ -291,7 +288,7 @@ impl AdaptiveNtsm {
         // |e_dot|^(gamma - 1) is the one power of e_dot the law needs:
         // |e_dot|^gamma = |e_dot| |e_dot|^(gamma - 1) and
         // |e_dot|^(2 - gamma) = |e_dot| / |e_dot|^(gamma - 1) (0 at 0, gamma < 2).
-        let rate_power = e_dot.map(|x| power(x.abs(), gamma - 1.0));
+        let rate_power = power(&e_dot.abs(), gamma - 1.0);
         let s = Vector6::from_fn(|i, _| {
             e[i] + beta * (e_dot[i].abs() * rate_power[i]).copysign(e_dot[i])
         });
@@ -304,7 +301,8 @@ impl AdaptiveNtsm {
             };
             desired.acceleration[i] - p / (beta * gamma)
         });
-        let u_s = Vector6::from_fn(|i, _| -k1[i] * s[i] - k2[i] * signed_power(s[i], *rho));
+        let s_power = signed_power(&s, *rho);
+        let u_s = Vector6::from_fn(|i, _| -k1[i] * s[i] - k2[i] * s_power[i]);
 
         // omega and T_dot phi_dot once, for Phi_p and J_dot x_dot.
         let rates = cables.angular_rates(velocity);
