@@ -92,6 +92,28 @@ pub struct ControlOutput {
     pub wrench_residual: f64,
 }
 
+impl Default for ControlOutput {
+    /// All zero with status [`TensionStatus::InvalidInput`]: no update yet
+    /// (a slot for [`AdaptiveNtsm::compute_in_workspace_into`]).
+    fn default() -> Self {
+        Self {
+            torque: CableVector::zeros(),
+            tension_command: CableVector::zeros(),
+            desired: TrajectorySample {
+                position: Vector6::zeros(),
+                velocity: Vector6::zeros(),
+                acceleration: Vector6::zeros(),
+            },
+            tracking_error: Vector6::zeros(),
+            error_rate: Vector6::zeros(),
+            sliding_variable: Vector6::zeros(),
+            chi_hat_rate: ParameterVector::zeros(),
+            tension_status: TensionStatus::InvalidInput,
+            wrench_residual: 0.0,
+        }
+    }
+}
+
 /// `|x|^p sign(x)`, with 0 at 0.
 #[inline]
 fn signed_power(x: f64, p: f64) -> f64 {
@@ -244,7 +266,9 @@ impl AdaptiveNtsm {
     /// One control update at time `t` \[s\] from the measured pose and rates.
     pub fn compute(&self, t: f64, pose: &Vector6<f64>, velocity: &Vector6<f64>) -> ControlOutput {
         let cables = CableState::new(&self.config.model.geometry, pose);
-        self.compute_with(t, pose, velocity, &cables)
+        let mut out = ControlOutput::default();
+        self.compute_into(t, pose, velocity, &cables, &mut out);
+        out
     }
 
     /// [`Self::compute`] for a pose inside the workspace, else `Err(j)` with
@@ -256,6 +280,21 @@ impl AdaptiveNtsm {
         pose: &Vector6<f64>,
         velocity: &Vector6<f64>,
     ) -> Result<ControlOutput, usize> {
+        let mut out = ControlOutput::default();
+        self.compute_in_workspace_into(t, pose, velocity, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Self::compute_in_workspace`] written into `out` (left unchanged on
+    /// `Err`): the ~700-byte output is built where the caller keeps it,
+    /// not copied there.
+    pub fn compute_in_workspace_into(
+        &self,
+        t: f64,
+        pose: &Vector6<f64>,
+        velocity: &Vector6<f64>,
+        out: &mut ControlOutput,
+    ) -> Result<(), usize> {
         let cables = CableState::new(&self.config.model.geometry, pose);
         let position = pose.fixed_rows::<3>(0).into_owned();
         match self
@@ -263,18 +302,22 @@ impl AdaptiveNtsm {
             .attach_point_outside(&position, &cables.lever_arms)
         {
             Some(j) => Err(j),
-            None => Ok(self.compute_with(t, pose, velocity, &cables)),
+            None => {
+                self.compute_into(t, pose, velocity, &cables, out);
+                Ok(())
+            }
         }
     }
 
-    /// The update with `cables` = `CableState::new(geometry, pose)`.
-    fn compute_with(
+    /// The update with `cables` = `CableState::new(geometry, pose)`, into `out`.
+    fn compute_into(
         &self,
         t: f64,
         pose: &Vector6<f64>,
         velocity: &Vector6<f64>,
         cables: &CableState,
-    ) -> ControlOutput {
+        out: &mut ControlOutput,
+    ) {
         let ControllerGains {
             beta,
             gamma,
@@ -349,17 +392,17 @@ impl AdaptiveNtsm {
         }
         let chi_hat_rate = rate.zip_map(lambda, |r, l| -(r * l) * (beta * gamma));
 
-        ControlOutput {
-            torque,
-            tension_command: solution.tensions,
-            desired,
-            tracking_error: e,
-            error_rate: e_dot,
-            sliding_variable: s,
-            chi_hat_rate,
-            tension_status: solution.status,
-            wrench_residual: solution.wrench_residual,
-        }
+        // Field by field: each is stored into `out` once (a struct literal
+        // assigned to `*out` may be built on the stack and copied).
+        out.torque = torque;
+        out.tension_command = solution.tensions;
+        out.desired = desired;
+        out.tracking_error = e;
+        out.error_rate = e_dot;
+        out.sliding_variable = s;
+        out.chi_hat_rate = chi_hat_rate;
+        out.tension_status = solution.status;
+        out.wrench_residual = solution.wrench_residual;
     }
 
     /// Integrates the adaptation law over `h` \[s\] (explicit Euler with the rate

@@ -397,11 +397,16 @@ pub struct ControllerFmu {
     controller: AdaptiveNtsm,
     time: f64,
     saturation_reported: bool,
-    /// The last control update: time, the 12 inputs (bit patterns) and the
-    /// output, reused by the step that follows the get. Derived data, so not
-    /// part of the serialized state (it is recomputed identically).
+    /// The time and the 12 inputs (bit patterns) of the control update in
+    /// `last_output`, reused by the step that follows the get; `None` when
+    /// `last_output` holds no valid update. Derived data, so not part of the
+    /// serialized state (it is recomputed identically).
     #[serde(skip)]
-    last: Option<(f64, [u64; 12], ControlOutput)>,
+    last: Option<(f64, [u64; 12])>,
+    /// The last control update, computed in place (not moved in: a copy of
+    /// ~700 bytes); valid only as `last` says.
+    #[serde(skip)]
+    last_output: ControlOutput,
     /// Whether the calculated parameters (fixed once the model is built)
     /// are in the values already: they are written by the first output
     /// calculation, not at every step. Not serialized: a restored state
@@ -438,20 +443,10 @@ impl Measurement {
     }
 }
 
-/// The cached update `last`, if it was computed at `t` from exactly these
-/// inputs (a function of the field, not of the model, so that the model's
-/// controller can be advanced while it is borrowed).
-fn cached<'a>(
-    last: &'a Option<(f64, [u64; 12], ControlOutput)>,
-    inputs: &Measurement,
-    t: f64,
-) -> Option<&'a ControlOutput> {
-    match last {
-        Some((time, bits, out)) if time.to_bits() == t.to_bits() && *bits == inputs.bits() => {
-            Some(out)
-        }
-        _ => None,
-    }
+/// Whether the cached update of key `last` was computed at `t` from exactly
+/// these inputs.
+fn cached(last: &Option<(f64, [u64; 12])>, inputs: &Measurement, t: f64) -> bool {
+    matches!(last, Some((time, bits)) if time.to_bits() == t.to_bits() && *bits == inputs.bits())
 }
 
 fn status_code(status: TensionStatus) -> i32 {
@@ -499,39 +494,44 @@ impl ControllerFmu {
             );
         }
     }
+}
 
-    /// The control update at `time` for the measured `inputs`, refused when
-    /// they are not finite, near the Euler-angle singularity, or give a
-    /// non-finite control.
-    fn update_at(&self, inputs: &Measurement, time: f64) -> Result<ControlOutput, Refusal> {
-        let Measurement { pose, velocity } = inputs;
-        if !pose.iter().chain(velocity.iter()).all(|v| v.is_finite()) {
-            return Err(Refusal::Implausible(
-                "pose or velocity input is not finite".to_owned(),
-            ));
-        }
-        if orientation_margin(pose) < MIN_ORIENTATION_MARGIN {
-            // Check before the maths breaks (the Euler-rate map is singular).
-            return Err(Refusal::Singular(format!(
-                "input pose[5] = {} rad is too close to the Euler-angle singularity (|cos theta| < {MIN_ORIENTATION_MARGIN})",
-                pose[4]
-            )));
-        }
-        // The output is passed on where it was computed (one match, no
-        // re-wrapping of the 700-byte output: each was a copy).
-        match self.controller.compute_in_workspace(time, pose, velocity) {
-            Ok(out) if control_is_finite(&out) => Ok(out),
-            Ok(_) => Err(Refusal::Implausible(format!(
-                "the measured pose {:?} and velocity {:?} give a non-finite control (implausible inputs)",
-                pose.as_slice(),
-                velocity.as_slice()
-            ))),
-            Err(j) => Err(Refusal::Implausible(format!(
-                "input pose[{}] = {} is outside the workspace (a cable attach point leaves the frame)",
-                j + 1,
-                pose[j]
-            ))),
-        }
+/// The control update of `controller` at `time` for the measured `inputs`,
+/// into `out`; refused when they are not finite, near the Euler-angle
+/// singularity, or give a non-finite control (`out` is then not a valid
+/// update). A function of the fields, not of the model, so that the update
+/// is written into the model's own cache while its controller is borrowed.
+fn update_into(
+    controller: &AdaptiveNtsm,
+    inputs: &Measurement,
+    time: f64,
+    out: &mut ControlOutput,
+) -> Result<(), Refusal> {
+    let Measurement { pose, velocity } = inputs;
+    if !pose.iter().chain(velocity.iter()).all(|v| v.is_finite()) {
+        return Err(Refusal::Implausible(
+            "pose or velocity input is not finite".to_owned(),
+        ));
+    }
+    if orientation_margin(pose) < MIN_ORIENTATION_MARGIN {
+        // Check before the maths breaks (the Euler-rate map is singular).
+        return Err(Refusal::Singular(format!(
+            "input pose[5] = {} rad is too close to the Euler-angle singularity (|cos theta| < {MIN_ORIENTATION_MARGIN})",
+            pose[4]
+        )));
+    }
+    match controller.compute_in_workspace_into(time, pose, velocity, out) {
+        Ok(()) if control_is_finite(out) => Ok(()),
+        Ok(()) => Err(Refusal::Implausible(format!(
+            "the measured pose {:?} and velocity {:?} give a non-finite control (implausible inputs)",
+            pose.as_slice(),
+            velocity.as_slice()
+        ))),
+        Err(j) => Err(Refusal::Implausible(format!(
+            "input pose[{}] = {} is outside the workspace (a cable attach point leaves the frame)",
+            j + 1,
+            pose[j]
+        ))),
     }
 }
 
@@ -564,6 +564,7 @@ impl CoSimModel for ControllerFmu {
             time: start_time,
             saturation_reported: false,
             last: None,
+            last_output: ControlOutput::default(),
             calculated_parameters_written: false,
         })
     }
@@ -580,14 +581,16 @@ impl CoSimModel for ControllerFmu {
         }
         values.set_reals(r.chi_hat.start, self.controller.chi_hat().as_slice());
         let inputs = Measurement::read(values);
-        // The outputs are written from the cache (one copy of the update, not two).
-        let out = match self.update_at(&inputs, self.time) {
-            Ok(out) => &self.last.insert((self.time, inputs.bits(), out)).2,
+        // The update is computed into the cache and the outputs written from there.
+        self.last = None;
+        match update_into(&self.controller, &inputs, self.time, &mut self.last_output) {
+            Ok(()) => self.last = Some((self.time, inputs.bits())),
             Err(Refusal::Implausible(m) | Refusal::Singular(m)) => {
                 log.warning(&format!("{m}: outputs keep their last valid values"));
                 return Ok(());
             }
-        };
+        }
+        let out = &self.last_output;
         if out.tension_status != TensionStatus::Feasible && !self.saturation_reported {
             log.warning(&format!(
                 "t = {}: the platform wrench is not feasible within [t_min, t_max] ({:?}); tensions saturated, residual {:.3e}",
@@ -617,21 +620,17 @@ impl CoSimModel for ControllerFmu {
     ) -> Result<StepOutcome, ModelError> {
         // The step uses the outputs of the last get when the inputs and the
         // time are the same (the usual master sequence), else recomputes.
-        let fresh;
         let inputs = Measurement::read(values);
-        let out = match cached(&self.last, &inputs, t) {
-            Some(out) => out,
-            None => match self.update_at(&inputs, t) {
-                Ok(out) => {
-                    fresh = out;
-                    &fresh
-                }
+        if !cached(&self.last, &inputs, t) {
+            self.last = None;
+            match update_into(&self.controller, &inputs, t, &mut self.last_output) {
+                Ok(()) => {}
                 Err(Refusal::Implausible(m)) => return Ok(StepOutcome::Discard(m)),
                 Err(Refusal::Singular(m)) => return Err(ModelError::new(m)),
-            },
-        };
+            }
+        }
         self.controller
-            .advance(out, h)
+            .advance(&self.last_output, h)
             .map_err(|e| ModelError::new(e.to_string()))?;
         self.time = t + h;
         self.last = None;
