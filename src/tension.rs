@@ -408,7 +408,13 @@ impl FeasiblePolygon {
 
     /// The axis-aligned box \[lo_x, hi_x\] x \[lo_y, hi_y\] (empty if lo > hi).
     pub fn from_box(lo: Vector2<f64>, hi: Vector2<f64>) -> Self {
-        let mut vertices = [Vector2::zeros(); POLYGON_CAPACITY];
+        let mut polygon = Self::EMPTY;
+        polygon.set_box(lo, hi);
+        polygon
+    }
+
+    /// Makes `self` the box of [`Self::from_box`] (in place: no new array).
+    fn set_box(&mut self, lo: Vector2<f64>, hi: Vector2<f64>) {
         if lo.x.is_nan()
             || lo.y.is_nan()
             || hi.x.is_nan()
@@ -416,13 +422,14 @@ impl FeasiblePolygon {
             || lo.x > hi.x
             || lo.y > hi.y
         {
-            return Self { vertices, len: 0 };
+            self.len = 0;
+            return;
         }
-        vertices[0] = Vector2::new(lo.x, lo.y);
-        vertices[1] = Vector2::new(hi.x, lo.y);
-        vertices[2] = Vector2::new(hi.x, hi.y);
-        vertices[3] = Vector2::new(lo.x, hi.y);
-        Self { vertices, len: 4 }
+        self.vertices[0] = Vector2::new(lo.x, lo.y);
+        self.vertices[1] = Vector2::new(hi.x, lo.y);
+        self.vertices[2] = Vector2::new(hi.x, hi.y);
+        self.vertices[3] = Vector2::new(lo.x, hi.y);
+        self.len = 4;
     }
 
     /// The vertices, counter-clockwise (consecutive duplicates possible).
@@ -566,9 +573,24 @@ pub fn feasible_polygon(
     limits: &TensionLimits,
     tolerance: f64,
 ) -> FeasiblePolygon {
+    let mut buffers = [FeasiblePolygon::EMPTY; 2];
+    *clip_feasible_polygon(particular, null_basis, limits, tolerance, &mut buffers)
+}
+
+/// [`feasible_polygon`] built in `buffers` (a double buffer for the clips),
+/// returned by reference: the caller reads it where it is, without a copy.
+fn clip_feasible_polygon<'a>(
+    particular: &CableVector,
+    null_basis: &NullSpaceBasis,
+    limits: &TensionLimits,
+    tolerance: f64,
+    buffers: &'a mut [FeasiblePolygon; 2],
+) -> &'a FeasiblePolygon {
+    let [first, second] = buffers;
     let gram = null_basis.transpose() * null_basis;
     let Some(gram_inv) = gram.try_inverse() else {
-        return FeasiblePolygon::from_box(Vector2::repeat(1.0), Vector2::repeat(-1.0));
+        first.len = 0;
+        return first;
     };
     let pinv = gram_inv * null_basis.transpose(); // 2 x 8, P N = I
     let (mut lo, mut hi) = (Vector2::zeros(), Vector2::zeros());
@@ -584,12 +606,9 @@ pub fn feasible_polygon(
     }
     // Enlarge a little so that rounding in the box never cuts the polygon.
     let pad = (hi - lo) * 1e-3 + Vector2::repeat(f64::MIN_POSITIVE);
+    first.set_box(lo - pad, hi + pad);
     // Double buffer: clip `polygon` into `scratch`, then swap the references.
-    let (mut first, mut second) = (
-        FeasiblePolygon::from_box(lo - pad, hi + pad),
-        FeasiblePolygon::EMPTY,
-    );
-    let (mut polygon, mut scratch) = (&mut first, &mut second);
+    let (mut polygon, mut scratch) = (first, second);
     for i in 0..CABLES {
         let n = Vector2::new(null_basis[(i, 0)], null_basis[(i, 1)]);
         // Cable i: n . lambda <= t_max - t_p,i and -n . lambda <= t_p,i - t_min
@@ -610,7 +629,7 @@ pub fn feasible_polygon(
             break;
         }
     }
-    *polygon
+    polygon
 }
 
 /// Sum of squared bound violations f(lambda), its gradient and (generalised) Hessian.
@@ -718,7 +737,8 @@ fn solve(
     limits: &TensionLimits,
 ) -> TensionSolution {
     let tolerance = FEASIBILITY_TOLERANCE * tension_scale(tp, limits);
-    let polygon = feasible_polygon(tp, basis, limits, tolerance);
+    let mut buffers = [FeasiblePolygon::EMPTY; 2];
+    let polygon = clip_feasible_polygon(tp, basis, limits, tolerance, &mut buffers);
     let (lambda, status) = match polygon.centroid() {
         Some(c) => (c, TensionStatus::Feasible),
         None => (least_violation(tp, basis, limits), TensionStatus::Saturated),
