@@ -196,15 +196,23 @@ pub fn platform_regressor_with(
     let inertia_block =
         r * (inertia_map(&alpha_p) + omega_p.cross_matrix() * inertia_map(&omega_p));
     let moment_block = (m.alpha.cross_matrix() + omega_x * omega_x) * r;
-    let tt = cables.euler_rate.transpose();
+    let coupling = -m.accel_minus_g.cross_matrix() * r;
 
     let mut phi = PlatformRegressor::zeros();
     phi.fixed_view_mut::<3, 3>(0, 6).copy_from(&moment_block);
     phi.fixed_view_mut::<3, 1>(0, 9).copy_from(&m.accel_minus_g);
-    phi.fixed_view_mut::<3, 6>(3, 0)
-        .copy_from(&(tt * inertia_block));
-    phi.fixed_view_mut::<3, 3>(3, 6)
-        .copy_from(&(tt * (-m.accel_minus_g.cross_matrix() * r)));
+    // The moment rows T^T [inertia_block, coupling], column by column with
+    // `rate_transpose_times`: the terms and order of the product with T^T
+    // less its exact zeros and ones (as in `mass_matrix_lower`).
+    let trig = &cables.trig;
+    for j in 0..6 {
+        let column = trig.rate_transpose_times(&inertia_block.column(j).into_owned());
+        phi.fixed_view_mut::<3, 1>(3, j).copy_from(&column);
+    }
+    for j in 0..3 {
+        let column = trig.rate_transpose_times(&coupling.column(j).into_owned());
+        phi.fixed_view_mut::<3, 1>(3, 6 + j).copy_from(&column);
+    }
     phi
 }
 
