@@ -425,6 +425,15 @@ struct Measurement {
 impl Measurement {
     fn read(values: &Values) -> Measurement {
         let r = vrs();
+        if r.velocity.start == r.pose.start + 6 {
+            // The layout declares velocity right after pose: one look-up of
+            // the 12 inputs instead of two (this runs twice per step).
+            let inputs = values.reals(r.pose.start, 12);
+            return Measurement {
+                pose: Vector6::from_column_slice(&inputs[..6]),
+                velocity: Vector6::from_column_slice(&inputs[6..]),
+            };
+        }
         Measurement {
             pose: read_vector6(values, r.pose),
             velocity: read_vector6(values, r.velocity),
