@@ -185,32 +185,35 @@ fn all_finite<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> bool {
     finite(m.as_slice())
 }
 
-/// The rows of W, i.e. the columns of W^T, as plain arrays: the layout the
-/// Householder QR works in (row j of W is -(column j of J), contiguous in
-/// the column-major J of `kinematics::CableState`).
-type WrenchRows = [[f64; CABLES]; DOF];
+/// The columns of W (one per cable), i.e. the rows of W^T, as plain arrays:
+/// the layout the Householder QR works in. Entry j of every column sits at
+/// the same place, so the loops over the 6 columns of W^T (the dot products
+/// and updates of a reflector, W t) run along contiguous memory and
+/// vectorise, each lane doing the scalar operations of its column in order.
+type WrenchColumns = [[f64; DOF]; CABLES];
 
-fn rows_of(wrench_matrix: &WrenchMatrix) -> WrenchRows {
-    std::array::from_fn(|j| std::array::from_fn(|i| wrench_matrix[(j, i)]))
+fn columns_of(wrench_matrix: &WrenchMatrix) -> WrenchColumns {
+    std::array::from_fn(|i| std::array::from_fn(|j| wrench_matrix[(j, i)]))
 }
 
-fn rows_of_jacobian(jacobian: &SMatrix<f64, CABLES, DOF>) -> WrenchRows {
-    std::array::from_fn(|j| std::array::from_fn(|i| -jacobian[(i, j)]))
+fn columns_of_jacobian(jacobian: &SMatrix<f64, CABLES, DOF>) -> WrenchColumns {
+    std::array::from_fn(|i| std::array::from_fn(|j| -jacobian[(i, j)]))
 }
 
-/// W t from the rows of W.
-fn wrench_of(rows: &WrenchRows, tensions: &CableVector) -> Vector6<f64> {
-    Vector6::from_fn(|j, _| {
-        rows[j]
-            .iter()
-            .zip(tensions.iter())
-            .fold(0.0, |sum, (w, t)| sum + w * t)
-    })
+/// W t from the columns of W: entry j is sum_i W_ji t_i, summed in order of i.
+fn wrench_of(columns: &WrenchColumns, tensions: &CableVector) -> Vector6<f64> {
+    let mut sum = [0.0; DOF];
+    for (column, t) in columns.iter().zip(tensions.iter()) {
+        for (s, w) in sum.iter_mut().zip(column) {
+            *s += w * t;
+        }
+    }
+    Vector6::from(sum)
 }
 
 /// |W t - w|, `f64::INFINITY` when not finite.
-fn residual(rows: &WrenchRows, tensions: &CableVector, wrench: &Vector6<f64>) -> f64 {
-    let residual = (wrench_of(rows, tensions) - wrench).norm();
+fn residual(columns: &WrenchColumns, tensions: &CableVector, wrench: &Vector6<f64>) -> f64 {
+    let residual = (wrench_of(columns, tensions) - wrench).norm();
     if residual.is_finite() {
         residual
     } else {
@@ -239,15 +242,26 @@ struct Householder {
 }
 
 impl Householder {
-    /// Factorises W^T (given as the rows of W), or `Singular` when W is
+    /// Factorises W^T (given as the columns of W), or `Singular` when W is
     /// (numerically) rank-deficient.
-    fn new(mut a: WrenchRows) -> Result<Self, TensionError> {
+    fn new(columns: &WrenchColumns) -> Result<Self, TensionError> {
         let mut qr = Self {
             v: [[0.0; CABLES]; DOF],
             beta: [0.0; DOF],
             r: [[0.0; DOF]; DOF],
         };
-        qr.reflect::<0>(&mut a);
+        // Reflector 0 reads `columns` and writes the reflected columns into
+        // the working copy `a`: the copy costs no separate pass (`columns`
+        // stays intact for the caller's residual). Column 0 of `a` is never
+        // read again.
+        let scale = qr.reflector::<0>(columns);
+        let mut a = [[0.0; DOF]; CABLES];
+        for ((out, row), v) in a.iter_mut().zip(columns).zip(&qr.v[0]) {
+            for ((x, y), s) in out[1..].iter_mut().zip(&row[1..]).zip(&scale[1..]) {
+                *x = y - s * v;
+            }
+        }
+        qr.r[0][1..].copy_from_slice(&a[0][1..]);
         qr.reflect::<1>(&mut a);
         qr.reflect::<2>(&mut a);
         qr.reflect::<3>(&mut a);
@@ -264,34 +278,49 @@ impl Householder {
         Ok(qr)
     }
 
-    /// Reflector K: zeroes column K of `a` (= a\[K\]) below its diagonal and
-    /// applies H_K to the columns on its right; stores v_K, beta_K and row K of R.
-    fn reflect<const K: usize>(&mut self, a: &mut WrenchRows) {
-        let norm = a[K][K..].iter().map(|x| x * x).sum::<f64>().sqrt();
+    /// Reflector K for column K of W^T (entry K of every `a[i]`): stores
+    /// v_K, beta_K and R_KK, and returns beta_K (v_K . a_j) for the columns
+    /// j > K, the multiples of v_K that H_K subtracts from them.
+    fn reflector<const K: usize>(&mut self, a: &WrenchColumns) -> [f64; DOF] {
+        let norm = a[K..].iter().map(|row| row[K] * row[K]).sum::<f64>().sqrt();
         // Reflect onto -sign(a_KK) |a_K| e_K to avoid cancellation.
         let alpha = if a[K][K] >= 0.0 { -norm } else { norm };
         let mut vk = [0.0; CABLES];
-        vk[K..].copy_from_slice(&a[K][K..]);
+        for (v, row) in vk[K..].iter_mut().zip(&a[K..]) {
+            *v = row[K];
+        }
         vk[K] -= alpha;
         let vv: f64 = vk[K..].iter().map(|x| x * x).sum();
         let b = if vv > 0.0 { 2.0 / vv } else { 0.0 };
         self.r[K][K] = alpha;
-        // All dot products v_K . a_j at once (independent accumulators).
+        // All dot products v_K . a_j at once (independent accumulators, one
+        // per column j, each summed in order of i).
         let mut dots = [0.0; DOF];
-        for i in K..CABLES {
-            for j in K + 1..DOF {
-                dots[j] += vk[i] * a[j][i];
+        for (row, v) in a[K..].iter().zip(&vk[K..]) {
+            for (d, x) in dots[K + 1..].iter_mut().zip(&row[K + 1..]) {
+                *d += v * x;
             }
         }
-        for j in K + 1..DOF {
-            let s = b * dots[j];
-            for i in K..CABLES {
-                a[j][i] -= s * vk[i];
-            }
-            self.r[K][j] = a[j][K];
+        let mut scale = [0.0; DOF];
+        for (s, d) in scale[K + 1..].iter_mut().zip(&dots[K + 1..]) {
+            *s = b * d;
         }
         self.v[K] = vk;
         self.beta[K] = b;
+        scale
+    }
+
+    /// Reflector K: zeroes column K of W^T below its diagonal and applies
+    /// H_K to the columns on its right, in place; stores v_K, beta_K and
+    /// row K of R.
+    fn reflect<const K: usize>(&mut self, a: &mut WrenchColumns) {
+        let scale = self.reflector::<K>(a);
+        for (row, v) in a[K..].iter_mut().zip(&self.v[K][K..]) {
+            for (x, s) in row[K + 1..].iter_mut().zip(&scale[K + 1..]) {
+                *x -= s * v;
+            }
+        }
+        self.r[K][K + 1..].copy_from_slice(&a[K][K + 1..]);
     }
 
     /// x_c <- H_K x_c for every column c (processed together so that their
@@ -373,7 +402,7 @@ pub fn particular_solution(
     if !all_finite(wrench_matrix) || !all_finite(wrench) {
         return Err(TensionError::NonFinite);
     }
-    Ok(Householder::new(rows_of(wrench_matrix))?.particular(wrench))
+    Ok(Householder::new(&columns_of(wrench_matrix))?.particular(wrench))
 }
 
 /// An orthonormal 8 x 2 basis N of ker W (W N = 0 to about 1e-16 |W|): the
@@ -388,7 +417,7 @@ pub fn null_space_basis(wrench_matrix: &WrenchMatrix) -> Result<NullSpaceBasis, 
     if !all_finite(wrench_matrix) {
         return Err(TensionError::NonFinite);
     }
-    Ok(Householder::new(rows_of(wrench_matrix))?.null_basis())
+    Ok(Householder::new(&columns_of(wrench_matrix))?.null_basis())
 }
 
 /// A convex polygon in the lambda plane with at most [`POLYGON_CAPACITY`]
@@ -711,7 +740,7 @@ fn clamp(t: &CableVector, limits: &TensionLimits) -> CableVector {
 }
 
 fn fallback(
-    rows: &WrenchRows,
+    columns: &WrenchColumns,
     wrench: &Vector6<f64>,
     limits: &TensionLimits,
     status: TensionStatus,
@@ -724,13 +753,13 @@ fn fallback(
     TensionSolution {
         tensions,
         status,
-        wrench_residual: residual(rows, &tensions, wrench),
+        wrench_residual: residual(columns, &tensions, wrench),
         lambda: Vector2::zeros(),
     }
 }
 
 fn solve(
-    rows: &WrenchRows,
+    columns: &WrenchColumns,
     wrench: &Vector6<f64>,
     tp: &CableVector,
     basis: &NullSpaceBasis,
@@ -747,7 +776,7 @@ fn solve(
     TensionSolution {
         tensions,
         status,
-        wrench_residual: residual(rows, &tensions, wrench),
+        wrench_residual: residual(columns, &tensions, wrench),
         lambda,
     }
 }
@@ -763,7 +792,7 @@ pub fn distribute(
     wrench: &Vector6<f64>,
     limits: &TensionLimits,
 ) -> TensionSolution {
-    distribute_rows(rows_of(wrench_matrix), wrench, limits)
+    distribute_columns(columns_of(wrench_matrix), wrench, limits)
 }
 
 /// [`distribute`] for W = -J^T given by the cable Jacobian J (8 x 6, as in
@@ -773,22 +802,22 @@ pub fn distribute_from_jacobian(
     wrench: &Vector6<f64>,
     limits: &TensionLimits,
 ) -> TensionSolution {
-    distribute_rows(rows_of_jacobian(jacobian), wrench, limits)
+    distribute_columns(columns_of_jacobian(jacobian), wrench, limits)
 }
 
-fn distribute_rows(
-    rows: WrenchRows,
+fn distribute_columns(
+    columns: WrenchColumns,
     wrench: &Vector6<f64>,
     limits: &TensionLimits,
 ) -> TensionSolution {
-    if !limits_valid(limits) || !finite(rows.as_flattened()) || !all_finite(wrench) {
-        return fallback(&rows, wrench, limits, TensionStatus::InvalidInput);
+    if !limits_valid(limits) || !finite(columns.as_flattened()) || !all_finite(wrench) {
+        return fallback(&columns, wrench, limits, TensionStatus::InvalidInput);
     }
-    let Ok(qr) = Householder::new(rows) else {
-        return fallback(&rows, wrench, limits, TensionStatus::Singular);
+    let Ok(qr) = Householder::new(&columns) else {
+        return fallback(&columns, wrench, limits, TensionStatus::Singular);
     };
     let (tp, basis) = qr.particular_and_basis(wrench);
-    solve(&rows, wrench, &tp, &basis, limits)
+    solve(&columns, wrench, &tp, &basis, limits)
 }
 
 /// As [`distribute`] with a caller-supplied basis N of ker W (any full-rank
@@ -801,15 +830,15 @@ pub fn distribute_with_basis(
     null_basis: &NullSpaceBasis,
     limits: &TensionLimits,
 ) -> TensionSolution {
-    let rows = rows_of(wrench_matrix);
+    let columns = columns_of(wrench_matrix);
     if !limits_valid(limits) || !all_finite(wrench_matrix) || !all_finite(wrench) {
-        return fallback(&rows, wrench, limits, TensionStatus::InvalidInput);
+        return fallback(&columns, wrench, limits, TensionStatus::InvalidInput);
     }
-    let Ok(qr) = Householder::new(rows) else {
-        return fallback(&rows, wrench, limits, TensionStatus::Singular);
+    let Ok(qr) = Householder::new(&columns) else {
+        return fallback(&columns, wrench, limits, TensionStatus::Singular);
     };
     if !all_finite(null_basis) {
-        return fallback(&rows, wrench, limits, TensionStatus::InvalidInput);
+        return fallback(&columns, wrench, limits, TensionStatus::InvalidInput);
     }
     let gram = null_basis.transpose() * null_basis;
     let det = gram.determinant();
@@ -818,10 +847,10 @@ pub fn distribute_with_basis(
         || det <= 1e-20 * gram.trace() * gram.trace()
         || residual > 1e-8 * wrench_matrix.norm() * null_basis.norm()
     {
-        return fallback(&rows, wrench, limits, TensionStatus::InvalidInput);
+        return fallback(&columns, wrench, limits, TensionStatus::InvalidInput);
     }
     let tp = qr.particular(wrench);
-    solve(&rows, wrench, &tp, null_basis, limits)
+    solve(&columns, wrench, &tp, null_basis, limits)
 }
 
 /// General tension distribution for any number of cables m >= n (the
