@@ -430,16 +430,21 @@ pub enum DynamicsError {
 /// J^T diag(w) J is summed cable by cable, each entry as
 /// J_ki (J_kj w_k) in ascending k: the terms and the order of nalgebra's
 /// product J^T (diag(w) J), which computed the 15 entries above the diagonal
-/// as well and was 12 % of the plant's instructions.
+/// as well and was 12 % of the plant's instructions. (Rows of J copied out
+/// contiguous, or the sums written column-wise, row-wise or over whole
+/// columns, all vectorised worse: LLVM packs the 21 sums with shuffles and
+/// spills, 7-30 % more instructions.)
 fn equivalent_inertia_lower(
     inertia: &RotatedInertia,
     winches: &WinchParameters,
     cables: &CableState,
 ) -> Matrix6<f64> {
     let ratio = &winches.ratio;
+    // The eight weights I_a / r^2 at once (vector divisions).
+    let weights = CableVector::from_fn(|k, _| winches.inertia[k] / (ratio[k] * ratio[k]));
     let mut winch_part = Matrix6::<f64>::zeros();
     for k in 0..CABLES {
-        let w = winches.inertia[k] / (ratio[k] * ratio[k]);
+        let w = weights[k];
         let row = cables.jacobian.row(k);
         for j in 0..6 {
             let weighted = row[j] * w;

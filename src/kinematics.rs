@@ -7,7 +7,7 @@
 //! theta_dot psi_dot] (see [`EulerTrig::rate_matrix`]). The Jacobian therefore maps
 //! x_dot, not the twist, to cable speeds: L_dot = J x_dot.
 
-use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
+use nalgebra::{ArrayStorage, Matrix3, SMatrix, Vector3, Vector6};
 
 use crate::preset::{CableVector, Geometry, CABLES};
 
@@ -138,6 +138,43 @@ pub fn split(v: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
     )
 }
 
+/// A 3-vector per cable, stored by coordinate: `coords[j][i]` is
+/// coordinate j of cable i. Loops over the cables then read contiguous
+/// memory and vectorise (four cables per AVX2 instruction), where an array
+/// of `Vector3` interleaves the coordinates and stays scalar.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CableVectors {
+    /// x, y and z of the eight cables.
+    pub coords: [[f64; CABLES]; 3],
+}
+
+impl CableVectors {
+    /// The vector of cable `i`.
+    pub fn get(&self, i: usize) -> Vector3<f64> {
+        Vector3::new(self.coords[0][i], self.coords[1][i], self.coords[2][i])
+    }
+}
+
+impl From<&[Vector3<f64>; CABLES]> for CableVectors {
+    fn from(vectors: &[Vector3<f64>; CABLES]) -> Self {
+        Self {
+            coords: std::array::from_fn(|j| std::array::from_fn(|i| vectors[i][j])),
+        }
+    }
+}
+
+impl From<&CableVectors> for CableVectors {
+    fn from(vectors: &CableVectors) -> Self {
+        *vectors
+    }
+}
+
+/// One value per cable from `f(i)`.
+#[inline(always)]
+fn per_cable(f: impl FnMut(usize) -> f64) -> [f64; CABLES] {
+    std::array::from_fn(f)
+}
+
 /// Everything the cables look like at one pose.
 #[derive(Clone, Debug)]
 pub struct CableState {
@@ -148,12 +185,11 @@ pub struct CableState {
     /// T with omega = T phi_dot.
     pub euler_rate: Matrix3<f64>,
     /// R b_i: platform attach points relative to the platform origin, in R_b \[m\].
-    pub lever_arms: [Vector3<f64>; CABLES],
-    /// Unit vectors u_i / l_i from the base exit point A_i to the platform point B_i.
-    pub unit_vectors: [Vector3<f64>; CABLES],
+    pub lever_arms: CableVectors,
     /// Cable lengths l_i, eq. (7) \[m\].
     pub lengths: CableVector,
-    /// Jacobian J (8 x 6) with L_dot = J x_dot, eq. (8).
+    /// Jacobian J (8 x 6) with L_dot = J x_dot, eq. (8); its first three
+    /// columns are the unit vectors u_i / l_i (see [`CableState::unit_vector`]).
     pub jacobian: SMatrix<f64, CABLES, 6>,
 }
 
@@ -169,40 +205,60 @@ pub struct AngularRates {
 
 impl CableState {
     /// Cable vectors, lengths and Jacobian at `pose` \[m, rad\].
+    ///
+    /// Computed coordinate by coordinate over the eight cables (so that it
+    /// vectorises), each value with the terms and summation order of the
+    /// `Vector3` operations it replaces: R b as nalgebra's product
+    /// (R_j0 b_x + R_j1 b_y) + R_j2 b_z, |c| as sqrt((x^2 + y^2) + z^2).
     pub fn new(geometry: &Geometry, pose: &Vector6<f64>) -> Self {
-        let position = Vector3::new(pose[0], pose[1], pose[2]);
+        let position = [pose[0], pose[1], pose[2]];
         let trig = EulerTrig::new(&Vector3::new(pose[3], pose[4], pose[5]));
         let rotation = trig.rotation();
-        // Each array is built whole (from_fn), not filled in a loop: zeroed
-        // arrays filled in place were built on the stack and copied out,
-        // three memcpy calls per evaluation.
-        let lever_arms: [Vector3<f64>; CABLES] =
-            std::array::from_fn(|i| rotation * geometry.platform_points[i]);
-        // eq. (6): from the exit point A_i to the platform point B_i.
-        let cables: [Vector3<f64>; CABLES] =
-            std::array::from_fn(|i| position + lever_arms[i] - geometry.base_points[i]);
-        let lengths = CableVector::from_fn(|i, _| cables[i].norm());
-        let unit_vectors: [Vector3<f64>; CABLES] = std::array::from_fn(|i| cables[i] / lengths[i]);
-        // L_dot_i = u . p_dot + (R b_i x u) . omega, omega = T phi_dot.
-        let angular: [Vector3<f64>; CABLES] = std::array::from_fn(|i| {
-            trig.rate_transpose_times(&lever_arms[i].cross(&unit_vectors[i]))
-        });
-        let jacobian = SMatrix::from_fn(|i, k| {
-            if k < 3 {
-                unit_vectors[i][k]
-            } else {
-                angular[i][k - 3]
-            }
-        });
+        let r = &rotation;
+        let [bx, by, bz] = CableVectors::from(&geometry.platform_points).coords;
+        let lever_arms = CableVectors {
+            coords: std::array::from_fn(|j| {
+                per_cable(|i| r[(j, 0)] * bx[i] + r[(j, 1)] * by[i] + r[(j, 2)] * bz[i])
+            }),
+        };
+        let [lx, ly, lz] = &lever_arms.coords;
+        // eq. (6): from the exit point A_i to the platform point B_i, (p + R b_i) - A_i.
+        let [ax, ay, az] = CableVectors::from(&geometry.base_points).coords;
+        let cx = per_cable(|i| (position[0] + lx[i]) - ax[i]);
+        let cy = per_cable(|i| (position[1] + ly[i]) - ay[i]);
+        let cz = per_cable(|i| (position[2] + lz[i]) - az[i]);
+        let lengths = per_cable(|i| (cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i]).sqrt());
+        let ux = per_cable(|i| cx[i] / lengths[i]);
+        let uy = per_cable(|i| cy[i] / lengths[i]);
+        let uz = per_cable(|i| cz[i] / lengths[i]);
+        // L_dot_i = u . p_dot + (R b_i x u) . omega, omega = T phi_dot: the
+        // angular part is T^T (R b_i x u) (`EulerTrig::rate_transpose_times`).
+        let mx = per_cable(|i| ly[i] * uz[i] - lz[i] * uy[i]);
+        let my = per_cable(|i| lz[i] * ux[i] - lx[i] * uz[i]);
+        let mz = per_cable(|i| lx[i] * uy[i] - ly[i] * ux[i]);
+        let EulerTrig { sf, cf, st, ct, .. } = trig;
+        let angular_y = per_cable(|i| cf * my[i] + sf * mz[i]);
+        let angular_z = per_cable(|i| st * mx[i] + (-sf * ct) * my[i] + (cf * ct) * mz[i]);
+        // Column-major: the columns are the per-cable arrays as they are.
+        let jacobian = SMatrix::from_data(ArrayStorage([ux, uy, uz, mx, angular_y, angular_z]));
         Self {
             trig,
             rotation,
             euler_rate: trig.rate_matrix(),
             lever_arms,
-            unit_vectors,
-            lengths,
+            lengths: CableVector::from(lengths),
             jacobian,
         }
+    }
+
+    /// The unit vector u_i / l_i of cable `i`, from the exit point A_i to the
+    /// platform point B_i.
+    pub fn unit_vector(&self, i: usize) -> Vector3<f64> {
+        Vector3::new(
+            self.jacobian[(i, 0)],
+            self.jacobian[(i, 1)],
+            self.jacobian[(i, 2)],
+        )
     }
 
     /// Angular velocity omega in R_b \[rad/s\] from the pose rates x_dot.
@@ -232,25 +288,47 @@ impl CableState {
 
     /// [`CableState::jacobian_rate_times_velocity`] with `rates` =
     /// [`CableState::angular_rates`] of `velocity` already at hand.
+    ///
+    /// Per cable, with r = R b_i and u the unit vector, the point velocity
+    /// v_B = p_dot + omega x r and d/dt(u) . v_B = (|v_B|^2 - (u . v_B)^2) / l,
+    /// plus u . (alpha_bias x r + omega x (omega x r)); written out by
+    /// coordinate over the eight cables so that it vectorises, with the
+    /// terms and order of nalgebra's `cross`, `dot` ((a + b) + c) and
+    /// `norm_squared`.
     pub fn jacobian_rate_times_velocity_with(
         &self,
         velocity: &Vector6<f64>,
         rates: &AngularRates,
     ) -> CableVector {
-        let p_dot = velocity.fixed_rows::<3>(0).into_owned();
-        let AngularRates { omega, alpha_bias } = *rates;
-        let mut out = CableVector::zeros();
-        for i in 0..CABLES {
-            let r = self.lever_arms[i];
-            let u = self.unit_vectors[i];
-            let point_velocity = p_dot + omega.cross(&r);
-            let along = u.dot(&point_velocity);
-            // d/dt(u) . v_B = (|v_B|^2 - (u . v_B)^2) / l, plus u . (bias acceleration of B).
-            let transverse = (point_velocity.norm_squared() - along * along) / self.lengths[i];
-            let bias_acceleration = alpha_bias.cross(&r) + omega.cross(&omega.cross(&r));
-            out[i] = transverse + u.dot(&bias_acceleration);
-        }
-        out
+        let (p_dot, o, a) = (velocity, &rates.omega, &rates.alpha_bias);
+        let [rx, ry, rz] = &self.lever_arms.coords;
+        let u = self.jacobian.as_slice();
+        let (ux, uy, uz) = (
+            &u[..CABLES],
+            &u[CABLES..2 * CABLES],
+            &u[2 * CABLES..3 * CABLES],
+        );
+        let l = &self.lengths;
+        CableVector::from(per_cable(|i| {
+            let omega_r = [
+                o[1] * rz[i] - o[2] * ry[i],
+                o[2] * rx[i] - o[0] * rz[i],
+                o[0] * ry[i] - o[1] * rx[i],
+            ];
+            let v = [
+                p_dot[0] + omega_r[0],
+                p_dot[1] + omega_r[1],
+                p_dot[2] + omega_r[2],
+            ];
+            let along = ux[i] * v[0] + uy[i] * v[1] + uz[i] * v[2];
+            let transverse = ((v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - along * along) / l[i];
+            let bias = [
+                (a[1] * rz[i] - a[2] * ry[i]) + (o[1] * omega_r[2] - o[2] * omega_r[1]),
+                (a[2] * rx[i] - a[0] * rz[i]) + (o[2] * omega_r[0] - o[0] * omega_r[2]),
+                (a[0] * ry[i] - a[1] * rx[i]) + (o[0] * omega_r[1] - o[1] * omega_r[0]),
+            ];
+            transverse + (ux[i] * bias[0] + uy[i] * bias[1] + uz[i] * bias[2])
+        }))
     }
 
     /// The wrench matrix W = -J^T (6 x 8): cable tensions t give the
@@ -298,23 +376,30 @@ impl FrameBounds {
 
     /// `Some(j)` (0..3, the position coordinate at fault) when a cable
     /// attach point B_i = p + R b_i (`position` p \[m\], `lever_arms` R b_i
-    /// \[m\], as in [`CableState::lever_arms`]) is outside the frame or not
-    /// finite; the first such point and coordinate, in cable order.
+    /// \[m\], as [`CableState::lever_arms`] or an array of `Vector3`) is
+    /// outside the frame or not finite; the first such point and coordinate,
+    /// in cable order.
     pub fn attach_point_outside(
         &self,
         position: &Vector3<f64>,
-        lever_arms: &[Vector3<f64>; CABLES],
+        lever_arms: impl Into<CableVectors>,
     ) -> Option<usize> {
-        for lever in lever_arms {
-            let point = position + lever;
-            for j in 0..3 {
-                // Negated so that NaN is outside.
-                if !(point[j] >= self.lower[j] && point[j] <= self.upper[j]) {
-                    return Some(j);
-                }
-            }
+        let lever_arms = lever_arms.into();
+        // All 24 tests at once, without an early exit, so that they
+        // vectorise; the points are inside at nearly every call, and only
+        // then is the first one outside looked for.
+        let outside = |j: usize, i: usize| {
+            let coordinate = position[j] + lever_arms.coords[j][i];
+            // Negated so that NaN is outside.
+            !(coordinate >= self.lower[j] && coordinate <= self.upper[j])
+        };
+        let any_outside = (0..3).fold(false, |any, j| {
+            (0..CABLES).fold(any, |any, i| any | outside(j, i))
+        });
+        if !any_outside {
+            return None;
         }
-        None
+        (0..CABLES).find_map(|i| (0..3).find(|&j| outside(j, i)))
     }
 }
 
@@ -327,6 +412,104 @@ pub fn winch_angles(lengths: &CableVector, ratio: &CableVector) -> CableVector {
 mod tests {
     use super::*;
     use crate::preset::cogiro_geometry;
+
+    /// Poses across the workspace and beyond, and rates, from a fixed
+    /// pseudo-random sequence.
+    fn poses_and_rates() -> impl Iterator<Item = (Vector6<f64>, Vector6<f64>)> {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move |scale: f64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            scale * ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+        };
+        (0..500).map(move |_| {
+            let pose = Vector6::new(
+                next(20.0),
+                next(15.0),
+                1.5 + next(5.0),
+                next(1.2),
+                next(1.2),
+                next(6.4),
+            );
+            let rates = Vector6::from_fn(|_, _| next(2.0));
+            (pose, rates)
+        })
+    }
+
+    #[test]
+    fn cable_state_is_the_vector3_formulas_to_the_bit() {
+        // The per-cable Vector3 code that the by-coordinate loops replaced.
+        let g = cogiro_geometry();
+        for (pose, velocity) in poses_and_rates() {
+            let cables = CableState::new(&g, &pose);
+            let position = Vector3::new(pose[0], pose[1], pose[2]);
+            let trig = EulerTrig::new(&Vector3::new(pose[3], pose[4], pose[5]));
+            let rotation = trig.rotation();
+            let rates = cables.angular_rates(&velocity);
+            let p_dot = velocity.fixed_rows::<3>(0).into_owned();
+            let AngularRates { omega, alpha_bias } = rates;
+            let jdot_xdot = cables.jacobian_rate_times_velocity_with(&velocity, &rates);
+            for i in 0..CABLES {
+                let r = rotation * g.platform_points[i];
+                assert_eq!(cables.lever_arms.get(i), r, "{pose}");
+                let cable = position + r - g.base_points[i];
+                let length = cable.norm();
+                assert_eq!(cables.lengths[i], length, "{pose}");
+                let u = cable / length;
+                assert_eq!(cables.unit_vector(i), u, "{pose}");
+                let angular = trig.rate_transpose_times(&r.cross(&u));
+                for k in 0..3 {
+                    assert_eq!(cables.jacobian[(i, 3 + k)], angular[k], "{pose}");
+                }
+                let point_velocity = p_dot + omega.cross(&r);
+                let along = u.dot(&point_velocity);
+                let transverse = (point_velocity.norm_squared() - along * along) / length;
+                let bias_acceleration = alpha_bias.cross(&r) + omega.cross(&omega.cross(&r));
+                let expected = transverse + u.dot(&bias_acceleration);
+                assert_eq!(jdot_xdot[i], expected, "{pose} {velocity}");
+            }
+        }
+    }
+
+    #[test]
+    fn attach_point_outside_is_the_first_point_and_coordinate_in_cable_order() {
+        // The loop with an early exit that the all-at-once test replaced.
+        let g = cogiro_geometry();
+        let frame = FrameBounds::new(&g);
+        let reference = |position: &Vector3<f64>, levers: &CableVectors| {
+            for i in 0..CABLES {
+                let point = position + levers.get(i);
+                for j in 0..3 {
+                    if !(point[j] >= frame.lower[j] && point[j] <= frame.upper[j]) {
+                        return Some(j);
+                    }
+                }
+            }
+            None
+        };
+        let mut seen = [0usize; 4];
+        for (pose, _) in poses_and_rates() {
+            let cables = CableState::new(&g, &pose);
+            let position = Vector3::new(pose[0], pose[1], pose[2]);
+            let expected = reference(&position, &cables.lever_arms);
+            assert_eq!(
+                frame.attach_point_outside(&position, &cables.lever_arms),
+                expected
+            );
+            let array: [Vector3<f64>; CABLES] = std::array::from_fn(|i| cables.lever_arms.get(i));
+            assert_eq!(frame.attach_point_outside(&position, &array), expected);
+            seen[expected.map_or(3, |j| j)] += 1;
+        }
+        // Every answer occurs.
+        assert!(seen.iter().all(|&n| n > 0), "{seen:?}");
+        let nan = Vector3::new(0.0, f64::NAN, 1.0);
+        let cables = CableState::new(&g, &Vector6::new(0.0, 0.0, 1.3, 0.0, 0.0, 0.0));
+        assert_eq!(
+            frame.attach_point_outside(&nan, &cables.lever_arms),
+            Some(1)
+        );
+    }
 
     #[test]
     fn frame_bounds_are_the_min_and_max_over_the_exit_points() {

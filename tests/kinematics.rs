@@ -87,7 +87,7 @@ proptest! {
             let b_world = p + r * g.platform_points[i];
             prop_assert!(((b_world - g.base_points[i]).norm() - cables.lengths[i]).abs() < 1e-12);
             // The unit vector points from the base exit point to the platform.
-            prop_assert!((cables.unit_vectors[i] - (b_world - g.base_points[i]).normalize()).norm() < 1e-12);
+            prop_assert!((cables.unit_vector(i) - (b_world - g.base_points[i]).normalize()).norm() < 1e-12);
         }
     }
 
@@ -109,7 +109,7 @@ proptest! {
         let r = rotation(&pose.fixed_rows::<3>(3).into_owned());
         for i in 0..8 {
             let lever = r * g.platform_points[i];
-            let u = cables.unit_vectors[i];
+            let u = cables.unit_vector(i);
             let angular = cables.euler_rate.transpose() * lever.cross(&u);
             for k in 0..3 {
                 prop_assert_eq!(cables.jacobian[(i, k)], u[k]);
@@ -175,7 +175,7 @@ fn cables_at_rest_pose_go_up_to_the_frame() {
         &cogiro_geometry(),
         &Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0),
     );
-    for u in cables.unit_vectors {
+    for u in (0..8).map(|i| cables.unit_vector(i)) {
         assert!(u.z < -0.3, "{u}");
     }
 }
