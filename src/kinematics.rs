@@ -169,6 +169,26 @@ impl From<&CableVectors> for CableVectors {
     }
 }
 
+/// The exit points A_i and platform points B_i of a [`Geometry`] by
+/// coordinate: converted once, a caller that builds many [`CableState`]s
+/// for one geometry (the plant) saves the conversion at each.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CablePoints {
+    /// Exit points A_i in R_b \[m\].
+    pub base: CableVectors,
+    /// Attach points B_i in R_p \[m\].
+    pub platform: CableVectors,
+}
+
+impl From<&Geometry> for CablePoints {
+    fn from(geometry: &Geometry) -> Self {
+        Self {
+            base: CableVectors::from(&geometry.base_points),
+            platform: CableVectors::from(&geometry.platform_points),
+        }
+    }
+}
+
 /// One value per cable from `f(i)`.
 #[inline(always)]
 fn per_cable(f: impl FnMut(usize) -> f64) -> [f64; CABLES] {
@@ -211,11 +231,16 @@ impl CableState {
     /// `Vector3` operations it replaces: R b as nalgebra's product
     /// (R_j0 b_x + R_j1 b_y) + R_j2 b_z, |c| as sqrt((x^2 + y^2) + z^2).
     pub fn new(geometry: &Geometry, pose: &Vector6<f64>) -> Self {
+        Self::from_points(&CablePoints::from(geometry), pose)
+    }
+
+    /// [`CableState::new`] with the geometry's points already by coordinate.
+    pub fn from_points(points: &CablePoints, pose: &Vector6<f64>) -> Self {
         let position = [pose[0], pose[1], pose[2]];
         let trig = EulerTrig::new(&Vector3::new(pose[3], pose[4], pose[5]));
         let rotation = trig.rotation();
         let r = &rotation;
-        let [bx, by, bz] = CableVectors::from(&geometry.platform_points).coords;
+        let [bx, by, bz] = &points.platform.coords;
         let lever_arms = CableVectors {
             coords: std::array::from_fn(|j| {
                 per_cable(|i| r[(j, 0)] * bx[i] + r[(j, 1)] * by[i] + r[(j, 2)] * bz[i])
@@ -223,7 +248,7 @@ impl CableState {
         };
         let [lx, ly, lz] = &lever_arms.coords;
         // eq. (6): from the exit point A_i to the platform point B_i, (p + R b_i) - A_i.
-        let [ax, ay, az] = CableVectors::from(&geometry.base_points).coords;
+        let [ax, ay, az] = &points.base.coords;
         let cx = per_cable(|i| (position[0] + lx[i]) - ax[i]);
         let cy = per_cable(|i| (position[1] + ly[i]) - ay[i]);
         let cz = per_cable(|i| (position[2] + lz[i]) - az[i]);

@@ -11,11 +11,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::{validate_known_model, ControlError};
 use crate::dynamics::{forward_acceleration, forward_dynamics_with_speeds, DynamicsError};
-use crate::kinematics::{orientation_margin, winch_angles, CableState, FrameBounds};
+use crate::kinematics::{orientation_margin, winch_angles, CablePoints, CableState, FrameBounds};
 use crate::ode::{
     integrate_from, integrate_kutta3, integrate_kutta32, IntegrationError, Statistics, Tolerance,
 };
-use crate::preset::{CableVector, InertialParameters, RobotParameters};
+use crate::preset::{CableVector, Geometry, InertialParameters, RobotParameters};
 
 /// State of the integrator: \[x; x_dot\].
 pub type PlantState = SVector<f64, 12>;
@@ -208,6 +208,29 @@ pub struct Plant {
     /// all three for the same state). Emptied whenever `state` changes.
     #[serde(skip)]
     kinematics_memo: KinematicsMemo,
+    /// The geometry's points by coordinate and the frame box, derived from
+    /// the configuration on first use.
+    #[serde(skip)]
+    geometry_memo: GeometryMemo,
+}
+
+/// What the geometry alone determines (a cache, as [`KinematicsMemo`]).
+#[derive(Clone, Debug, Default)]
+struct GeometryMemo(std::cell::OnceCell<(CablePoints, FrameBounds)>);
+
+impl PartialEq for GeometryMemo {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl GeometryMemo {
+    /// The cable points by coordinate and the frame box of `geometry`
+    /// (always the plant's own).
+    fn get(&self, geometry: &Geometry) -> &(CablePoints, FrameBounds) {
+        self.0
+            .get_or_init(|| (CablePoints::from(geometry), FrameBounds::new(geometry)))
+    }
 }
 
 /// Cables and outputs of one state: what the state alone determines.
@@ -439,6 +462,7 @@ impl Plant {
             stats: Statistics::default(),
             derivative_memo: DerivativeMemo::default(),
             kinematics_memo: KinematicsMemo::default(),
+            geometry_memo: GeometryMemo::default(),
         })
     }
 
@@ -555,11 +579,15 @@ impl Plant {
     /// cable attach point is outside the frame.
     pub fn outside_workspace(&self) -> Option<usize> {
         let Kinematics { cables, outputs } = self.kinematics();
-        // The frame box is a min/max over 8 points: derived, not kept.
-        FrameBounds::new(&self.config.robot.geometry).attach_point_outside(
+        self.geometry().1.attach_point_outside(
             &outputs.pose.fixed_rows::<3>(0).into_owned(),
             &cables.lever_arms,
         )
+    }
+
+    /// The cable points by coordinate and the frame box of the geometry.
+    fn geometry(&self) -> &(CablePoints, FrameBounds) {
+        self.geometry_memo.get(&self.config.robot.geometry)
     }
 
     /// The kinematics of the current state, computed on first use.
@@ -568,7 +596,7 @@ impl Plant {
             let robot = &self.config.robot;
             let pose = self.pose();
             let velocity = self.velocity();
-            let cables = CableState::new(&robot.geometry, &pose);
+            let cables = CableState::from_points(&self.geometry().0, &pose);
             let cable_speeds = cables.cable_speeds(&velocity);
             let ratio = &robot.winches.ratio;
             let outputs = KinematicOutputs {
@@ -645,10 +673,12 @@ impl Plant {
             }
             let platform = *self.platform_at(0.5 * (t + cut));
             let robot = &self.config.robot;
+            // The field, not `self.geometry()`: the memo below is borrowed mutably.
+            let points = &self.geometry_memo.get(&robot.geometry).0;
             let rhs = |_t: f64, y: &PlantState| -> Result<PlantState, PlantError> {
                 let pose = y.fixed_rows::<6>(0).into_owned();
                 let velocity = y.fixed_rows::<6>(6).into_owned();
-                let cables = CableState::new(&robot.geometry, &pose);
+                let cables = CableState::from_points(points, &pose);
                 // |cos theta| from the cables' sines and cosines (one cos less).
                 if cables.trig.ct.abs() < MIN_ORIENTATION_MARGIN {
                     return Err(PlantError::NearSingularOrientation { theta: pose[4] });
