@@ -163,9 +163,23 @@ impl From<&[Vector3<f64>; CABLES]> for CableVectors {
     }
 }
 
-impl From<&CableVectors> for CableVectors {
-    fn from(vectors: &CableVectors) -> Self {
-        *vectors
+/// Lever arms R b_i as [`FrameBounds::attach_point_outside`] takes them:
+/// by coordinate ([`CableState::lever_arms`]) or as an array of `Vector3`
+/// (as the controller's workspace test builds them).
+pub trait LeverArms {
+    /// The lever arms by coordinate.
+    fn by_coordinate(self) -> CableVectors;
+}
+
+impl LeverArms for &CableVectors {
+    fn by_coordinate(self) -> CableVectors {
+        *self
+    }
+}
+
+impl LeverArms for &[Vector3<f64>; CABLES] {
+    fn by_coordinate(self) -> CableVectors {
+        CableVectors::from(self)
     }
 }
 
@@ -407,9 +421,9 @@ impl FrameBounds {
     pub fn attach_point_outside(
         &self,
         position: &Vector3<f64>,
-        lever_arms: impl Into<CableVectors>,
+        lever_arms: impl LeverArms,
     ) -> Option<usize> {
-        let lever_arms = lever_arms.into();
+        let lever_arms = lever_arms.by_coordinate();
         // All 24 tests at once, without an early exit, so that they
         // vectorise; the points are inside at nearly every call, and only
         // then is the first one outside looked for.
