@@ -1,12 +1,10 @@
-//! tanh, x^p and (sin, cos) over a whole vector at once: the smooth Coulomb
-//! sign of the eight winches, the controller's six fractional powers and the
-//! sines and cosines of the three Euler angles.
+//! tanh and x^p over a whole vector at once: the smooth Coulomb sign of the
+//! eight winches and the controller's six fractional powers.
 //!
-//! glibc's `tanh`, `pow` and `sincos` branch on their argument, so each
-//! call runs alone, at about 60, 140 and 80 instructions. Per 1 ms step the
-//! plant evaluates tanh 24 times (8 winches, 3 right-hand sides) and sincos
-//! 9 times (3 angles, 3 right-hand sides), the controller tanh 8 times,
-//! sincos 3 times and 6 powers: together 15 % of a closed-loop step.
+//! glibc's `tanh` and `pow` branch on their argument, so each call runs
+//! alone, at about 60 and 140 instructions. The plant evaluates tanh 24
+//! times per 1 ms step (8 winches, 3 right-hand sides), the controller 8
+//! times, and the controller 6 powers: together 11 % of a closed-loop step.
 //! Here every lane runs the same straight-line code: both branches of the
 //! classic algorithm are computed and one is selected. The compiler then
 //! evaluates 2 (SSE2) or 4 (AVX2) lanes per instruction.
@@ -19,13 +17,10 @@
 //!   e^r = 1 + 2 r P(r^2) / (Q(r^2) - r P(r^2));
 //! - ln x as e ln 2 + ln(1 + f), x = 2^e (1 + f), 1 + f in [1/sqrt 2, sqrt 2),
 //!   ln(1 + f) = f - f^2/2 + f^3 P(f) / Q(f);
-//! - x^p = e^(p ln x);
-//! - sin and cos: their polynomials on r = |x| - q pi/2 in [-pi/4, pi/4]
-//!   (pi/2 in three parts), the quadrant q mod 4 choosing and signing them.
+//! - x^p = e^(p ln x).
 //!
 //! Accuracy (the tests compare with the system's functions on dense
-//! sweeps): tanh, e^y, ln x, sin and cos within 2 ulp (sin and cos near
-//! their zeros to 2^-106 |x| absolute); x^p within 3 + 2 |p ln x| ulp,
+//! sweeps): tanh, e^y and ln x within 2 ulp; x^p within 3 + 2 |p ln x| ulp,
 //! because the rounding of p ln x carries into the result (12 ulp for the
 //! controller's |s|^0.33 at |s| = 1e-6). They use only +, -, *, / and bit
 //! operations, never a fused multiply-add, so a build for any CPU level
@@ -156,80 +151,6 @@ fn ln_normal(x: f64) -> f64 {
     // ln 2 = 0.693359375 - 2.121944400546905827679e-4, the first part exact in e * it.
     let y = f * (z * (p / q)) - e * 2.121_944_400_546_905_8e-4 - 0.5 * z;
     (f + y) + e * 0.693_359_375
-}
-
-/// (sin x, cos x) for every entry: within 2 ulp of [`f64::sin_cos`] (see
-/// the tests), computed in vector registers when every |x| <= 1e5 (rad),
-/// otherwise (and for infinities and NaN) entry by entry with
-/// [`f64::sin_cos`]. The platform's Euler angles, 3 per kinematics
-/// evaluation, are far inside that range.
-#[inline]
-pub fn sin_cos_vector<const N: usize>(x: &SVector<f64, N>) -> (SVector<f64, N>, SVector<f64, N>) {
-    // Where the 3-part reduction below stays exact to the last bit.
-    const LIMIT: f64 = 1e5;
-    let in_range = x.iter().fold(true, |ok, v| ok & (v.abs() <= LIMIT));
-    if in_range {
-        // One pass per lane, results written to two plain arrays (an array
-        // of pairs kept the compiler from using vector registers).
-        let (mut sin, mut cos) = ([0.0; N], [0.0; N]);
-        for i in 0..N {
-            (sin[i], cos[i]) = sin_cos_in_range(x[i]);
-        }
-        (SVector::from(sin), SVector::from(cos))
-    } else {
-        (x.map(f64::sin), x.map(f64::cos))
-    }
-}
-
-/// (sin x, cos x) for |x| <= 1e5, branch-free: Cephes' `sin` and `cos`
-/// polynomials on r = |x| - q pi/2 in [-pi/4, pi/4], q the nearest integer
-/// to |x| 2/pi, with the quadrant q mod 4 choosing and signing the results.
-#[inline(always)]
-fn sin_cos_in_range(x: f64) -> (f64, f64) {
-    const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
-    // pi/2 in three parts (Cephes' DP1-DP3 for pi/4, doubled): q times each
-    // of the first two is exact for |q| < 2^24.
-    const PI_2_A: f64 = 2.0 * 7.853_981_256_484_985e-1;
-    const PI_2_B: f64 = 2.0 * 3.774_894_707_930_798e-8;
-    const PI_2_C: f64 = 2.0 * 2.695_151_429_079_059_5e-15;
-    // See exp_in_range: round to an integer and keep it in the low bits.
-    const ROUND: f64 = 6_755_399_441_055_744.0;
-    // On |x|: sin is odd and cos even, exactly (and sin -0 = -0).
-    let (negative, x) = (x.is_sign_negative(), x.abs());
-    let shifted = x * FRAC_2_PI + ROUND;
-    let q = shifted - ROUND;
-    let quadrant = shifted.to_bits().wrapping_sub(ROUND.to_bits()) & 3;
-    let r = ((x - q * PI_2_A) - q * PI_2_B) - q * PI_2_C;
-    let rr = r * r;
-    let sin_poly = ((((1.589_623_015_765_465_7e-10 * rr - 2.505_074_776_285_780_7e-8) * rr
-        + 2.755_731_362_138_572e-6)
-        * rr
-        - 1.984_126_982_958_954e-4)
-        * rr
-        + 8.333_333_333_322_118e-3)
-        * rr
-        - 1.666_666_666_666_663e-1;
-    let cos_poly = ((((-1.135_853_652_138_768_2e-11 * rr + 2.087_570_084_197_473e-9) * rr
-        - 2.755_731_417_929_674e-7)
-        * rr
-        + 2.480_158_728_885_170_5e-5)
-        * rr
-        - 1.388_888_888_887_305_6e-3)
-        * rr
-        + 4.166_666_666_666_659_3e-2;
-    let sin_r = r + r * (rr * sin_poly);
-    let cos_r = (1.0 - 0.5 * rr) + rr * rr * cos_poly;
-    // sin(r + q pi/2) and cos(r + q pi/2) by quadrant:
-    // 0: (sin r, cos r), 1: (cos r, -sin r), 2: (-sin r, -cos r), 3: (-cos r, sin r).
-    // The selects and sign flips as bit operations, which every lane can do.
-    let swap = (quadrant & 1).wrapping_neg(); // all ones when odd
-    let (sb, cb) = (sin_r.to_bits(), cos_r.to_bits());
-    let s = (sb & !swap) | (cb & swap);
-    let c = (cb & !swap) | (sb & swap);
-    // sin is negated in quadrants 2 and 3 and for a negative x, cos in 1 and 2.
-    let s_flip = ((quadrant >> 1) ^ u64::from(negative)) << 63;
-    let c_flip = (((quadrant + 1) >> 1) & 1) << 63;
-    (f64::from_bits(s ^ s_flip), f64::from_bits(c ^ c_flip))
 }
 
 #[cfg(test)]
@@ -375,56 +296,6 @@ mod tests {
         // |p| > 1 also takes the system's powf.
         let x = SVector::<f64, 2>::new(2.0, 3.0);
         assert_eq!(powf_vector(&x, 1.5), x.map(|v| v.powf(1.5)));
-    }
-
-    /// ulp distance, or 0 when both are within `floor` of each other (near
-    /// a zero of sin or cos, where a few ulp of a tiny result are no error
-    /// in the angle).
-    fn ulps_or_tiny(a: f64, b: f64, floor: f64) -> u64 {
-        if (a - b).abs() <= floor {
-            0
-        } else {
-            ulps(a, b)
-        }
-    }
-
-    #[test]
-    fn sin_cos_within_two_ulp_of_the_system_sin_cos() {
-        let check = |x: f64| {
-            let (s, c) = sin_cos_in_range(x);
-            let (s0, c0) = x.sin_cos();
-            // Near the zeros: an absolute error below 2^-53 |x| ulp(1) is
-            // what any double reduction of x gives.
-            let floor = f64::EPSILON * f64::EPSILON * x.abs().max(1.0);
-            assert!(ulps_or_tiny(s, s0, floor) <= 2, "sin {x}: {s} vs {s0}");
-            assert!(ulps_or_tiny(c, c0, floor) <= 2, "cos {x}: {c} vs {c0}");
-            assert_eq!(sin_cos_in_range(-x), (-s, c), "odd sin, even cos at {x}");
-            assert!(s.abs() <= 1.0 && c.abs() <= 1.0);
-        };
-        // Dense over the platform's range and beyond, across every quadrant.
-        (-2_000_000..=2_000_000).for_each(|k| check(k as f64 * 2e-6));
-        // Sparse up to the limit.
-        (-1_000_000..=1_000_000).for_each(|k| check(k as f64 * 0.1 + 0.0123));
-        // Tiny angles keep full relative accuracy.
-        (0..=300_000).for_each(|k| check(10f64.powf(-300.0 + k as f64 * 1e-3)));
-        let (s, c) = sin_cos_in_range(-0.0);
-        assert_eq!((s.to_bits(), c), ((-0.0f64).to_bits(), 1.0));
-    }
-
-    #[test]
-    fn sin_cos_outside_the_range_is_the_system_sin_cos() {
-        for big in [1e5 + 1.0, 1e300, f64::INFINITY, f64::NAN] {
-            let x = SVector::<f64, 3>::new(0.1, big, -0.2);
-            let (s, c) = sin_cos_vector(&x);
-            for i in 0..3 {
-                let (s0, c0) = x[i].sin_cos();
-                assert!(s[i].to_bits() == s0.to_bits() || (s[i].is_nan() && s0.is_nan()));
-                assert!(c[i].to_bits() == c0.to_bits() || (c[i].is_nan() && c0.is_nan()));
-            }
-        }
-        let x = SVector::<f64, 3>::new(0.1, 1e5, -0.2);
-        let (s, _) = sin_cos_vector(&x);
-        assert_eq!(s[1].to_bits(), sin_cos_in_range(1e5).0.to_bits());
     }
 
     #[test]

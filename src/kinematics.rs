@@ -7,7 +7,7 @@
 //! theta_dot psi_dot] (see [`EulerTrig::rate_matrix`]). The Jacobian therefore maps
 //! x_dot, not the twist, to cable speeds: L_dot = J x_dot.
 
-use nalgebra::{ArrayStorage, Matrix3, SMatrix, Vector3, Vector4, Vector6};
+use nalgebra::{ArrayStorage, Matrix3, SMatrix, Vector3, Vector6};
 
 use crate::preset::{CableVector, Geometry, CABLES};
 
@@ -33,11 +33,9 @@ pub struct EulerTrig {
 impl EulerTrig {
     /// Sines and cosines of `angles` = \[phi theta psi\] \[rad\].
     pub fn new(angles: &Vector3<f64>) -> Self {
-        // The three at once in vector registers (elementary::sin_cos_vector),
-        // padded to four lanes: one AVX2 register, two SSE2 ones.
-        let padded = Vector4::new(angles[0], angles[1], angles[2], 0.0);
-        let (sin, cos) = crate::elementary::sin_cos_vector(&padded);
-        let ([sf, st, sp, _], [cf, ct, cp, _]) = (sin.into(), cos.into());
+        let (sf, cf) = angles[0].sin_cos();
+        let (st, ct) = angles[1].sin_cos();
+        let (sp, cp) = angles[2].sin_cos();
         Self {
             sf,
             cf,
