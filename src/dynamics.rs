@@ -491,7 +491,10 @@ fn cholesky_column<const J: usize>(
     if d.is_nan() || d <= 0.0 {
         return false;
     }
-    let r = 1.0 / d.sqrt();
+    // 1 / sqrt(d) as sqrt(d) / d: the square root and the division start
+    // together instead of one after the other, which shortens the chain
+    // from column to column (each waits for the previous pivot).
+    let r = d.sqrt() * (1.0 / d);
     inv[J] = r;
     for i in J + 1..6 {
         let mut v = a[(i, J)];
