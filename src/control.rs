@@ -17,7 +17,9 @@ use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{platform_regressor_with, WinchMotion};
-use crate::kinematics::{orientation_margin, CableState, FrameBounds};
+use crate::kinematics::{
+    orientation_margin, CableState, CableVectors, FrameBounds, PreparedGeometry,
+};
 use crate::preset::{
     CableVector, ControllerGains, ParameterVector, RobotParameters, TrajectorySpec, CABLES,
     PLATFORM_PARAMETERS,
@@ -136,18 +138,19 @@ fn power(x: &Vector6<f64>, p: f64) -> Vector6<f64> {
 /// The adaptive NTSM controller: configuration, trajectory and the estimate chi_hat.
 ///
 /// Serialized (an FMU state) as its configuration, trajectory and estimate
-/// only (`StoredNtsm`); the frame box is derived from the geometry when
-/// built or deserialized, so that it can never disagree with it.
+/// only (`StoredNtsm`); the prepared geometry (points by coordinate, frame
+/// box) is derived from the geometry when built or deserialized, so that it
+/// can never disagree with it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(from = "StoredNtsm")]
 pub struct AdaptiveNtsm {
     config: ControllerConfig,
     trajectory: Trajectory,
     chi_hat: ParameterVector,
-    /// `FrameBounds::new(&config.model.geometry)`, for the workspace test of
-    /// every update (a min/max over the 8 exit points, built once).
+    /// `PreparedGeometry::from(&config.model.geometry)`, for the kinematics
+    /// and the workspace test of every update (built once).
     #[serde(skip_serializing)]
-    frame: FrameBounds,
+    geometry: PreparedGeometry,
 }
 
 /// The serialized fields of [`AdaptiveNtsm`], in its field order.
@@ -165,12 +168,12 @@ impl From<StoredNtsm> for AdaptiveNtsm {
             trajectory,
             chi_hat,
         } = stored;
-        let frame = FrameBounds::new(&config.model.geometry);
+        let geometry = PreparedGeometry::from(&config.model.geometry);
         Self {
             config,
             trajectory,
             chi_hat,
-            frame,
+            geometry,
         }
     }
 }
@@ -221,12 +224,12 @@ impl AdaptiveNtsm {
         validate_trajectory(&config.trajectory, &config.model)?;
         let trajectory = Trajectory::new(&config.trajectory)?;
         let chi_hat = config.chi_hat_start;
-        let frame = FrameBounds::new(&config.model.geometry);
+        let geometry = PreparedGeometry::from(&config.model.geometry);
         Ok(Self {
             config,
             trajectory,
             chi_hat,
-            frame,
+            geometry,
         })
     }
 
@@ -256,13 +259,13 @@ impl AdaptiveNtsm {
         config.gains = gains;
         let checked = Self::new(config)?;
         self.config = checked.config;
-        self.frame = checked.frame;
+        self.geometry = checked.geometry;
         Ok(())
     }
 
     /// One control update at time `t` \[s\] from the measured pose and rates.
     pub fn compute(&self, t: f64, pose: &Vector6<f64>, velocity: &Vector6<f64>) -> ControlOutput {
-        let cables = CableState::new(&self.config.model.geometry, pose);
+        let cables = CableState::from_prepared(&self.geometry, pose);
         let mut out = ControlOutput::default();
         self.compute_into(t, pose, velocity, &cables, &mut out);
         out
@@ -292,9 +295,10 @@ impl AdaptiveNtsm {
         velocity: &Vector6<f64>,
         out: &mut ControlOutput,
     ) -> Result<(), usize> {
-        let cables = CableState::new(&self.config.model.geometry, pose);
+        let cables = CableState::from_prepared(&self.geometry, pose);
         let position = pose.fixed_rows::<3>(0).into_owned();
         match self
+            .geometry
             .frame
             .attach_point_outside(&position, &cables.lever_arms)
         {
@@ -487,7 +491,7 @@ pub fn outside_workspace(geometry: &crate::preset::Geometry, pose: &Vector6<f64>
     let (position, angles) = crate::kinematics::split(pose);
     let rotation = crate::kinematics::rotation(&angles);
     let lever_arms = geometry.platform_points.map(|b| rotation * b);
-    FrameBounds::new(geometry).attach_point_outside(&position, &lever_arms)
+    FrameBounds::new(geometry).attach_point_outside(&position, &CableVectors::from(&lever_arms))
 }
 
 /// Checks the parts of a robot model that both plant and controller rely on.
@@ -575,13 +579,13 @@ mod tests {
         })
         .unwrap();
         let expected = FrameBounds::new(&robot.geometry);
-        assert_eq!(controller.frame, expected);
+        assert_eq!(controller.geometry.frame, expected);
         assert_ne!(expected, FrameBounds::new(&cogiro_robot().geometry));
         controller.set_gains(cogiro_paper_gains()).unwrap();
-        assert_eq!(controller.frame, expected);
+        assert_eq!(controller.geometry.frame, expected);
         let bytes = postcard::to_allocvec(&controller).unwrap();
         let restored: AdaptiveNtsm = postcard::from_bytes(&bytes).unwrap();
-        assert_eq!(restored.frame, expected);
+        assert_eq!(restored.geometry.frame, expected);
         assert_eq!(restored, controller);
         // The box is not part of the serialized state.
         let stored = (

@@ -96,12 +96,15 @@ impl EulerTrig {
     /// Jacobian's angular part), like [`EulerTrig::angular_velocity`] without
     /// T's zeros and ones.
     pub fn rate_transpose_times(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        Vector3::from(self.rate_transpose_components(v[0], v[1], v[2]))
+    }
+
+    /// [`EulerTrig::rate_transpose_times`] of (x, y, z) given by components,
+    /// for loops that hold each coordinate of the eight cables in an array.
+    #[inline(always)]
+    pub fn rate_transpose_components(&self, x: f64, y: f64, z: f64) -> [f64; 3] {
         let Self { sf, cf, st, ct, .. } = *self;
-        Vector3::new(
-            v[0],
-            cf * v[1] + sf * v[2],
-            st * v[0] + (-sf * ct) * v[1] + (cf * ct) * v[2],
-        )
+        [x, cf * y + sf * z, st * x + (-sf * ct) * y + (cf * ct) * z]
     }
 
     /// T_dot(phi, theta) \[phi_dot theta_dot psi_dot\]: the part of the angular
@@ -163,42 +166,27 @@ impl From<&[Vector3<f64>; CABLES]> for CableVectors {
     }
 }
 
-/// Lever arms R b_i as [`FrameBounds::attach_point_outside`] takes them:
-/// by coordinate ([`CableState::lever_arms`]) or as an array of `Vector3`
-/// (as the controller's workspace test builds them).
-pub trait LeverArms {
-    /// The lever arms by coordinate.
-    fn by_coordinate(self) -> CableVectors;
-}
-
-impl LeverArms for &CableVectors {
-    fn by_coordinate(self) -> CableVectors {
-        *self
-    }
-}
-
-impl LeverArms for &[Vector3<f64>; CABLES] {
-    fn by_coordinate(self) -> CableVectors {
-        CableVectors::from(self)
-    }
-}
-
-/// The exit points A_i and platform points B_i of a [`Geometry`] by
-/// coordinate: converted once, a caller that builds many [`CableState`]s
-/// for one geometry (the plant) saves the conversion at each.
+/// What a [`Geometry`] alone determines for the per-pose computations: its
+/// exit points A_i and platform points B_i by coordinate, and its frame box.
+/// Derived once, so that the plant and the controller, which build
+/// [`CableState`]s and test the workspace for one geometry at every step,
+/// do not convert it again each time.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CablePoints {
+pub struct PreparedGeometry {
     /// Exit points A_i in R_b \[m\].
     pub base: CableVectors,
     /// Attach points B_i in R_p \[m\].
     pub platform: CableVectors,
+    /// The frame box of the exit points, for the workspace test.
+    pub frame: FrameBounds,
 }
 
-impl From<&Geometry> for CablePoints {
+impl From<&Geometry> for PreparedGeometry {
     fn from(geometry: &Geometry) -> Self {
         Self {
             base: CableVectors::from(&geometry.base_points),
             platform: CableVectors::from(&geometry.platform_points),
+            frame: FrameBounds::new(geometry),
         }
     }
 }
@@ -245,16 +233,16 @@ impl CableState {
     /// `Vector3` operations it replaces: R b as nalgebra's product
     /// (R_j0 b_x + R_j1 b_y) + R_j2 b_z, |c| as sqrt((x^2 + y^2) + z^2).
     pub fn new(geometry: &Geometry, pose: &Vector6<f64>) -> Self {
-        Self::from_points(&CablePoints::from(geometry), pose)
+        Self::from_prepared(&PreparedGeometry::from(geometry), pose)
     }
 
-    /// [`CableState::new`] with the geometry's points already by coordinate.
-    pub fn from_points(points: &CablePoints, pose: &Vector6<f64>) -> Self {
+    /// [`CableState::new`] with the geometry already prepared.
+    pub fn from_prepared(geometry: &PreparedGeometry, pose: &Vector6<f64>) -> Self {
         let position = [pose[0], pose[1], pose[2]];
         let trig = EulerTrig::new(&Vector3::new(pose[3], pose[4], pose[5]));
         let rotation = trig.rotation();
         let r = &rotation;
-        let [bx, by, bz] = &points.platform.coords;
+        let [bx, by, bz] = &geometry.platform.coords;
         let lever_arms = CableVectors {
             coords: std::array::from_fn(|j| {
                 per_cable(|i| r[(j, 0)] * bx[i] + r[(j, 1)] * by[i] + r[(j, 2)] * bz[i])
@@ -262,7 +250,7 @@ impl CableState {
         };
         let [lx, ly, lz] = &lever_arms.coords;
         // eq. (6): from the exit point A_i to the platform point B_i, (p + R b_i) - A_i.
-        let [ax, ay, az] = &points.base.coords;
+        let [ax, ay, az] = &geometry.base.coords;
         let cx = per_cable(|i| (position[0] + lx[i]) - ax[i]);
         let cy = per_cable(|i| (position[1] + ly[i]) - ay[i]);
         let cz = per_cable(|i| (position[2] + lz[i]) - az[i]);
@@ -275,9 +263,10 @@ impl CableState {
         let mx = per_cable(|i| ly[i] * uz[i] - lz[i] * uy[i]);
         let my = per_cable(|i| lz[i] * ux[i] - lx[i] * uz[i]);
         let mz = per_cable(|i| lx[i] * uy[i] - ly[i] * ux[i]);
-        let EulerTrig { sf, cf, st, ct, .. } = trig;
-        let angular_y = per_cable(|i| cf * my[i] + sf * mz[i]);
-        let angular_z = per_cable(|i| st * mx[i] + (-sf * ct) * my[i] + (cf * ct) * mz[i]);
+        // T^T's first row is (1, 0, 0): the x component is mx itself.
+        let angular = |i: usize| trig.rate_transpose_components(mx[i], my[i], mz[i]);
+        let angular_y = per_cable(|i| angular(i)[1]);
+        let angular_z = per_cable(|i| angular(i)[2]);
         // Column-major: the columns are the per-cable arrays as they are.
         let jacobian = SMatrix::from_data(ArrayStorage([ux, uy, uz, mx, angular_y, angular_z]));
         Self {
@@ -415,15 +404,13 @@ impl FrameBounds {
 
     /// `Some(j)` (0..3, the position coordinate at fault) when a cable
     /// attach point B_i = p + R b_i (`position` p \[m\], `lever_arms` R b_i
-    /// \[m\], as [`CableState::lever_arms`] or an array of `Vector3`) is
-    /// outside the frame or not finite; the first such point and coordinate,
-    /// in cable order.
+    /// \[m\], as in [`CableState::lever_arms`]) is outside the frame or not
+    /// finite; the first such point and coordinate, in cable order.
     pub fn attach_point_outside(
         &self,
         position: &Vector3<f64>,
-        lever_arms: impl LeverArms,
+        lever_arms: &CableVectors,
     ) -> Option<usize> {
-        let lever_arms = lever_arms.by_coordinate();
         // All 24 tests at once, without an early exit, so that they
         // vectorise; the points are inside at nearly every call, and only
         // then is the first one outside looked for.
@@ -537,7 +524,10 @@ mod tests {
                 expected
             );
             let array: [Vector3<f64>; CABLES] = std::array::from_fn(|i| cables.lever_arms.get(i));
-            assert_eq!(frame.attach_point_outside(&position, &array), expected);
+            assert_eq!(
+                frame.attach_point_outside(&position, &CableVectors::from(&array)),
+                expected
+            );
             seen[expected.map_or(3, |j| j)] += 1;
         }
         // Every answer occurs.

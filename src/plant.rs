@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::{validate_known_model, ControlError};
 use crate::dynamics::{forward_acceleration, forward_dynamics_with_speeds, DynamicsError};
-use crate::kinematics::{orientation_margin, winch_angles, CablePoints, CableState, FrameBounds};
+use crate::kinematics::{orientation_margin, winch_angles, CableState, PreparedGeometry};
 use crate::ode::{
     integrate_from, integrate_kutta3, integrate_kutta32, IntegrationError, Statistics, Tolerance,
 };
@@ -208,7 +208,7 @@ pub struct Plant {
     /// all three for the same state). Emptied whenever `state` changes.
     #[serde(skip)]
     kinematics_memo: KinematicsMemo,
-    /// The geometry's points by coordinate and the frame box, derived from
+    /// The geometry prepared for the per-pose computations, derived from
     /// the configuration on first use.
     #[serde(skip)]
     geometry_memo: GeometryMemo,
@@ -216,7 +216,7 @@ pub struct Plant {
 
 /// What the geometry alone determines (a cache, as [`KinematicsMemo`]).
 #[derive(Clone, Debug, Default)]
-struct GeometryMemo(std::cell::OnceCell<(CablePoints, FrameBounds)>);
+struct GeometryMemo(std::cell::OnceCell<PreparedGeometry>);
 
 impl PartialEq for GeometryMemo {
     fn eq(&self, _: &Self) -> bool {
@@ -225,11 +225,9 @@ impl PartialEq for GeometryMemo {
 }
 
 impl GeometryMemo {
-    /// The cable points by coordinate and the frame box of `geometry`
-    /// (always the plant's own).
-    fn get(&self, geometry: &Geometry) -> &(CablePoints, FrameBounds) {
-        self.0
-            .get_or_init(|| (CablePoints::from(geometry), FrameBounds::new(geometry)))
+    /// `geometry` prepared (always the plant's own).
+    fn get(&self, geometry: &Geometry) -> &PreparedGeometry {
+        self.0.get_or_init(|| PreparedGeometry::from(geometry))
     }
 }
 
@@ -579,14 +577,14 @@ impl Plant {
     /// cable attach point is outside the frame.
     pub fn outside_workspace(&self) -> Option<usize> {
         let Kinematics { cables, outputs } = self.kinematics();
-        self.geometry().1.attach_point_outside(
+        self.geometry().frame.attach_point_outside(
             &outputs.pose.fixed_rows::<3>(0).into_owned(),
             &cables.lever_arms,
         )
     }
 
-    /// The cable points by coordinate and the frame box of the geometry.
-    fn geometry(&self) -> &(CablePoints, FrameBounds) {
+    /// The geometry prepared for the per-pose computations.
+    fn geometry(&self) -> &PreparedGeometry {
         self.geometry_memo.get(&self.config.robot.geometry)
     }
 
@@ -596,7 +594,7 @@ impl Plant {
             let robot = &self.config.robot;
             let pose = self.pose();
             let velocity = self.velocity();
-            let cables = CableState::from_points(&self.geometry().0, &pose);
+            let cables = CableState::from_prepared(self.geometry(), &pose);
             let cable_speeds = cables.cable_speeds(&velocity);
             let ratio = &robot.winches.ratio;
             let outputs = KinematicOutputs {
@@ -674,11 +672,11 @@ impl Plant {
             let platform = *self.platform_at(0.5 * (t + cut));
             let robot = &self.config.robot;
             // The field, not `self.geometry()`: the memo below is borrowed mutably.
-            let points = &self.geometry_memo.get(&robot.geometry).0;
+            let geometry = self.geometry_memo.get(&robot.geometry);
             let rhs = |_t: f64, y: &PlantState| -> Result<PlantState, PlantError> {
                 let pose = y.fixed_rows::<6>(0).into_owned();
                 let velocity = y.fixed_rows::<6>(6).into_owned();
-                let cables = CableState::from_points(points, &pose);
+                let cables = CableState::from_prepared(geometry, &pose);
                 // |cos theta| from the cables' sines and cosines (one cos less).
                 if cables.trig.ct.abs() < MIN_ORIENTATION_MARGIN {
                     return Err(PlantError::NearSingularOrientation { theta: pose[4] });

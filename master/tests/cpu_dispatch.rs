@@ -43,12 +43,9 @@ fn case_b(plant: &Path, controller: &Path, out: &Path, dispatch: Option<&str>) -
 
 /// The summary without its wall-clock fields.
 fn summary_without_timing(dir: &Path) -> String {
-    std::fs::read_to_string(dir.join("case-b-tuned-summary.json"))
-        .unwrap()
-        .lines()
-        .filter(|l| !l.contains("wall_time_s") && !l.contains("real_time_factor"))
-        .collect::<Vec<_>>()
-        .join("\n")
+    common::without_wall_clock(
+        &std::fs::read_to_string(dir.join("case-b-tuned-summary.json")).unwrap(),
+    )
 }
 
 #[test]

@@ -202,12 +202,7 @@ fn a_stopped_run_keeps_its_rows() {
 
 /// The summary as JSON without its wall-clock figures.
 fn summary_without_wall_time(res: &RunResult) -> String {
-    res.summary
-        .to_json()
-        .lines()
-        .filter(|l| !l.contains("wall_time") && !l.contains("real_time_factor"))
-        .collect::<Vec<_>>()
-        .join("\n")
+    common::without_wall_clock(&res.summary.to_json())
 }
 
 /// Rows streamed to a CSV as they come are the rows a run keeps in memory,

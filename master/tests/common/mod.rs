@@ -138,3 +138,13 @@ pub fn require_cogiro_fmus() -> (PathBuf, PathBuf) {
     }
     (plant, controller)
 }
+
+/// A summary's JSON without its wall-clock fields (`wall_time_s`,
+/// `real_time_factor`), for comparing two runs' summaries.
+pub fn without_wall_clock(summary_json: &str) -> String {
+    summary_json
+        .lines()
+        .filter(|l| !l.contains("wall_time") && !l.contains("real_time_factor"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
