@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo cable-driven parallel robot (plant)" guid="{5e059845-58f5-a988-f608-6fc05006d7ff}" description="CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo cable-driven parallel robot (plant)" guid="{1a2cc7dc-adac-9cb7-2edc-e7c86aafacf8}" description="CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="cogiro_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -59,28 +59,28 @@
   <DefaultExperiment startTime="0.0" stopTime="108.30885286770429" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="torque[1]" valueReference="0" description="Motor torque, positive when winding the cable in (at rest without friction torque = r tension)" causality="input" variability="continuous">
-      <Real start="6.597694283133789" unit="N.m"/>
+      <Real start="6.597694283133791" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="torque[2]" valueReference="1" description="Motor torque, positive when winding the cable in (at rest without friction torque = r tension)" causality="input" variability="continuous">
-      <Real start="4.654707767275386" unit="N.m"/>
+      <Real start="4.654707767275377" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="torque[3]" valueReference="2" description="Motor torque, positive when winding the cable in (at rest without friction torque = r tension)" causality="input" variability="continuous">
-      <Real start="4.79331308368469" unit="N.m"/>
+      <Real start="4.7933130836846845" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="torque[4]" valueReference="3" description="Motor torque, positive when winding the cable in (at rest without friction torque = r tension)" causality="input" variability="continuous">
-      <Real start="5.091729543944895" unit="N.m"/>
+      <Real start="5.091729543944899" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="torque[5]" valueReference="4" description="Motor torque, positive when winding the cable in (at rest without friction torque = r tension)" causality="input" variability="continuous">
-      <Real start="4.881980892218527" unit="N.m"/>
+      <Real start="4.881980892218524" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="torque[6]" valueReference="5" description="Motor torque, positive when winding the cable in (at rest without friction torque = r tension)" causality="input" variability="continuous">
-      <Real start="6.304690529205767" unit="N.m"/>
+      <Real start="6.304690529205765" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="torque[7]" valueReference="6" description="Motor torque, positive when winding the cable in (at rest without friction torque = r tension)" causality="input" variability="continuous">
-      <Real start="5.400792347038305" unit="N.m"/>
+      <Real start="5.400792347038301" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="torque[8]" valueReference="7" description="Motor torque, positive when winding the cable in (at rest without friction torque = r tension)" causality="input" variability="continuous">
-      <Real start="4.748072974473569" unit="N.m"/>
+      <Real start="4.748072974473566" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="wrench_disturbance[1]" valueReference="8" description="External wrench F_d on the platform: force in the base frame, moment about the platform origin (x)" causality="input" variability="continuous">
       <Real start="0.0" unit="N"/>

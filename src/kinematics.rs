@@ -210,6 +210,10 @@ pub struct CableState {
     pub lever_arms: CableVectors,
     /// Cable lengths l_i, eq. (7) \[m\].
     pub lengths: CableVector,
+    /// 1 / l_i \[1/m\]: the unit vectors and J_dot x_dot multiply by it (one
+    /// division per cable instead of four; the divider is the busiest unit
+    /// of the plant's right-hand side).
+    pub inverse_lengths: CableVector,
     /// Jacobian J (8 x 6) with L_dot = J x_dot, eq. (8); its first three
     /// columns are the unit vectors u_i / l_i (see [`CableState::unit_vector`]).
     pub jacobian: SMatrix<f64, CABLES, 6>,
@@ -255,9 +259,10 @@ impl CableState {
         let cy = per_cable(|i| (position[1] + ly[i]) - ay[i]);
         let cz = per_cable(|i| (position[2] + lz[i]) - az[i]);
         let lengths = per_cable(|i| (cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i]).sqrt());
-        let ux = per_cable(|i| cx[i] / lengths[i]);
-        let uy = per_cable(|i| cy[i] / lengths[i]);
-        let uz = per_cable(|i| cz[i] / lengths[i]);
+        let inverse_lengths = per_cable(|i| 1.0 / lengths[i]);
+        let ux = per_cable(|i| cx[i] * inverse_lengths[i]);
+        let uy = per_cable(|i| cy[i] * inverse_lengths[i]);
+        let uz = per_cable(|i| cz[i] * inverse_lengths[i]);
         // L_dot_i = u . p_dot + (R b_i x u) . omega, omega = T phi_dot: the
         // angular part is T^T (R b_i x u) (`EulerTrig::rate_transpose_times`).
         let mx = per_cable(|i| ly[i] * uz[i] - lz[i] * uy[i]);
@@ -275,6 +280,7 @@ impl CableState {
             euler_rate: trig.rate_matrix(),
             lever_arms,
             lengths: CableVector::from(lengths),
+            inverse_lengths: CableVector::from(inverse_lengths),
             jacobian,
         }
     }
@@ -336,7 +342,7 @@ impl CableState {
             &u[CABLES..2 * CABLES],
             &u[2 * CABLES..3 * CABLES],
         );
-        let l = &self.lengths;
+        let inverse_l = &self.inverse_lengths;
         CableVector::from(per_cable(|i| {
             let omega_r = [
                 o[1] * rz[i] - o[2] * ry[i],
@@ -349,7 +355,8 @@ impl CableState {
                 p_dot[2] + omega_r[2],
             ];
             let along = ux[i] * v[0] + uy[i] * v[1] + uz[i] * v[2];
-            let transverse = ((v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - along * along) / l[i];
+            let transverse =
+                ((v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - along * along) * inverse_l[i];
             let bias = [
                 (a[1] * rz[i] - a[2] * ry[i]) + (o[1] * omega_r[2] - o[2] * omega_r[1]),
                 (a[2] * rx[i] - a[0] * rz[i]) + (o[2] * omega_r[0] - o[0] * omega_r[2]),
@@ -482,7 +489,7 @@ mod tests {
                 let cable = position + r - g.base_points[i];
                 let length = cable.norm();
                 assert_eq!(cables.lengths[i], length, "{pose}");
-                let u = cable / length;
+                let u = cable * (1.0 / length);
                 assert_eq!(cables.unit_vector(i), u, "{pose}");
                 let angular = trig.rate_transpose_times(&r.cross(&u));
                 for k in 0..3 {
@@ -490,7 +497,7 @@ mod tests {
                 }
                 let point_velocity = p_dot + omega.cross(&r);
                 let along = u.dot(&point_velocity);
-                let transverse = (point_velocity.norm_squared() - along * along) / length;
+                let transverse = (point_velocity.norm_squared() - along * along) * (1.0 / length);
                 let bias_acceleration = alpha_bias.cross(&r) + omega.cross(&omega.cross(&r));
                 let expected = transverse + u.dot(&bias_acceleration);
                 assert_eq!(jdot_xdot[i], expected, "{pose} {velocity}");
