@@ -487,9 +487,14 @@ fn ldl_column<const J: usize>(
 ) -> bool {
     // D_J = A_JJ - sum_k L_Jk (L_Jk D_k); u holds the products, which are
     // ready before the pivot's division (only L waits for it).
+    // The last term, L_J,J-1 (L_J,J-1 D_J-1) = u_J,J-1^2 / D_J-1, waits on
+    // the previous pivot's division: as (u u) r it is one product after it.
     let mut d = a[(J, J)];
-    for k in 0..J {
-        d -= l[J][k] * u[J][k];
+    if J > 0 {
+        for k in 0..J - 1 {
+            d -= l[J][k] * u[J][k];
+        }
+        d -= (u[J][J - 1] * u[J][J - 1]) * inv[J - 1];
     }
     // Also refuses NaN.
     if d.is_nan() || d <= 0.0 {
@@ -499,8 +504,11 @@ fn ldl_column<const J: usize>(
     inv[J] = r;
     for i in J + 1..6 {
         let mut v = a[(i, J)];
-        for k in 0..J {
-            v -= l[i][k] * u[J][k];
+        if J > 0 {
+            for k in 0..J - 1 {
+                v -= l[i][k] * u[J][k];
+            }
+            v -= (u[i][J - 1] * u[J][J - 1]) * inv[J - 1];
         }
         u[i][J] = v;
         l[i][J] = v * r;
