@@ -14,7 +14,8 @@
 //! - tanh: for |x| < 0.625, x + x^3 P(x^2) / Q(x^2) (a 2/3 rational
 //!   function); otherwise 1 - 2 / (e^(2|x|) + 1), with the sign of x;
 //! - e^y as 2^n e^r, r = y - n ln 2 in [-ln 2 / 2, ln 2 / 2], and
-//!   e^r = 1 + 2 r P(r^2) / (Q(r^2) - r P(r^2));
+//!   e^r = (Q(r^2) + r P(r^2)) / (Q(r^2) - r P(r^2)), kept as a fraction
+//!   so that tanh's 2 / (e^(2|x|) + 1) takes one division, not two;
 //! - ln x as e ln 2 + ln(1 + f), x = 2^e (1 + f), 1 + f in [1/sqrt 2, sqrt 2),
 //!   ln(1 + f) = f - f^2/2 + f^3 P(f) / Q(f);
 //! - x^p = e^(p ln x).
@@ -57,17 +58,30 @@ pub fn tanh(x: f64) -> f64 {
         + 4.844_063_053_251_255e3;
     let small = y + y * s * (p / q);
 
-    // |x| >= 0.625: 1 - 2 / (e^(2y) + 1).
-    let large = 1.0 - 2.0 / (exp_in_range(2.0 * y) + 1.0);
+    // |x| >= 0.625: 1 - 2 / (e^(2y) + 1), with e^(2y) = num / den: one
+    // division instead of two in a row.
+    let [num, den] = exp_fraction(2.0 * y);
+    let large = 1.0 - (2.0 * den) / (num + den);
 
     let magnitude = if y < RATIONAL_LIMIT { small } else { large };
     magnitude.copysign(x)
 }
 
 /// e^y for |y| <= 700 (and NaN), branch-free: Cephes' `exp` without its
-/// range checks. tanh needs 0 <= y <= 2 [`SATURATION`].
+/// range checks.
 #[inline(always)]
 fn exp_in_range(y: f64) -> f64 {
+    let [num, den] = exp_fraction(y);
+    num / den
+}
+
+/// e^y = num / den for |y| <= 700 (and NaN): Cephes' e^y = 2^n e^r with
+/// r = y - n ln 2 in [-ln 2 / 2, ln 2 / 2] and e^r = 1 + 2 rp / (q - rp)
+/// = (q + rp) / (q - rp), so num = 2^n (q + rp) and den = q - rp. tanh
+/// needs 0 <= y <= 2 [`SATURATION`]. (Returning these two, not 2^n, rp
+/// and q, keeps tanh vectorised over the eight winches.)
+#[inline(always)]
+fn exp_fraction(y: f64) -> [f64; 2] {
     const LOG2_E: f64 = std::f64::consts::LOG2_E;
     // ln 2 split so that n * LN2_HI is exact for |n| < 2^11 (Cody and Waite).
     const LN2_HI: f64 = 6.931_457_519_531_25e-1;
@@ -86,12 +100,11 @@ fn exp_in_range(y: f64) -> f64 {
         + 2.272_655_482_081_550_3e-1)
         * rr
         + 2.0;
-    let e_r = 1.0 + 2.0 * (rp / (q - rp));
     // 2^n from the integer n in the low bits of `shifted` (|n| <= 1010 here;
     // a negative n wraps around and the shift drops the wrapped bits).
     let n_bits = shifted.to_bits().wrapping_sub(ROUND.to_bits());
     let scale = f64::from_bits(n_bits.wrapping_add(1023) << 52);
-    e_r * scale
+    [scale * (q + rp), q - rp]
 }
 
 /// x^p for every entry, for |p| <= 1 (the controller's exponents are in
