@@ -184,6 +184,11 @@ trait EmbeddedPair {
     /// factor is 0.9 norm^EXPONENT.
     const EXPONENT: f64;
 
+    /// An error norm at or below which 0.9 norm^EXPONENT exceeds the
+    /// largest step factor, 5, with a margin (0.9 LARGE^EXPONENT >= 5.2):
+    /// the factor is then 5 without computing the power.
+    const LARGE_FACTOR_NORM: f64;
+
     /// One step of size `h` from (t, y) with k1 = f(t, y), landing at `t_new`.
     fn trial<const N: usize, E>(
         rhs: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>,
@@ -200,6 +205,8 @@ struct DormandPrince;
 
 impl EmbeddedPair for DormandPrince {
     const EXPONENT: f64 = -0.2;
+    // 0.9 (1.5e-4)^-0.2 = 5.23.
+    const LARGE_FACTOR_NORM: f64 = 1.5e-4;
 
     #[inline(always)]
     fn trial<const N: usize, E>(
@@ -239,6 +246,8 @@ struct Kutta32;
 
 impl EmbeddedPair for Kutta32 {
     const EXPONENT: f64 = -1.0 / 3.0;
+    // 0.9 0.005^(-1/3) = 5.26.
+    const LARGE_FACTOR_NORM: f64 = 0.005;
 
     #[inline(always)]
     fn trial<const N: usize, E>(
@@ -338,7 +347,9 @@ where
             stats.accepted += 1;
             t = t_new;
             y = y_new;
-            let factor = if norm == 0.0 {
+            // Smooth stretches have tiny errors: the power (glibc's pow,
+            // 1.5 % of the closed loop) only when it can matter.
+            let factor = if norm <= P::LARGE_FACTOR_NORM {
                 5.0
             } else {
                 (0.9 * norm.powf(P::EXPONENT)).clamp(0.2, 5.0)
@@ -421,4 +432,29 @@ where
         return Err(IntegrationError::NotFinite { time: t1 });
     }
     Ok(y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Below `LARGE_FACTOR_NORM` the power would have given the largest
+    /// factor anyway: skipping it changes no step size.
+    fn skipping_the_power_changes_nothing<P: EmbeddedPair>() {
+        let factor = |norm: f64| (0.9 * norm.powf(P::EXPONENT)).clamp(0.2, 5.0);
+        assert!(0.9 * P::LARGE_FACTOR_NORM.powf(P::EXPONENT) >= 5.2);
+        for k in 0..=10_000 {
+            // Log-spaced from 1e-300 up to the bound itself.
+            let norm = P::LARGE_FACTOR_NORM * 10f64.powf(-300.0 * k as f64 / 10_000.0);
+            assert_eq!(factor(norm), 5.0, "{norm}");
+        }
+        // Above it the power matters (the bound is not needlessly low).
+        assert!(factor(P::LARGE_FACTOR_NORM * 10.0) < 5.0);
+    }
+
+    #[test]
+    fn the_largest_step_factor_needs_no_power_below_the_bound() {
+        skipping_the_power_changes_nothing::<Kutta32>();
+        skipping_the_power_changes_nothing::<DormandPrince>();
+    }
 }
