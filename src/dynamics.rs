@@ -569,7 +569,7 @@ fn solve_spd(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
 /// `torque` \[N m\] and a disturbance wrench `disturbance` = \[f; n\] in R_b
 /// (n about the platform origin) \[N, N m\]. The integrator's right-hand
 /// side: one Newton-Euler pass for C_eq x_dot + Q_eq, one J_dot x_dot, one
-/// Cholesky.
+/// L D L^T factorisation.
 #[allow(clippy::too_many_arguments)]
 pub fn forward_acceleration(
     robot: &RobotParameters,
