@@ -35,7 +35,48 @@ pub type Regressor = SMatrix<f64, 6, PARAMETERS>;
 /// signs are computed together in vector registers.
 #[inline(always)]
 pub fn smooth_sign(speed: f64, friction_speed: f64) -> f64 {
-    crate::elementary::tanh(speed / friction_speed)
+    smooth_sign_with_inverse(speed, 1.0 / friction_speed)
+}
+
+/// [`smooth_sign`] with 1 / friction_speed \[s/rad\] at hand: tanh(speed
+/// (1 / friction_speed)).
+#[inline(always)]
+pub fn smooth_sign_with_inverse(speed: f64, inverse_friction_speed: f64) -> f64 {
+    crate::elementary::tanh(speed * inverse_friction_speed)
+}
+
+/// The winch constants the dynamics divide by, inverted once: 1 / r, the
+/// reflected inertias I_a / r^2 and 1 / friction_speed. A plant's winches
+/// are fixed, so it derives these once instead of at every right-hand side,
+/// where they were five of its eighteen vector divisions (the divider is
+/// its busiest unit).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WinchFactors {
+    /// 1 / r \[rad/m\].
+    pub inverse_ratio: CableVector,
+    /// I_a / r^2 \[kg\]: a winch's share of A_eq along its cable.
+    pub reflected_inertia: CableVector,
+    /// 1 / friction_speed \[s/rad\].
+    pub inverse_friction_speed: f64,
+}
+
+impl WinchFactors {
+    /// The factors of `robot`'s winches and smooth Coulomb sign.
+    pub fn new(robot: &RobotParameters) -> Self {
+        Self::of(&robot.winches, robot.friction_speed)
+    }
+
+    /// The factors of `winches` and `friction_speed` \[rad/s\].
+    pub fn of(winches: &WinchParameters, friction_speed: f64) -> Self {
+        let ratio = &winches.ratio;
+        Self {
+            inverse_ratio: ratio.map(|r| 1.0 / r),
+            reflected_inertia: CableVector::from_fn(|k, _| {
+                winches.inertia[k] / (ratio[k] * ratio[k])
+            }),
+            inverse_friction_speed: 1.0 / friction_speed,
+        }
+    }
 }
 
 /// Maps a base-frame wrench \[f; n\] (n about the platform origin) \[N, N m\]
@@ -264,9 +305,26 @@ impl WinchMotion {
         cable_speed: &CableVector,
         cable_acceleration: &CableVector,
     ) -> Self {
-        let speed = cable_speed.component_div(&winches.ratio);
-        let acceleration = cable_acceleration.component_div(&winches.ratio);
-        let friction_sign = speed.map(|v| smooth_sign(v, friction_speed));
+        Self::with_inverses(
+            &winches.ratio.map(|r| 1.0 / r),
+            1.0 / friction_speed,
+            cable_speed,
+            cable_acceleration,
+        )
+    }
+
+    /// [`WinchMotion::new`] with 1 / r and 1 / friction_speed at hand
+    /// ([`WinchFactors`]).
+    #[inline]
+    pub fn with_inverses(
+        inverse_ratio: &CableVector,
+        inverse_friction_speed: f64,
+        cable_speed: &CableVector,
+        cable_acceleration: &CableVector,
+    ) -> Self {
+        let speed = cable_speed.component_mul(inverse_ratio);
+        let acceleration = cable_acceleration.component_mul(inverse_ratio);
+        let friction_sign = speed.map(|v| smooth_sign_with_inverse(v, inverse_friction_speed));
         Self {
             speed,
             acceleration,
@@ -284,8 +342,12 @@ impl WinchMotion {
 }
 
 /// J^T R^-1 y: maps per-winch torques to a generalised force.
-fn project_torque(cables: &CableState, ratio: &CableVector, torque: &CableVector) -> Vector6<f64> {
-    cables.jacobian.transpose() * torque.component_div(ratio)
+fn project_torque(
+    cables: &CableState,
+    inverse_ratio: &CableVector,
+    torque: &CableVector,
+) -> Vector6<f64> {
+    cables.jacobian.transpose() * torque.component_mul(inverse_ratio)
 }
 
 /// Phi(x, x_dot, x_ddot) of eq. (24), 6 x 34, with the corrected winch sign:
@@ -376,15 +438,16 @@ impl OperationalSpaceModel {
     ) -> Self {
         let rates = cables.angular_rates(velocity);
         let jdot_xdot = cables.jacobian_rate_times_velocity_with(velocity, &rates);
-        let motion = WinchMotion::new(
-            winches,
-            friction_speed,
+        let factors = WinchFactors::of(winches, friction_speed);
+        let ratio = &factors.inverse_ratio;
+        let motion = WinchMotion::with_inverses(
+            ratio,
+            factors.inverse_friction_speed,
             &cables.cable_speeds(velocity),
             &jdot_xdot,
         );
-        let ratio = &winches.ratio;
         let rotated = RotatedInertia::new(platform, cables);
-        let mut inertia = equivalent_inertia_lower(&rotated, winches, cables);
+        let mut inertia = equivalent_inertia_lower(&rotated, &factors.reflected_inertia, cables);
         inertia.fill_upper_triangle_with_lower_triangle();
         let gravity_force = rotated.newton_euler(
             cables,
@@ -446,12 +509,9 @@ pub enum DynamicsError {
 /// spills, 7-30 % more instructions.)
 fn equivalent_inertia_lower(
     inertia: &RotatedInertia,
-    winches: &WinchParameters,
+    weights: &CableVector,
     cables: &CableState,
 ) -> Matrix6<f64> {
-    let ratio = &winches.ratio;
-    // The eight weights I_a / r^2 at once (vector divisions).
-    let weights = CableVector::from_fn(|k, _| winches.inertia[k] / (ratio[k] * ratio[k]));
     let mut winch_part = Matrix6::<f64>::zeros();
     for k in 0..CABLES {
         let w = weights[k];
@@ -571,8 +631,10 @@ fn solve_spd(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
 /// side: one Newton-Euler pass for C_eq x_dot + Q_eq, one J_dot x_dot, one
 /// L D L^T factorisation.
 #[allow(clippy::too_many_arguments)]
+/// `factors`: [`WinchFactors::new`] of `robot`, derived once by the caller.
 pub fn forward_acceleration(
     robot: &RobotParameters,
+    factors: &WinchFactors,
     platform: &InertialParameters,
     cables: &CableState,
     velocity: &Vector6<f64>,
@@ -582,6 +644,7 @@ pub fn forward_acceleration(
     let speeds = cables.cable_speeds(velocity);
     acceleration_and_winch_motion(
         robot,
+        factors,
         platform,
         cables,
         velocity,
@@ -600,6 +663,7 @@ pub fn forward_acceleration(
 #[allow(clippy::too_many_arguments)]
 fn acceleration_and_winch_motion(
     robot: &RobotParameters,
+    factors: &WinchFactors,
     platform: &InertialParameters,
     cables: &CableState,
     velocity: &Vector6<f64>,
@@ -610,8 +674,12 @@ fn acceleration_and_winch_motion(
     let winches = &robot.winches;
     let rates = cables.angular_rates(velocity);
     let jdot_xdot = cables.jacobian_rate_times_velocity_with(velocity, &rates);
-    let at_rest_acceleration =
-        WinchMotion::new(winches, robot.friction_speed, cable_speeds, &jdot_xdot);
+    let at_rest_acceleration = WinchMotion::with_inverses(
+        &factors.inverse_ratio,
+        factors.inverse_friction_speed,
+        cable_speeds,
+        &jdot_xdot,
+    );
     // Everything but the inertial term, and the motor torques, in one projection:
     // J^T R^-1 (Gamma + Phi_a(q, q_dot, q_ddot = R^-1 J_dot x_dot) chi_a).
     let winch_side = torque + at_rest_acceleration.winch_torque(winches);
@@ -620,9 +688,10 @@ fn acceleration_and_winch_motion(
     let platform_bias = rotated.newton_euler(cables, &FrameMotion::at_rest(&rates, &robot.gravity));
     let rhs = generalised_force(cables, disturbance)
         - platform_bias
-        - project_torque(cables, &winches.ratio, &winch_side);
-    let acceleration = solve_spd(&equivalent_inertia_lower(&rotated, winches, cables), &rhs)
-        .ok_or(DynamicsError::InertiaNotPositiveDefinite)?;
+        - project_torque(cables, &factors.inverse_ratio, &winch_side);
+    let inertia = equivalent_inertia_lower(&rotated, &factors.reflected_inertia, cables);
+    let acceleration =
+        solve_spd(&inertia, &rhs).ok_or(DynamicsError::InertiaNotPositiveDefinite)?;
     Ok((acceleration, jdot_xdot, at_rest_acceleration))
 }
 
@@ -641,6 +710,7 @@ pub fn forward_dynamics(
     let speeds = cables.cable_speeds(velocity);
     forward_dynamics_with_speeds(
         robot,
+        &WinchFactors::new(robot),
         platform,
         cables,
         velocity,
@@ -655,6 +725,7 @@ pub fn forward_dynamics(
 #[allow(clippy::too_many_arguments)]
 pub fn forward_dynamics_with_speeds(
     robot: &RobotParameters,
+    factors: &WinchFactors,
     platform: &InertialParameters,
     cables: &CableState,
     velocity: &Vector6<f64>,
@@ -664,6 +735,7 @@ pub fn forward_dynamics_with_speeds(
 ) -> Result<ForwardDynamics, DynamicsError> {
     let (acceleration, jdot_xdot, at_rest) = acceleration_and_winch_motion(
         robot,
+        factors,
         platform,
         cables,
         velocity,
@@ -674,10 +746,11 @@ pub fn forward_dynamics_with_speeds(
     let winches = &robot.winches;
     // Speeds and friction signs are those at x_ddot = 0 (no second tanh).
     let motion = WinchMotion {
-        acceleration: (cables.jacobian * acceleration + jdot_xdot).component_div(&winches.ratio),
+        acceleration: (cables.jacobian * acceleration + jdot_xdot)
+            .component_mul(&factors.inverse_ratio),
         ..at_rest
     };
-    let tensions = (torque + motion.winch_torque(winches)).component_div(&winches.ratio);
+    let tensions = (torque + motion.winch_torque(winches)).component_mul(&factors.inverse_ratio);
     Ok(ForwardDynamics {
         acceleration,
         tensions,
@@ -758,8 +831,11 @@ mod tests {
                 }
                 let reference = straightforward_mass_matrix(&params, &cables)
                     + cables.jacobian.transpose() * weighted;
-                let ours =
-                    equivalent_inertia_lower(&RotatedInertia::new(&params, &cables), w, &cables);
+                let ours = equivalent_inertia_lower(
+                    &RotatedInertia::new(&params, &cables),
+                    &WinchFactors::of(w, robot.friction_speed).reflected_inertia,
+                    &cables,
+                );
                 for j in 0..6 {
                     for i in 0..6 {
                         // Same terms in the same order: equal to the bit.

@@ -10,7 +10,9 @@ use nalgebra::{SVector, Vector6};
 use serde::{Deserialize, Serialize};
 
 use crate::control::{validate_known_model, ControlError};
-use crate::dynamics::{forward_acceleration, forward_dynamics_with_speeds, DynamicsError};
+use crate::dynamics::{
+    forward_acceleration, forward_dynamics_with_speeds, DynamicsError, WinchFactors,
+};
 use crate::kinematics::{orientation_margin, winch_angles, CableState, PreparedGeometry};
 use crate::ode::{
     integrate_from, integrate_kutta3, integrate_kutta32, IntegrationError, Statistics, Tolerance,
@@ -212,6 +214,20 @@ pub struct Plant {
     /// the configuration on first use.
     #[serde(skip)]
     geometry_memo: GeometryMemo,
+    /// The winch constants inverted, derived from the configuration on
+    /// first use.
+    #[serde(skip)]
+    factors_memo: FactorsMemo,
+}
+
+/// What the winch parameters alone determine (a cache, as [`GeometryMemo`]).
+#[derive(Clone, Debug, Default)]
+struct FactorsMemo(std::cell::OnceCell<WinchFactors>);
+
+impl PartialEq for FactorsMemo {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// What the geometry alone determines (a cache, as [`KinematicsMemo`]).
@@ -461,6 +477,7 @@ impl Plant {
             derivative_memo: DerivativeMemo::default(),
             kinematics_memo: KinematicsMemo::default(),
             geometry_memo: GeometryMemo::default(),
+            factors_memo: FactorsMemo::default(),
         })
     }
 
@@ -543,6 +560,7 @@ impl Plant {
         // The cable speeds of the kinematic outputs: the same J x_dot.
         let dynamics = forward_dynamics_with_speeds(
             &self.config.robot,
+            self.factors(),
             platform,
             cables,
             &kinematic.velocity,
@@ -581,6 +599,13 @@ impl Plant {
             &outputs.pose.fixed_rows::<3>(0).into_owned(),
             &cables.lever_arms,
         )
+    }
+
+    /// The winch constants inverted.
+    fn factors(&self) -> &WinchFactors {
+        self.factors_memo
+            .0
+            .get_or_init(|| WinchFactors::new(&self.config.robot))
     }
 
     /// The geometry prepared for the per-pose computations.
@@ -673,6 +698,7 @@ impl Plant {
             let robot = &self.config.robot;
             // The field, not `self.geometry()`: the memo below is borrowed mutably.
             let geometry = self.geometry_memo.get(&robot.geometry);
+            let factors = self.factors_memo.0.get_or_init(|| WinchFactors::new(robot));
             let rhs = |_t: f64, y: &PlantState| -> Result<PlantState, PlantError> {
                 let pose = y.fixed_rows::<6>(0).into_owned();
                 let velocity = y.fixed_rows::<6>(6).into_owned();
@@ -683,6 +709,7 @@ impl Plant {
                 }
                 let acceleration = forward_acceleration(
                     robot,
+                    factors,
                     &platform,
                     &cables,
                     &velocity,
