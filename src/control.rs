@@ -16,7 +16,7 @@
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::{platform_regressor_with, WinchMotion};
+use crate::dynamics::{platform_regressor_with, WinchFactors, WinchMotion};
 use crate::kinematics::{
     orientation_margin, CableState, CableVectors, FrameBounds, PreparedGeometry,
 };
@@ -151,6 +151,10 @@ pub struct AdaptiveNtsm {
     /// and the workspace test of every update (built once).
     #[serde(skip_serializing)]
     geometry: PreparedGeometry,
+    /// `WinchFactors::new(&config.model)`: 1 / r and 1 / friction_speed for
+    /// every update (derived once).
+    #[serde(skip_serializing)]
+    winch_factors: WinchFactors,
 }
 
 /// The serialized fields of [`AdaptiveNtsm`], in its field order.
@@ -169,11 +173,13 @@ impl From<StoredNtsm> for AdaptiveNtsm {
             chi_hat,
         } = stored;
         let geometry = PreparedGeometry::from(&config.model.geometry);
+        let winch_factors = WinchFactors::new(&config.model);
         Self {
             config,
             trajectory,
             chi_hat,
             geometry,
+            winch_factors,
         }
     }
 }
@@ -225,11 +231,13 @@ impl AdaptiveNtsm {
         let trajectory = Trajectory::new(&config.trajectory)?;
         let chi_hat = config.chi_hat_start;
         let geometry = PreparedGeometry::from(&config.model.geometry);
+        let winch_factors = WinchFactors::new(&config.model);
         Ok(Self {
             config,
             trajectory,
             chi_hat,
             geometry,
+            winch_factors,
         })
     }
 
@@ -260,6 +268,7 @@ impl AdaptiveNtsm {
         let checked = Self::new(config)?;
         self.config = checked.config;
         self.geometry = checked.geometry;
+        self.winch_factors = checked.winch_factors;
         Ok(())
     }
 
@@ -356,9 +365,10 @@ impl AdaptiveNtsm {
         let phi_p = platform_regressor_with(cables, &rates, &v, &model.gravity);
         let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
         let ratio = &model.winches.ratio;
-        let winch = WinchMotion::new(
-            &model.winches,
-            model.friction_speed,
+        let factors = &self.winch_factors;
+        let winch = WinchMotion::with_inverses(
+            &factors.inverse_ratio,
+            factors.inverse_friction_speed,
             &cables.cable_speeds(velocity),
             &(cables.jacobian * v + cables.jacobian_rate_times_velocity_with(velocity, &rates)),
         );
@@ -383,7 +393,7 @@ impl AdaptiveNtsm {
         let y = rate_power.component_mul(&s);
         let phi_p_t_y = phi_p.tr_mul(&y);
         // Winch columns of Phi are J_i^T / r_i times q_ddot_i, q_dot_i, sigma_i.
-        let z = (cables.jacobian * y).component_div(ratio);
+        let z = (cables.jacobian * y).component_mul(&factors.inverse_ratio);
         let mut rate = ParameterVector::zeros();
         rate.fixed_rows_mut::<PLATFORM_PARAMETERS>(0)
             .copy_from(&phi_p_t_y);
