@@ -324,7 +324,8 @@ impl WinchMotion {
     ) -> Self {
         let speed = cable_speed.component_mul(inverse_ratio);
         let acceleration = cable_acceleration.component_mul(inverse_ratio);
-        let friction_sign = speed.map(|v| smooth_sign_with_inverse(v, inverse_friction_speed));
+        // tanh(speed / friction_speed) as `smooth_sign`, all lanes at once.
+        let friction_sign = crate::elementary::tanh_vector(&(speed * inverse_friction_speed));
         Self {
             speed,
             acceleration,

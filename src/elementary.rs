@@ -38,9 +38,20 @@ const RATIONAL_LIMIT: f64 = 0.625;
 
 /// tanh(x) for every entry: the same results as [`tanh`] entry by entry.
 /// NaN stays NaN, +-infinity gives +-1.
+///
+/// When every |x| is at least [`SATURATION`], where tanh is +-1 to the last
+/// bit (and [`tanh`] returns exactly that), the lanes are not computed: the
+/// winches of a moving platform spin fast enough for their smooth Coulomb
+/// signs to saturate together, most of the time.
 #[inline]
 pub fn tanh_vector<const N: usize>(x: &SVector<f64, N>) -> SVector<f64, N> {
-    x.map(tanh)
+    // One test over all lanes (no early exit); false for NaN.
+    let saturated = x.iter().fold(true, |all, v| all & (v.abs() >= SATURATION));
+    if saturated {
+        x.map(|v| 1.0f64.copysign(v))
+    } else {
+        x.map(tanh)
+    }
 }
 
 /// tanh(x), branch-free (see the module docs).
@@ -221,6 +232,45 @@ mod tests {
         assert!(tanh(-f64::NAN).is_nan());
         assert_eq!(tanh(f64::MIN_POSITIVE), f64::MIN_POSITIVE);
         assert_eq!(tanh(5e-324), 5e-324);
+    }
+
+    #[test]
+    fn the_saturated_shortcut_gives_the_lanes_own_values() {
+        use nalgebra::SVector;
+        // All lanes at or beyond SATURATION (the shortcut), and one lane
+        // short of it (the full computation), against tanh lane by lane.
+        let saturated = SVector::<f64, 8>::from_fn(|i, _| {
+            let v = SATURATION * (1.0 + i as f64 * 0.37);
+            if i % 3 == 0 {
+                -v
+            } else {
+                v
+            }
+        });
+        let mut mixed = saturated;
+        mixed[5] = 0.3;
+        let infinite = SVector::<f64, 8>::from_fn(|i, _| {
+            if i % 2 == 0 {
+                f64::INFINITY
+            } else {
+                f64::NEG_INFINITY
+            }
+        });
+        for x in [saturated, mixed, infinite] {
+            let lanes = x.map(tanh);
+            let vector = tanh_vector(&x);
+            for (a, b) in vector.iter().zip(lanes.iter()) {
+                assert_eq!(a.to_bits(), b.to_bits(), "{x}");
+            }
+        }
+        assert!(
+            tanh_vector(&mixed)[5] < 0.3,
+            "the mixed case takes the full path"
+        );
+        let mut with_nan = saturated;
+        with_nan[2] = f64::NAN;
+        assert!(tanh_vector(&with_nan)[2].is_nan());
+        assert_eq!(tanh_vector(&with_nan)[0], -1.0);
     }
 
     #[test]
