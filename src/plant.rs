@@ -17,7 +17,7 @@ use crate::kinematics::{orientation_margin, winch_angles, CableState, PreparedGe
 use crate::ode::{
     integrate_from, integrate_kutta3, integrate_kutta32, IntegrationError, Statistics, Tolerance,
 };
-use crate::preset::{CableVector, Geometry, InertialParameters, RobotParameters};
+use crate::preset::{CableVector, InertialParameters, RobotParameters};
 
 /// State of the integrator: \[x; x_dot\].
 pub type PlantState = SVector<f64, 12>;
@@ -209,41 +209,32 @@ pub struct Plant {
     /// [`Plant::outputs`] and [`Plant::outside_workspace`] (a master calls
     /// all three for the same state). Emptied whenever `state` changes.
     #[serde(skip)]
-    kinematics_memo: KinematicsMemo,
+    kinematics_memo: Memo<Kinematics>,
     /// The geometry prepared for the per-pose computations, derived from
     /// the configuration on first use.
     #[serde(skip)]
-    geometry_memo: GeometryMemo,
+    geometry_memo: Memo<PreparedGeometry>,
     /// The winch constants inverted, derived from the configuration on
     /// first use.
     #[serde(skip)]
-    factors_memo: FactorsMemo,
+    factors_memo: Memo<WinchFactors>,
 }
 
-/// What the winch parameters alone determine (a cache, as [`GeometryMemo`]).
-#[derive(Clone, Debug, Default)]
-struct FactorsMemo(std::cell::OnceCell<WinchFactors>);
+/// A cache, not part of the plant's value: equal to any other (the plant's
+/// equality ignores it) and not serialized (a restored plant computes it
+/// again).
+#[derive(Clone, Debug)]
+struct Memo<T>(std::cell::OnceCell<T>);
 
-impl PartialEq for FactorsMemo {
-    fn eq(&self, _: &Self) -> bool {
-        true
+impl<T> Default for Memo<T> {
+    fn default() -> Self {
+        Self(std::cell::OnceCell::new())
     }
 }
 
-/// What the geometry alone determines (a cache, as [`KinematicsMemo`]).
-#[derive(Clone, Debug, Default)]
-struct GeometryMemo(std::cell::OnceCell<PreparedGeometry>);
-
-impl PartialEq for GeometryMemo {
+impl<T> PartialEq for Memo<T> {
     fn eq(&self, _: &Self) -> bool {
         true
-    }
-}
-
-impl GeometryMemo {
-    /// `geometry` prepared (always the plant's own).
-    fn get(&self, geometry: &Geometry) -> &PreparedGeometry {
-        self.0.get_or_init(|| PreparedGeometry::from(geometry))
     }
 }
 
@@ -252,16 +243,6 @@ impl GeometryMemo {
 struct Kinematics {
     cables: CableState,
     outputs: KinematicOutputs,
-}
-
-/// A cache, not part of the plant's value (as [`DerivativeMemo`]).
-#[derive(Clone, Debug, Default)]
-struct KinematicsMemo(std::cell::OnceCell<Kinematics>);
-
-impl PartialEq for KinematicsMemo {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
 }
 
 /// Where and for which inputs a state derivative was evaluated.
@@ -475,9 +456,9 @@ impl Plant {
             step_hint: 1e-3,
             stats: Statistics::default(),
             derivative_memo: DerivativeMemo::default(),
-            kinematics_memo: KinematicsMemo::default(),
-            geometry_memo: GeometryMemo::default(),
-            factors_memo: FactorsMemo::default(),
+            kinematics_memo: Memo::default(),
+            geometry_memo: Memo::default(),
+            factors_memo: Memo::default(),
         })
     }
 
@@ -610,7 +591,7 @@ impl Plant {
 
     /// The geometry prepared for the per-pose computations.
     fn geometry(&self) -> &PreparedGeometry {
-        self.geometry_memo.get(&self.config.robot.geometry)
+        (self.geometry_memo.0).get_or_init(|| PreparedGeometry::from(&self.config.robot.geometry))
     }
 
     /// The kinematics of the current state, computed on first use.
@@ -697,7 +678,8 @@ impl Plant {
             let platform = *self.platform_at(0.5 * (t + cut));
             let robot = &self.config.robot;
             // The field, not `self.geometry()`: the memo below is borrowed mutably.
-            let geometry = self.geometry_memo.get(&robot.geometry);
+            let geometry =
+                (self.geometry_memo.0).get_or_init(|| PreparedGeometry::from(&robot.geometry));
             let factors = self.factors_memo.0.get_or_init(|| WinchFactors::new(robot));
             let rhs = |_t: f64, y: &PlantState| -> Result<PlantState, PlantError> {
                 let pose = y.fixed_rows::<6>(0).into_owned();
