@@ -366,9 +366,8 @@ impl AdaptiveNtsm {
         let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
         let ratio = &model.winches.ratio;
         let factors = &self.winch_factors;
-        let winch = WinchMotion::with_inverses(
-            &factors.inverse_ratio,
-            factors.inverse_friction_speed,
+        let winch = WinchMotion::new(
+            factors,
             &cables.cable_speeds(velocity),
             &(cables.jacobian * v + cables.jacobian_rate_times_velocity_with(velocity, &rates)),
         );

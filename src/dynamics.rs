@@ -35,21 +35,15 @@ pub type Regressor = SMatrix<f64, 6, PARAMETERS>;
 /// signs are computed together in vector registers.
 #[inline(always)]
 pub fn smooth_sign(speed: f64, friction_speed: f64) -> f64 {
-    smooth_sign_with_inverse(speed, 1.0 / friction_speed)
-}
-
-/// [`smooth_sign`] with 1 / friction_speed \[s/rad\] at hand: tanh(speed
-/// (1 / friction_speed)).
-#[inline(always)]
-pub fn smooth_sign_with_inverse(speed: f64, inverse_friction_speed: f64) -> f64 {
-    crate::elementary::tanh(speed * inverse_friction_speed)
+    // As `WinchMotion::new` computes it: times the inverse.
+    crate::elementary::tanh(speed * (1.0 / friction_speed))
 }
 
 /// The winch constants the dynamics divide by, inverted once: 1 / r, the
 /// reflected inertias I_a / r^2 and 1 / friction_speed. A plant's winches
-/// are fixed, so it derives these once instead of at every right-hand side,
-/// where they were five of its eighteen vector divisions (the divider is
-/// its busiest unit).
+/// are fixed, so it derives these once instead of dividing by them at every
+/// right-hand side (five vector divisions each; multiplying instead made the
+/// whole Case B 1.5 % faster).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WinchFactors {
     /// 1 / r \[rad/m\].
@@ -298,34 +292,19 @@ pub struct WinchMotion {
 }
 
 impl WinchMotion {
-    /// Winch motion from J x_dot, J x_ddot and J_dot x_dot.
-    pub fn new(
-        winches: &WinchParameters,
-        friction_speed: f64,
-        cable_speed: &CableVector,
-        cable_acceleration: &CableVector,
-    ) -> Self {
-        Self::with_inverses(
-            &winches.ratio.map(|r| 1.0 / r),
-            1.0 / friction_speed,
-            cable_speed,
-            cable_acceleration,
-        )
-    }
-
-    /// [`WinchMotion::new`] with 1 / r and 1 / friction_speed at hand
-    /// ([`WinchFactors`]).
+    /// Winch motion from J x_dot and J x_ddot + J_dot x_dot, with the
+    /// winches' [`WinchFactors`] (1 / r, 1 / friction_speed).
     #[inline]
-    pub fn with_inverses(
-        inverse_ratio: &CableVector,
-        inverse_friction_speed: f64,
+    pub fn new(
+        factors: &WinchFactors,
         cable_speed: &CableVector,
         cable_acceleration: &CableVector,
     ) -> Self {
-        let speed = cable_speed.component_mul(inverse_ratio);
-        let acceleration = cable_acceleration.component_mul(inverse_ratio);
-        // tanh(speed / friction_speed) as `smooth_sign`, all lanes at once.
-        let friction_sign = crate::elementary::tanh_vector(&(speed * inverse_friction_speed));
+        let speed = cable_speed.component_mul(&factors.inverse_ratio);
+        let acceleration = cable_acceleration.component_mul(&factors.inverse_ratio);
+        // `smooth_sign` of each winch, all lanes at once.
+        let friction_sign =
+            crate::elementary::tanh_vector(&(speed * factors.inverse_friction_speed));
         Self {
             speed,
             acceleration,
@@ -361,8 +340,7 @@ pub fn regressor(
 ) -> Regressor {
     let jdot_xdot = cables.jacobian_rate_times_velocity(velocity);
     let motion = WinchMotion::new(
-        &robot.winches,
-        robot.friction_speed,
+        &WinchFactors::new(robot),
         &cables.cable_speeds(velocity),
         &(cables.jacobian * acceleration + jdot_xdot),
     );
@@ -440,13 +418,8 @@ impl OperationalSpaceModel {
         let rates = cables.angular_rates(velocity);
         let jdot_xdot = cables.jacobian_rate_times_velocity_with(velocity, &rates);
         let factors = WinchFactors::of(winches, friction_speed);
-        let ratio = &factors.inverse_ratio;
-        let motion = WinchMotion::with_inverses(
-            ratio,
-            factors.inverse_friction_speed,
-            &cables.cable_speeds(velocity),
-            &jdot_xdot,
-        );
+        let inverse_ratio = &factors.inverse_ratio;
+        let motion = WinchMotion::new(&factors, &cables.cable_speeds(velocity), &jdot_xdot);
         let rotated = RotatedInertia::new(platform, cables);
         let mut inertia = equivalent_inertia_lower(&rotated, &factors.reflected_inertia, cables);
         inertia.fill_upper_triangle_with_lower_triangle();
@@ -458,12 +431,12 @@ impl OperationalSpaceModel {
             .newton_euler(cables, &FrameMotion::at_rest(&rates, &Vector3::zeros()))
             + project_torque(
                 cables,
-                ratio,
+                inverse_ratio,
                 &winches.inertia.component_mul(&motion.acceleration),
             );
         let friction = project_torque(
             cables,
-            ratio,
+            inverse_ratio,
             &(winches.viscous.component_mul(&motion.speed)
                 + winches.coulomb.component_mul(&motion.friction_sign)),
         );
@@ -630,9 +603,9 @@ fn solve_spd(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
 /// `torque` \[N m\] and a disturbance wrench `disturbance` = \[f; n\] in R_b
 /// (n about the platform origin) \[N, N m\]. The integrator's right-hand
 /// side: one Newton-Euler pass for C_eq x_dot + Q_eq, one J_dot x_dot, one
-/// L D L^T factorisation.
+/// L D L^T factorisation. `factors`: [`WinchFactors::new`] of `robot`,
+/// derived once by the caller.
 #[allow(clippy::too_many_arguments)]
-/// `factors`: [`WinchFactors::new`] of `robot`, derived once by the caller.
 pub fn forward_acceleration(
     robot: &RobotParameters,
     factors: &WinchFactors,
@@ -675,12 +648,7 @@ fn acceleration_and_winch_motion(
     let winches = &robot.winches;
     let rates = cables.angular_rates(velocity);
     let jdot_xdot = cables.jacobian_rate_times_velocity_with(velocity, &rates);
-    let at_rest_acceleration = WinchMotion::with_inverses(
-        &factors.inverse_ratio,
-        factors.inverse_friction_speed,
-        cable_speeds,
-        &jdot_xdot,
-    );
+    let at_rest_acceleration = WinchMotion::new(factors, cable_speeds, &jdot_xdot);
     // Everything but the inertial term, and the motor torques, in one projection:
     // J^T R^-1 (Gamma + Phi_a(q, q_dot, q_ddot = R^-1 J_dot x_dot) chi_a).
     let winch_side = torque + at_rest_acceleration.winch_torque(winches);

@@ -238,6 +238,21 @@ impl<T> PartialEq for Memo<T> {
     }
 }
 
+impl Memo<PreparedGeometry> {
+    /// The geometry of `robot` (always the plant's own) prepared.
+    fn geometry(&self, robot: &RobotParameters) -> &PreparedGeometry {
+        self.0
+            .get_or_init(|| PreparedGeometry::from(&robot.geometry))
+    }
+}
+
+impl Memo<WinchFactors> {
+    /// The winch factors of `robot` (always the plant's own).
+    fn factors(&self, robot: &RobotParameters) -> &WinchFactors {
+        self.0.get_or_init(|| WinchFactors::new(robot))
+    }
+}
+
 /// Cables and outputs of one state: what the state alone determines.
 #[derive(Clone, Debug)]
 struct Kinematics {
@@ -584,14 +599,12 @@ impl Plant {
 
     /// The winch constants inverted.
     fn factors(&self) -> &WinchFactors {
-        self.factors_memo
-            .0
-            .get_or_init(|| WinchFactors::new(&self.config.robot))
+        self.factors_memo.factors(&self.config.robot)
     }
 
     /// The geometry prepared for the per-pose computations.
     fn geometry(&self) -> &PreparedGeometry {
-        (self.geometry_memo.0).get_or_init(|| PreparedGeometry::from(&self.config.robot.geometry))
+        self.geometry_memo.geometry(&self.config.robot)
     }
 
     /// The kinematics of the current state, computed on first use.
@@ -677,10 +690,9 @@ impl Plant {
             }
             let platform = *self.platform_at(0.5 * (t + cut));
             let robot = &self.config.robot;
-            // The field, not `self.geometry()`: the memo below is borrowed mutably.
-            let geometry =
-                (self.geometry_memo.0).get_or_init(|| PreparedGeometry::from(&robot.geometry));
-            let factors = self.factors_memo.0.get_or_init(|| WinchFactors::new(robot));
+            // The fields, not `self.geometry()`: the memo below is borrowed mutably.
+            let geometry = self.geometry_memo.geometry(robot);
+            let factors = self.factors_memo.factors(robot);
             let rhs = |_t: f64, y: &PlantState| -> Result<PlantState, PlantError> {
                 let pose = y.fixed_rows::<6>(0).into_owned();
                 let velocity = y.fixed_rows::<6>(6).into_owned();
