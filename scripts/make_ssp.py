@@ -16,7 +16,14 @@ Usage::
 
     python scripts/make_ssp.py [--preset tuned] [--out build/ssp/cogiro.ssp] [--check]
 
-``--check`` reads it back with fmpy's SSP reader (schema validation included)
+The SSD carries OMSimulator's vendor annotations (other readers ignore them):
+on ``ssd:System`` the fixed-step master (``oms:FixedStepMaster`` "oms-ma" with
+the FMUs' step), without which OMSimulator cannot add the system, and on
+``ssd:DefaultExperiment`` its run settings (result file, logging), without
+which it warns about deprecated content.
+
+``--check`` checks the structure OMSimulator reads (:func:`check_omsimulator`),
+reads the file back with fmpy's SSP reader (SSP 1.0 schema validation included)
 and runs fmpy's ``simulate_ssp`` for a short time. Note that fmpy's SSP master is
 basic: Jacobi coupling (each FMU gets the other's outputs of the previous
 point, the controller's first step sees the connectors' initial 0.0), fixed
@@ -31,6 +38,7 @@ from __future__ import annotations
 import argparse
 import sys
 import zipfile
+from decimal import Decimal
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
@@ -40,6 +48,12 @@ from cosim_fmpy import ROOT, PLANT_FMU, CONTROLLER_FMU, load_preset, _Vars  # no
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+#: OMSimulator's vendor namespace (the targetNamespace of its schema/oms.xsd)
+#: and annotation type: it reads a system's type and master from them only.
+OMS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+OMS_ANNOTATION = "org.openmodelica"
+#: OMSimulator's fixed-step co-simulation master (a "weakly coupled" system).
+OMS_MASTER = "oms-ma"
 CONNECTIONS = [("plant", "pose", "controller", "pose"),
                ("plant", "velocity", "controller", "velocity"),
                ("controller", "torque", "plant", "torque")]
@@ -98,7 +112,23 @@ def ssv_text(preset, controller_md, name):
             f"  <ssv:Parameters>\n" + "\n".join(params) + "\n  </ssv:Parameters>\n</ssv:ParameterSet>\n")
 
 
-def ssd_text(plant_md, controller_md, ssv_resource, stop, step):
+def _decimal(x: float) -> str:
+    """``x`` as an xs:decimal (no exponent: oms.xsd types its numbers so), exact."""
+    return format(Decimal(repr(float(x))), "f")
+
+
+def _oms_annotations(inner: str, indent: str) -> str:
+    """An ``ssd:Annotations`` holding OMSimulator's ``oms:Annotations`` with ``inner``."""
+    return (f'{indent}<ssd:Annotations>\n'
+            f'{indent}  <ssc:Annotation type="{OMS_ANNOTATION}">\n'
+            f'{indent}    <oms:Annotations>\n'
+            f'{indent}      {inner}\n'
+            f'{indent}    </oms:Annotations>\n'
+            f'{indent}  </ssc:Annotation>\n'
+            f'{indent}</ssd:Annotations>')
+
+
+def ssd_text(plant_md, controller_md, ssv_resource, stop, step, tolerance=1e-6):
     conns = []
     mds = {"plant": plant_md, "controller": controller_md}
     for a, va, b, vb in CONNECTIONS:
@@ -112,8 +142,20 @@ def ssd_text(plant_md, controller_md, ssv_resource, stop, step):
         binding = (f'\n        <ssd:ParameterBindings>\n'
                    f'          <ssd:ParameterBinding type="application/x-ssp-parameter-set" '
                    f'source="{ssv_resource}"/>\n        </ssd:ParameterBindings>')
+    # OMSimulator: the system is a fixed-step co-simulation ("oms-ma", step h);
+    # its relativeTolerance goes to fmi2SetupExperiment, which our FMUs ignore.
+    system_info = _oms_annotations(
+        f'<oms:SimulationInformation><oms:FixedStepMaster description="{OMS_MASTER}" '
+        f'stepSize="{_decimal(step)}" relativeTolerance="{_decimal(tolerance)}"/>'
+        f'</oms:SimulationInformation>', "    ")
+    # OMSimulator's run settings (it warns "Wrong/deprecated content" without them):
+    # a result file, every point logged, every signal recorded (signalFilter ".*").
+    experiment_info = _oms_annotations(
+        '<oms:SimulationInformation resultFile="CoGiRo_res.mat" loggingInterval="0" '
+        'bufferSize="10" signalFilter=".*"/>', "    ")
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssc="{SSC}" xmlns:ssd="{SSD}" xmlns:ssv="{SSV}"
+    xmlns:oms="{OMS}"
     version="1.0" name="CoGiRo" generationTool="scripts/make_ssp.py"
     description="CoGiRo cable-driven parallel robot: plant FMU and adaptive NTSM controller FMU in closed loop">
   <ssd:System name="CoGiRo" description="The controller reads the platform pose and velocity, the plant receives the motor torques">
@@ -132,11 +174,13 @@ def ssd_text(plant_md, controller_md, ssv_resource, stop, step):
     <ssd:Connections>
 {chr(10).join(conns)}
     </ssd:Connections>
+{system_info}
   </ssd:System>
   <ssd:Units>
 {_units(plant_md, controller_md)}
   </ssd:Units>
   <ssd:DefaultExperiment startTime="0.0" stopTime="{stop!r}">
+{experiment_info}
   </ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>
 """
@@ -148,16 +192,96 @@ def build_ssp(out=ROOT / "build" / "ssp" / "cogiro.ssp", preset="tuned", plant=P
 
     pmd, cmd = read_model_description(str(plant)), read_model_description(str(controller))
     stop = float(pmd.defaultExperiment.stopTime)
+    tolerance = float(pmd.defaultExperiment.tolerance or 1e-6)
+    step = float(pmd.defaultExperiment.stepSize or 1e-3)
     ssv = f"resources/controller_{Path(str(preset)).stem}.ssv" if preset else None
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", ssd_text(pmd, cmd, ssv, stop, 1e-3))
+        z.writestr("SystemStructure.ssd", ssd_text(pmd, cmd, ssv, stop, step, tolerance))
         z.write(plant, "resources/cogiro_plant.fmu")
         z.write(controller, "resources/cogiro_controller.fmu")
         if ssv:
             z.writestr(ssv, ssv_text(preset, cmd, Path(str(preset)).stem))
     return out
+
+
+def check_omsimulator(path):
+    """The structure OMSimulator reads from the SSD (its Model/System import code
+    and schema/oms.xsd), checked without OMSimulator. Raises ValueError naming
+    what is missing; returns the master's (description, stepSize).
+
+    OMSimulator matches element names with their prefixes (``ssd:``, ``ssc:``,
+    ``oms:``), so the prefixes are checked too, not only the namespaces."""
+    from lxml import etree
+
+    with zipfile.ZipFile(path) as z:
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+        names = set(z.namelist())
+    ns = {"ssd": SSD, "ssc": SSC, "oms": OMS}
+    problems = []
+
+    def need(ok, what):
+        if not ok:
+            problems.append(what)
+        return ok
+
+    for el in root.iter(etree.Element):
+        prefix = {v: k for k, v in ns.items()}.get(etree.QName(el).namespace)
+        if prefix is not None:
+            need(el.prefix == prefix, f"<{el.tag}> must use the prefix '{prefix}:'")
+    need(root.get("version") == "1.0", "SystemStructureDescription version must be 1.0")
+    children = [etree.QName(c).localname for c in root if isinstance(c.tag, str)]
+    need(set(children) <= {"System", "Units", "DefaultExperiment"},
+         f"OMSimulator rejects top-level elements other than System, Units and "
+         f"DefaultExperiment ('wrong xml schema detected'), got {children}")
+
+    def oms_info(parent, where):
+        found = parent.xpath(f"ssd:Annotations/ssc:Annotation[@type='{OMS_ANNOTATION}']"
+                             "/oms:Annotations/oms:SimulationInformation", namespaces=ns)
+        need(len(found) == 1, f"{where}: one ssd:Annotations/ssc:Annotation type="
+             f"'{OMS_ANNOTATION}'/oms:Annotations/oms:SimulationInformation")
+        return found[0] if found else None
+
+    def decimal(el, attr, positive=False):
+        text = el.get(attr)
+        ok = text is not None and all(c in "0123456789.-+" for c in text)
+        if ok:
+            ok = (not positive) or Decimal(text) > 0
+        need(ok, f"oms:{etree.QName(el).localname} {attr}={text!r}: an xs:decimal"
+             + (" > 0" if positive else ""))
+        return text
+
+    master = None
+    system = root.find("ssd:System", ns)
+    if need(system is not None, "no ssd:System"):
+        last = [c for c in system if isinstance(c.tag, str)][-1]
+        need(etree.QName(last).localname == "Annotations",
+             "ssd:Annotations must be the last child of ssd:System (SSP 1.0 schema)")
+        info = oms_info(system, "ssd:System")
+        if info is not None:
+            fixed = info.find("oms:FixedStepMaster", ns)
+            if need(fixed is not None, "oms:SimulationInformation needs oms:FixedStepMaster"):
+                need(fixed.get("description") in ("oms-ma", "oms-mav", "oms-assc"),
+                     f"oms:FixedStepMaster description={fixed.get('description')!r}: "
+                     "one of OMSimulator's masters oms-ma, oms-mav, oms-assc")
+                master = (fixed.get("description"), decimal(fixed, "stepSize", True))
+                decimal(fixed, "relativeTolerance", True)
+    experiment = root.find("ssd:DefaultExperiment", ns)
+    if need(experiment is not None, "no ssd:DefaultExperiment"):
+        info = oms_info(experiment, "ssd:DefaultExperiment")
+        if info is not None:
+            need(Path(info.get("resultFile", "")).suffix in (".mat", ".csv"),
+                 "oms:SimulationInformation resultFile: a .mat or .csv file")
+            decimal(info, "loggingInterval")
+            need((info.get("bufferSize") or "").isdigit() and int(info.get("bufferSize")) > 0,
+                 "oms:SimulationInformation bufferSize: an integer > 0")
+            sf = info.get("signalFilter")
+            need(sf == ".*" or sf in names, f"oms:SimulationInformation signalFilter={sf!r}: "
+                 "'.*' or a file of the SSP")
+    if problems:
+        raise ValueError(f"{path}: not what OMSimulator reads:\n  " + "\n  ".join(problems))
+    return master
 
 
 def check_ssp(path, stop=0.05, step=1e-3):
@@ -188,7 +312,10 @@ def main(argv=None):
     p = build_ssp(a.out, preset)
     print("wrote", p)
     if a.check:
+        master = check_omsimulator(p)
         ssd, res = check_ssp(p)
+        print(f"OMSimulator structure: a fixed-step system ({master[0]}, step {master[1]} s), "
+              "its run settings on the DefaultExperiment")
         comps = [e.name for e in ssd.system.elements]
         print(f"fmpy.ssp: components {comps}, {len(ssd.system.connections)} connections, "
               f"simulate_ssp: {len(res)} rows, columns {len(res.dtype.names)}")

@@ -2,6 +2,7 @@
 import zipfile
 
 import numpy as np
+import pytest
 
 import make_ssp
 from cosim_fmpy import load_preset
@@ -28,3 +29,41 @@ def test_ssp_contents_and_fmpy_reader(fmus, tmp_path):
     assert len(res) > 0
     for n in res.dtype.names:
         assert np.all(np.isfinite(res[n].astype(float))), n
+
+
+def test_ssp_has_what_omsimulator_reads(fmus, tmp_path):
+    """OMSimulator takes a system's type and master only from its vendor
+    annotation (read from its Model.cpp / SystemWC.cpp and schema/oms.xsd):
+    the check accepts our file and names what a file without it lacks."""
+    p = make_ssp.build_ssp(tmp_path / "cogiro.ssp", "tuned", *fmus)
+    assert make_ssp.check_omsimulator(p) == ("oms-ma", "0.001")
+    ssd = zipfile.ZipFile(p).read("SystemStructure.ssd").decode()
+    # the same file without the system's annotation: what OMSimulator refused
+    start = ssd.index("    <ssd:Annotations>")
+    bare = ssd[:start] + ssd[ssd.index("</ssd:Annotations>", start) + len("</ssd:Annotations>\n"):]
+    broken = tmp_path / "bare.ssp"
+    with zipfile.ZipFile(broken, "w") as z:
+        z.writestr("SystemStructure.ssd", bare)
+    with pytest.raises(ValueError, match="ssd:System: one ssd:Annotations"):
+        make_ssp.check_omsimulator(broken)
+    # a step in exponent form is no xs:decimal for oms.xsd
+    with zipfile.ZipFile(broken, "w") as z:
+        z.writestr("SystemStructure.ssd", ssd.replace('stepSize="0.001"', 'stepSize="1e-3"'))
+    with pytest.raises(ValueError, match="stepSize='1e-3'"):
+        make_ssp.check_omsimulator(broken)
+
+
+def test_ssp_pyssp_standard_validates(fmus, tmp_path):
+    """pyssp-standard reads the SSD and SSV and validates them against its
+    SSP 1.0 schemas, the OMSimulator annotations included."""
+    from pyssp_standard.ssp import SSP
+
+    p = make_ssp.build_ssp(tmp_path / "cogiro.ssp", "tuned", *fmus)
+    with SSP(p, mode="r") as ssp:
+        ssd = ssp.system_structure
+        ssd.__check_compliance__()
+        assert len(ssd.connections()) == 20
+        [ssv] = ssp.ssv
+        ssv.__check_compliance__()
+        written = zipfile.ZipFile(p).read("resources/controller_tuned.ssv").decode()
+        assert len(ssv.parameters) == written.count("<ssv:Parameter ") > 0
