@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One-time set-up of a fresh machine, idempotent: Debian packages (libclang for
-# the fmi crate's bindgen, valgrind for the memory check), the Python venv
+# the fmi crate's bindgen, valgrind for the memory check, libtbb12 for ecospy), the Python venv
 # with pinned packages, and the two FMUs in build/fmus/.
 # Usage: scripts/setup.sh [--no-fmus]
 set -euo pipefail
@@ -14,6 +14,8 @@ command -v valgrind >/dev/null 2>&1 || need+=(valgrind)
 # compiler builds the variadic test logger of the export layer (cc crate).
 python3 -c 'import ensurepip' >/dev/null 2>&1 || need+=(python3-venv)
 command -v cc >/dev/null 2>&1 || need+=(build-essential)
+# ecospy's native library links Intel TBB (the cross-master tests run ecos).
+dpkg -s libtbb12 >/dev/null 2>&1 || need+=(libtbb12)
 if [ ${#need[@]} -gt 0 ]; then
   echo "setup: installing ${need[*]}"
   if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
