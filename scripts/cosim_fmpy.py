@@ -69,6 +69,7 @@ __all__ = [
     "SUMMARY_INPUTS",
     "run_closed_loop",
     "load_preset",
+    "start_values",
     "read_csv",
     "write_csv",
     "PLANT_FMU",
@@ -142,6 +143,20 @@ class _Vars:
 
     def vrs(self, name: str):
         return [v.valueReference for v in self.expand(name)]
+
+
+def start_values(md, names) -> dict:
+    """The modelDescription ``md``'s start values of ``names`` (arrays expanded:
+    ``"chi_p"`` gives its ten elements in index order), ``{name: [float, ...]}``."""
+    v = _Vars(md)
+    out = {}
+    for name in names:
+        svs = v.expand(name)
+        missing = [sv.name for sv in svs if sv.start is None]
+        if missing:
+            raise ValueError(f"{md.modelName}: no start value for {', '.join(missing)}")
+        out[name] = [float(sv.start) for sv in svs]
+    return out
 
 
 def _set_values(fmu: FMU2Slave, variables: _Vars, values: dict):

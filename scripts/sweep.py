@@ -3,7 +3,8 @@
 
 Each sample perturbs the *plant* (the controller keeps its nominal model and
 adapts): the platform's inertial parameters ``chi_p`` and the winch parameters
-``Ia``, ``Fv``, ``Fc`` are multiplied element-wise by ``1 + u U(-1, 1)``
+``Ia``, ``Fv``, ``Fc`` (their nominal values are the plant FMU's start values,
+Tables 2 and 3 of the paper) are multiplied element-wise by ``1 + u U(-1, 1)``
 (``--uncertainty u``, default 0.2), and the payload mass is one of
 ``--payload`` (kg; the payload's inertial contribution ``payload_chi_p - chi_p``
 of the FMU, a 121 kg payload, is scaled by mass/121). Case B schedule: the
@@ -12,10 +13,12 @@ payload is attached at ``--attach-time`` and released at ``--release-time``
 attach time so that the payload is felt).
 
 Workers keep one plant and one controller instance each (instantiated once per
-worker, ``fmi2Reset`` between runs). The FMUs travel as bytes (scattered to the
-workers once), so a remote cluster needs no shared file system; it only needs
-the same Python packages (``scripts/requirements.txt``); this module and
-cosim_fmpy.py are uploaded to it.
+worker, ``fmi2Reset`` between runs). Everything a run needs travels with the
+task: the start values, the preset's contents (read on this machine) and the
+FMUs as bytes (scattered to the workers once), so a remote cluster needs no
+shared file system and no copy of the repository; it only needs the same Python
+packages (``scripts/requirements.txt``); this module and cosim_fmpy.py are
+uploaded to it. A sweep with failed runs lists them on stderr and exits 1.
 
 Usage::
 
@@ -44,29 +47,44 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import cosim_fmpy  # noqa: E402
 from cosim_fmpy import PLANT_FMU, CONTROLLER_FMU, ClosedLoop, ROOT  # noqa: E402
 
-# nominal plant values (the FMU's start values, Tables 2 and 3 of the paper)
-CHI_P = [62.0, -0.32, -0.02, 60.0, 4.5, 22.0, 0.0, -7.5, 0.0, 79.0]
-PAYLOAD_CHI_P = [132.0, 0.0, -3.0, 135.0, -2.0, 45.0, -28.0, -7.5, 0.0, 200.0]
-PAYLOAD_NOMINAL_MASS = PAYLOAD_CHI_P[9] - CHI_P[9]  # 121 kg
-WINCH = {"Ia": 0.0311, "Fv": 0.02, "Fc": 3.0}
+#: The perturbed plant parameters: the platform's inertial parameters with and
+#: without the payload (Table 2) and the winch parameters (Table 3).
+PLATFORM = ("chi_p", "payload_chi_p")
+WINCH = ("Ia", "Fv", "Fc")
+#: The payload mass the FMU's payload_chi_p holds [kg] is its last element
+#: minus chi_p's (the mass is the 10th inertial parameter, eq. 13).
+MASS = 9
 
 METRICS = ["max_pos_error_mm", "rms_pos_error_mm", "max_ori_error_deg",
            "max_tension_N", "min_tension_N", "saturated_steps", "final_mass_estimate_kg"]
 
 
+def nominal_plant(plant=PLANT_FMU) -> dict:
+    """The nominal values of the perturbed parameters: the plant FMU's start
+    values (its modelDescription), ``{name: np.ndarray}``."""
+    from fmpy import read_model_description
+
+    return {name: np.array(values) for name, values in
+            cosim_fmpy.start_values(read_model_description(str(plant)), PLATFORM + WINCH).items()}
+
+
 def make_samples(n, payload_masses, uncertainty=0.2, seed=1, attach_time=None,
-                 release_time=None):
-    """``n`` samples per payload mass; each sample is a dict of plant start values."""
+                 release_time=None, plant=PLANT_FMU):
+    """``n`` samples per payload mass; each sample is a dict of plant start values,
+    the nominal ones (:func:`nominal_plant` of ``plant``) perturbed."""
+    nominal = nominal_plant(plant)
+    chi_p, payload = nominal["chi_p"], nominal["payload_chi_p"]
+    payload_mass = payload[MASS] - chi_p[MASS]
     rng = np.random.default_rng(seed)
     samples = []
     for m in payload_masses:
         for _ in range(n):
             f = lambda k: 1.0 + uncertainty * rng.uniform(-1.0, 1.0, k)  # noqa: E731
-            chi = np.array(CHI_P) * f(10)
-            delta = (np.array(PAYLOAD_CHI_P) - np.array(CHI_P)) * (m / PAYLOAD_NOMINAL_MASS)
+            chi = chi_p * f(len(chi_p))
+            delta = (payload - chi_p) * (m / payload_mass)
             params = {"chi_p": chi.tolist(), "payload_chi_p": (chi + delta).tolist()}
-            for name, nominal in WINCH.items():
-                params[name] = (nominal * f(8)).tolist()
+            for name in WINCH:
+                params[name] = (nominal[name] * f(len(nominal[name]))).tolist()
             if attach_time is not None:
                 params["payload_attach_time"] = float(attach_time)
             if release_time is not None:
@@ -140,7 +158,13 @@ def run_sample(sample, plant, controller, case="b", preset="tuned", step=1e-3, s
 def run_sweep(samples, client=None, plant=PLANT_FMU, controller=CONTROLLER_FMU, progress=True,
               **run_kw):
     """All samples, serially in this process (client=None) or on a Dask client.
-    Returns the list of result dicts sorted by sample id."""
+    Returns the list of result dicts sorted by sample id.
+
+    Everything a run needs travels with its task: the samples' start values, the
+    controller preset's contents (read here, from a name or a file) and the FMUs'
+    bytes, so that a worker resolves no path of this machine."""
+    run_kw = dict(run_kw)
+    run_kw["preset"] = cosim_fmpy.load_preset(run_kw.get("preset", "tuned"))
     results = []
     bar = None
     if progress:
@@ -177,16 +201,38 @@ def local_client(n_workers=2):
     return Client(cluster)
 
 
-def connect(scheduler=None, n_workers=2):
+def connect(scheduler=None, n_workers=2, wait=60.0):
+    """A client of the scheduler at ``scheduler`` (waiting up to ``wait`` s for a
+    worker, then uploading this module and cosim_fmpy.py to the workers), or of a
+    new local cluster of ``n_workers`` processes."""
     from distributed import Client
 
     if scheduler:
-        client = Client(scheduler)
+        client = Client(scheduler, timeout=wait)
+        try:
+            client.wait_for_workers(1, timeout=wait)
+        except TimeoutError as e:
+            client.close()
+            raise RuntimeError(f"no Dask worker joined the scheduler {scheduler} within "
+                               f"{wait:g} s (start one: dask worker {scheduler})") from e
         here = Path(__file__).resolve().parent
         client.upload_file(str(here / "cosim_fmpy.py"))
         client.upload_file(str(here / "sweep.py"))
         return client
     return local_client(n_workers)
+
+
+def failures(results) -> str:
+    """A report of the failed runs (empty if none): how many, and their errors."""
+    failed = [r for r in results if not r["ok"]]
+    if not failed:
+        return ""
+    lines = [f"{len(failed)} of {len(results)} runs failed:"]
+    lines += [f"  run {r['id']} (payload {r['payload_mass']:g} kg): {r['error']}"
+              for r in failed[:10]]
+    if len(failed) > 10:
+        lines.append(f"  ... and {len(failed) - 10} more (see runs.csv)")
+    return "\n".join(lines)
 
 
 def summarize(results):
@@ -273,7 +319,8 @@ def main(argv=None):
     if __name__ == "__main__":  # run the importable module's functions, so that the
         import sweep as mod     # workers import them (and keep their instances)
         return mod.main(argv)
-    samples = make_samples(a.samples, a.payload, a.uncertainty, a.seed, a.attach_time, a.release_time)
+    samples = make_samples(a.samples, a.payload, a.uncertainty, a.seed, a.attach_time,
+                           a.release_time, a.plant)
     kw = dict(case=a.case, preset=a.preset, step=a.step, stop=a.stop)
     t0 = _time.perf_counter()
     if a.serial:
@@ -290,6 +337,10 @@ def main(argv=None):
     print(format_table(rows))
     print(f"{len(results)} runs in {wall:.1f} s wall; wrote {out}/runs.csv, summary.csv, "
           "worst_error_vs_payload.png")
+    report = failures(results)
+    if report:
+        print(f"error: {report}", file=sys.stderr)
+        return 1
     return 0
 
 
