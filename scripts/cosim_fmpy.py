@@ -13,6 +13,13 @@ same numbers:
   read the controller's ``torque`` (direct feedthrough, computed at t_k) ->
   set the plant's ``torque`` -> record -> ``fmi2DoStep(t_k, h)`` on both FMUs,
   both from the same t_k (plant first, then controller);
+* ``coupling="jacobi"`` (``--coupling jacobi``; libcosim's and ecos's scheme):
+  the same initialization, then after ``fmi2ExitInitializationMode`` one
+  Jacobi exchange (every connected output read, then every input set) before
+  the row at t0; at every step both FMUs ``fmi2DoStep(t_k, h)`` with the inputs
+  they hold, then one Jacobi exchange, then the row at t_{k+1}: each FMU sees
+  the other's outputs one step late. Agrees with libcosim and ecos to round-off
+  (their time arithmetic differs; scripts/tests/test_cross_masters.py);
 * times are ``t0 + k h`` (no drift); the number of steps is
   ``round((stop - t0)/h)`` when that is an integer to 1e-9, otherwise the last
   step is shortened to land on ``stop``; each step size is ``t_{k+1} - t_k``.
@@ -323,16 +330,25 @@ class _Link:
         self.dvr = _carray(fmi2ValueReference, dvr)
         self.buf = (fmi2Real * self.n)()
 
-    def transfer(self):
-        s, d = self.src.fmu, self.dst.fmu
+    def read(self):
+        """The source's outputs into the buffer."""
+        s = self.src.fmu
         try:
             s.fmi2GetReal(s.component, self.svr, self.n, self.buf)
         except FMICallException as e:
             raise _CallFailed(self.src.name, e) from e
+
+    def write(self):
+        """The buffer into the destination's inputs."""
+        d = self.dst.fmu
         try:
             d.fmi2SetReal(d.component, self.dvr, self.n, self.buf)
         except FMICallException as e:
             raise _CallFailed(self.dst.name, e) from e
+
+    def transfer(self):
+        self.read()
+        self.write()
 
 
 class _Readout:
@@ -397,6 +413,14 @@ SUMMARY_INPUTS = ["controller.tracking_error", "plant.tension", "controller.tens
 
 CASES = {"a": {"payload_enabled": False}, "b": {}}
 
+#: The coupling schemes (master/README.md). ``gauss-seidel``: at t_k the plant's
+#: state goes to the controller, whose torque (computed from it) goes to the plant,
+#: then both step. ``jacobi`` (as libcosim and ecos): both step with the inputs
+#: they hold, then every output is read and every input set, so each FMU sees
+#: the other's outputs one communication step late; after
+#: fmi2ExitInitializationMode one such exchange comes before the first step.
+COUPLINGS = ("gauss-seidel", "jacobi")
+
 
 def _case_starts(case) -> dict:
     c = str(case).lower().replace("case-", "").replace("case_", "")
@@ -451,8 +475,17 @@ class ClosedLoop:
         self.close()
 
     def _exchange(self):
+        """Gauss-Seidel: each link in dependency order, read then written, so a
+        feedthrough output (the torque) is read after its inputs are set."""
         for link in self.levels:
             link.transfer()
+
+    def _exchange_jacobi(self):
+        """Jacobi: every connected output read, then every input set."""
+        for link in self.levels:
+            link.read()
+        for link in self.levels:
+            link.write()
 
     def run(
         self,
@@ -468,6 +501,7 @@ class ClosedLoop:
         monitor=None,
         progress=False,
         observer=None,
+        coupling="gauss-seidel",
     ) -> Result:
         """One closed-loop run; returns a :class:`Result` with the ``record``
         variables (default: every output) at every ``record_every``-th
@@ -479,11 +513,16 @@ class ClosedLoop:
         ``plant_params``/``controller_params``: extra start values (dicts),
         applied after the case and the preset. ``observer(k, t, loop)`` is
         called after initialization (k = 0) and after every step.
+        ``coupling``: ``"gauss-seidel"`` (default) or ``"jacobi"`` (see
+        :data:`COUPLINGS`).
 
         When an FMI call fails from the first exchange on (an ``fmi2DoStep``, a
         get or a set), raises :class:`RunStopped` with what was recorded until
         then; the instances stay usable for the next ``run``.
         """
+        if coupling not in COUPLINGS:
+            raise ValueError(f"coupling must be one of {', '.join(COUPLINGS)}, got {coupling!r}")
+        jacobi = coupling == "jacobi"
         stop = self.default_stop() if stop is None else float(stop)
         h = float(step)
         if not (h > 0 and math.isfinite(h)):
@@ -526,11 +565,15 @@ class ClosedLoop:
             _set_values(m.fmu, m.vars, starts[m.name])
             m.fmu.enterInitializationMode()
         try:
+            # In initialization mode Gauss-Seidel for both couplings: libcosim and
+            # ecos iterate Jacobi exchanges there, which for these FMUs (the plant's
+            # outputs depend on no input) ends with the same inputs.
             self._exchange()
             for m in self.members:
                 m.fmu.exitInitializationMode()
             initialized = True
-            self._exchange()
+            exchange = self._exchange_jacobi if jacobi else self._exchange
+            exchange()
             data[0, 0] = start
             recorded.read(data[0, 1:])
             nrec = 1
@@ -546,7 +589,7 @@ class ClosedLoop:
             pf, cf = p.fmu, c.fmu
             p_step, c_step = pf.fmi2DoStep, cf.fmi2DoStep
             pc, cc = pf.component, cf.component
-            exchange, read_row = self._exchange, recorded.read
+            read_row = recorded.read
             read_monitor = watched.read if watched else None
             for k in range(total):
                 t_next = stop if k + 1 == total else start + (k + 1) * h
@@ -630,6 +673,10 @@ def main(argv=None):
                     help="record every output (default: RECORDED, as cosim case-a/case-b)")
     ap.add_argument("--set", action="append", default=[], metavar="INSTANCE.VAR=VALUE",
                     help="extra start value, e.g. plant.wrench_disturbance[3]=-5")
+    ap.add_argument("--coupling", choices=COUPLINGS, default="gauss-seidel",
+                    help="gauss-seidel (default): the controller's torque from the pose at t_k "
+                    "drives the plant over [t_k, t_k+h]; jacobi: step both, then exchange "
+                    "(as libcosim and ecos; each FMU sees the other one step late)")
     ap.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     a = ap.parse_args(argv)
     params = {"plant": {}, "controller": {}}
@@ -643,7 +690,7 @@ def main(argv=None):
                               controller_params=params["controller"],
                               record_every=max(1, a.csv_every),
                               record=None if a.all_outputs else RECORDED,
-                              monitor=SUMMARY_INPUTS,
+                              monitor=SUMMARY_INPUTS, coupling=a.coupling,
                               progress=not a.quiet and sys.stderr.isatty())
     except RunStopped as stopped:
         # The rows show how the run got there: keep them, as the Rust master does.
