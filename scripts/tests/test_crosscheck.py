@@ -1,4 +1,5 @@
-"""Each FMU alone with fmpy.simulate_fmu reproduces the closed loop."""
+"""Each FMU alone with fmpy.simulate_fmu: it reproduces the closed loop exactly,
+and the small shipped reference results within their stated tolerance."""
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -14,33 +15,39 @@ def test_layout(model):
     for suffix in ("_in.csv", "_ref.csv", "_ref.opt"):
         assert (d / f"{model}{suffix}").is_file()
     opt = crosscheck.read_opt(d / f"{model}_ref.opt")
-    # RelTol: the plant's default tolerance, which the closed loop ran with.
+    # RelTol: the plant's default tolerance, which it runs with.
     plant_md = ET.parse(ROOT / "modelDescription" / "cogiro_plant.xml").getroot()
     tolerance = float(plant_md.find("DefaultExperiment").get("tolerance"))
-    assert opt == {"StartTime": 0.0, "StopTime": 5.0, "StepSize": 0.001, "RelTol": tolerance}
+    assert opt == {"StartTime": 0.0, "StopTime": crosscheck.REF_STOP, "StepSize": 0.001,
+                   "RelTol": tolerance}
+    # small: a few input rows, outputs every 10 ms
+    ref = crosscheck.fmpy_read_csv(d / f"{model}_ref.csv")
+    assert len(crosscheck.fmpy_read_csv(d / f"{model}_in.csv")) == len(crosscheck.INPUTS[model])
+    assert len(ref) == round(crosscheck.REF_STOP / 0.01) + 1
+    assert not set(crosscheck.NOT_REFERENCED) & set(ref.dtype.names)
 
 
 @pytest.fixture(scope="module")
-def fresh_refs(fmus, tmp_path_factory):
+def closed_loop_refs(fmus, tmp_path_factory):
     """Cross-check files written now from the closed loop of the FMUs under test."""
     d = tmp_path_factory.mktemp("refs")
-    crosscheck.make_reference(out_root=d)
+    crosscheck.closed_loop_reference(d)
     return d
 
 
 @pytest.mark.parametrize("model", ["cogiro_plant", "cogiro_controller"])
-def test_simulate_fmu_alone_is_exact(fresh_refs, model):
-    res = crosscheck.simulate_alone(model, folder=fresh_refs / model)
-    diff = crosscheck.compare(model, res, folder=fresh_refs / model)
+def test_simulate_fmu_alone_reproduces_the_closed_loop(closed_loop_refs, model):
+    res = crosscheck.simulate_alone(model, folder=closed_loop_refs / model)
+    diff = crosscheck.compare(model, res, folder=closed_loop_refs / model)
     worst = max(diff.values())
     print(f"\n{model}: simulate_fmu alone vs closed loop, {len(diff)} outputs, max diff {worst:.3e}")
     assert worst == 0.0, f"{model}: {sorted(diff.items(), key=lambda kv: -kv[1])[:3]}"
 
 
-def test_plain_simulate_fmu_lags_feedthrough_outputs(fresh_refs):
+def test_plain_simulate_fmu_lags_feedthrough_outputs(closed_loop_refs):
     """Without the step_finished re-sampling, fmpy records before it sets the new
     inputs: states are still exact, direct-feedthrough outputs lag one step."""
-    p, c = fresh_refs / "cogiro_plant", fresh_refs / "cogiro_controller"
+    p, c = closed_loop_refs / "cogiro_plant", closed_loop_refs / "cogiro_controller"
     res = crosscheck.simulate_alone("cogiro_plant", folder=p, fix_feedthrough=False)
     diff = crosscheck.compare("cogiro_plant", res, folder=p)
     assert max(v for k, v in diff.items() if k.startswith(("pose[", "velocity[", "cable_length["))) == 0.0
@@ -50,27 +57,58 @@ def test_plain_simulate_fmu_lags_feedthrough_outputs(fresh_refs):
     assert max(v for k, v in diff.items() if k.startswith("torque[")) > 0.0
 
 
-def test_committed_files_reproduced_by_simulate_fmu(fmus):
-    """The shipped files, as a user would check them: simulate_fmu alone against the
-    shipped reference. Exact when the models have not changed since `make`; a
-    round-off change of the core is tolerated (pose 1e-9 m, others 1e-6 relative)."""
-    for model in crosscheck.MODELS:
-        res = crosscheck.simulate_alone(model)
-        ref = crosscheck.fmpy_read_csv(ROOT / "fmu" / model / "ref" / f"{model}_ref.csv")
-        diff = crosscheck.compare(model, res)
-        for name, d in diff.items():
-            tol = 1e-9 if name.startswith("pose[") else 1e-6 * max(1.0, float(np.max(np.abs(ref[name]))))
-            assert d <= tol, (f"{model}: {name} differs by {d:.3e} from the shipped reference: "
-                              "the model changed, run scripts/crosscheck.py make")
-        print(f"\n{model}: shipped reference, max diff {max(diff.values()):.3e}")
+@pytest.mark.parametrize("model", ["cogiro_plant", "cogiro_controller"])
+def test_shipped_inputs_are_the_chosen_rows(model):
+    """The shipped _in.csv holds crosscheck.INPUTS, nothing generated."""
+    from fmpy import read_model_description
+
+    names, rows = crosscheck.input_rows(model, read_model_description(
+        str(crosscheck.MODELS[model]["fmu"])))
+    shipped = crosscheck.fmpy_read_csv(ROOT / "fmu" / model / "ref" / f"{model}_in.csv")
+    assert list(shipped.dtype.names) == names
+    assert np.array_equal(np.column_stack([shipped[n] for n in names]), rows)
 
 
-def test_shipped_inputs_are_the_closed_loop(fresh_refs):
-    """The shipped _in.csv are (to round-off) today's closed-loop signals."""
-    for model in crosscheck.MODELS:
-        new = crosscheck.fmpy_read_csv(fresh_refs / model / f"{model}_in.csv")
-        old = crosscheck.fmpy_read_csv(ROOT / "fmu" / model / "ref" / f"{model}_in.csv")
-        assert new.dtype.names == old.dtype.names and len(new) == len(old)
-        for n in new.dtype.names:
-            assert np.allclose(new[n], old[n], rtol=1e-6, atol=1e-9), (
-                f"{model}_in.csv: {n} is out of date: run scripts/crosscheck.py make")
+@pytest.mark.parametrize("model", ["cogiro_plant", "cogiro_controller"])
+def test_shipped_references_reproduced(fmus, model):
+    """As a user would check them: simulate_fmu alone against the shipped
+    reference, within crosscheck.RTOL/ATOL (else: the behaviour changed; if on
+    purpose, scripts/crosscheck.py make)."""
+    res = crosscheck.simulate_alone(model)
+    bad = crosscheck.within_tolerance(model, res)
+    worst = max(crosscheck.compare(model, res).values())
+    print(f"\n{model}: shipped reference, max diff {worst:.3e}")
+    assert not bad, (f"{model} no longer reproduces its reference "
+                     f"{sorted(bad.items(), key=lambda kv: -kv[1][0])[:3]}: if the behaviour "
+                     "changed on purpose, run scripts/crosscheck.py make")
+
+
+@pytest.mark.parametrize("model, name", [
+    ("cogiro_plant", "chi_p[10]"),  # the platform's mass
+    ("cogiro_controller", "K1[1]"),  # one gain
+])
+def test_a_change_of_behaviour_is_caught(fmus, model, name):
+    """A parameter 1 % off its default is a change of behaviour: caught."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(crosscheck.MODELS[model]["fmu"]))
+    default = float(next(v.start for v in md.modelVariables if v.name == name))
+    res = crosscheck.simulate_alone(model, start_values={name: default * 1.01})
+    bad = crosscheck.within_tolerance(model, res)
+    assert bad, f"{model}: {name} 1 % off passes the reference check"
+
+
+def test_a_roundoff_change_passes(fmus, tmp_path):
+    """Inputs moved by 1e-15 relative (round-off size) stay within the tolerance."""
+    import shutil
+
+    model = "cogiro_plant"
+    d = tmp_path / model
+    shutil.copytree(ROOT / "fmu" / model / "ref", d)
+    names, rows = crosscheck.input_rows(model, crosscheck.read_model_description(
+        str(crosscheck.MODELS[model]["fmu"])))
+    rows[:, 1:] *= 1 + 1e-15
+    crosscheck._write(d / f"{model}_in.csv", names, rows)
+    res = crosscheck.simulate_alone(model, folder=d)
+    assert max(crosscheck.compare(model, res, folder=d).values()) > 0.0  # it did change
+    assert not crosscheck.within_tolerance(model, res, folder=d)
