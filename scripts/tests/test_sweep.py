@@ -115,8 +115,15 @@ def cluster(tmp_path_factory):
                                  "--nthreads", "1", "--no-dashboard", "--local-directory", "."])
         from distributed import Client
 
-        with Client(address, timeout=CLUSTER_WAIT) as client:
-            client.wait_for_workers(2, timeout=CLUSTER_WAIT)
+        try:
+            with Client(address, timeout=CLUSTER_WAIT) as client:
+                client.wait_for_workers(2, timeout=CLUSTER_WAIT)
+        except (OSError, TimeoutError) as e:
+            for log in logs:
+                log.flush()
+            tails = "\n".join(f"--- {p.parent.name}:\n" + p.read_text()[-1500:]
+                              for p in sorted(base.glob("*/log.txt")))
+            pytest.fail(f"the Dask cluster at {address} did not come up ({e}):\n{tails}")
         yield address, base
     finally:
         _stop(procs)
