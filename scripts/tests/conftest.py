@@ -22,8 +22,9 @@ def fmus():
     return PLANT, CONTROLLER
 
 
-def run_rust(out_csv, case, preset, stop, step=1e-3):
-    """The Rust master (cosim run) on the same FMUs; returns its CSV path."""
+def run_rust(out_csv, case, preset, stop, step=1e-3, coupling="gauss-seidel"):
+    """The Rust master (cosim run) on the same FMUs; returns its CSV path.
+    ``coupling``: passed as ``--coupling`` unless the default (gauss-seidel)."""
     if shutil.which("cargo") is None:
         pytest.fail("cargo not found: the Rust master is needed for the agreement test")
     cmd = ["cargo", "run", "-q", "--release", "-p", "cogiro-cosim", "--bin", "cosim", "--",
@@ -33,6 +34,8 @@ def run_rust(out_csv, case, preset, stop, step=1e-3):
            "--no-fmu-logging"]
     if case == "a":
         cmd += ["--set", "plant.payload_enabled=false"]
+    if coupling != "gauss-seidel":
+        cmd += ["--coupling", coupling]
     r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=1800)
     assert r.returncode == 0, f"cosim failed:\n{r.stderr[-3000:]}"
     return out_csv
