@@ -127,3 +127,19 @@ def test_close_frees_every_member_and_raises_the_first_failure(fmus, monkeypatch
         loop.close()
     assert [name for name, _ in closed] == ["plant", "controller"]
     assert not any(Path(d).exists() for _, d in closed)
+
+
+def test_jacobi_starts_as_gauss_seidel_then_lags(fmus):
+    """Both couplings start from the same initialization (same row at t0, and the
+    plant's first step gets the same torque: same pose at t1); from then on the
+    Jacobi plant gets torques computed one step late. The agreement with libcosim
+    and ecos is test_cross_masters.py's."""
+    with ClosedLoop(*fmus) as loop:
+        gs = loop.run(case="b", preset="tuned", stop=0.05, record=["plant.pose", "controller.torque"])
+        jac = loop.run(case="b", preset="tuned", stop=0.05, record=["plant.pose", "controller.torque"],
+                       coupling="jacobi")
+        with pytest.raises(ValueError, match="'seidel'"):
+            loop.run(stop=0.01, coupling="seidel")
+    assert np.array_equal(gs.data[0], jac.data[0])  # the row at t0, torque included
+    assert np.array_equal(gs.data[1, :7], jac.data[1, :7])  # the pose at t1
+    assert not np.array_equal(gs.data[2], jac.data[2])
