@@ -7,7 +7,10 @@
 use std::hint::black_box;
 
 use cogiro::control::{AdaptiveNtsm, ControllerConfig};
-use cogiro::dynamics::{forward_dynamics, parameter_vector, regressor};
+use cogiro::dynamics::{
+    forward_dynamics, parameter_vector, regressor, ForwardModel, Inputs, PlatformState,
+    WinchFactors,
+};
 use cogiro::kinematics::CableState;
 use cogiro::ode::Tolerance;
 use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, Solver};
@@ -29,15 +32,22 @@ fn bench(c: &mut Criterion) {
         b.iter(|| regressor(black_box(&robot), &cables, &velocity, &acceleration))
     });
     let torque = robot.winches.ratio * 300.0;
+    let factors = WinchFactors::new(&robot);
+    let model = ForwardModel {
+        robot: &robot,
+        factors: &factors,
+        platform: &robot.platform,
+    };
+    let inputs = Inputs {
+        torque: &torque,
+        disturbance: &Vector6::zeros(),
+    };
     c.bench_function("forward_dynamics", |b| {
         b.iter(|| {
             forward_dynamics(
-                &robot,
-                &robot.platform,
-                &cables,
-                &velocity,
-                &torque,
-                &Vector6::zeros(),
+                black_box(&model),
+                &PlatformState::new(&cables, &velocity),
+                &inputs,
             )
         })
     });
@@ -76,7 +86,7 @@ fn bench(c: &mut Criterion) {
         solver: Solver::DormandPrince,
     })
     .unwrap();
-    let (holding, _) = cogiro::control::holding_torques(&robot, &robot.platform, &x0);
+    let (holding, _) = cogiro::robot::holding_torques(&robot, &robot.platform, &x0);
     c.bench_function("plant_step_1ms_at_rest", |b| {
         b.iter(|| {
             plant

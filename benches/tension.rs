@@ -10,11 +10,15 @@ use std::hint::black_box;
 use cogiro::kinematics::CableState;
 use cogiro::preset::{cogiro_geometry, cogiro_trajectory, TensionLimits};
 use cogiro::tension::{
-    distribute, distribute_from_jacobian, feasible_polygon, general_qp, null_space_basis,
-    particular_solution,
+    distribute, distribute_from_jacobian, feasible_polygon, null_space_basis, particular_solution,
 };
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{DMatrix, DVector, Vector6};
+
+/// The test reference (Clarabel), for comparison.
+#[path = "../tests/support/general_qp.rs"]
+mod general_qp;
+use general_qp::general_qp;
 
 fn bench(c: &mut Criterion) {
     let limits = TensionLimits {

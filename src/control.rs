@@ -17,15 +17,21 @@ use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{platform_regressor_with, WinchFactors, WinchMotion};
-use crate::kinematics::{
-    orientation_margin, CableState, CableVectors, FrameBounds, PreparedGeometry,
-};
+use crate::kinematics::{orientation_margin, CableState, PreparedGeometry};
 use crate::preset::{
     CableVector, ControllerGains, ParameterVector, RobotParameters, TrajectorySpec, CABLES,
     PLATFORM_PARAMETERS,
 };
+use crate::robot::{
+    outside_workspace, validate_shared_parameters, InvalidParameter,
+    MIN_TRAJECTORY_ORIENTATION_MARGIN,
+};
 use crate::tension::{distribute_from_jacobian, TensionStatus};
 use crate::trajectory::{Trajectory, TrajectoryError, TrajectorySample};
+
+/// Moved to [`crate::robot::holding_torques`] (the plant's start torques
+/// need it too); this path is kept for the plant FMU's import.
+pub use crate::robot::holding_torques;
 
 /// Everything the controller is configured with.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -46,15 +52,8 @@ pub struct ControllerConfig {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ControlError {
     /// A named parameter is invalid.
-    #[error("{name} = {value} is invalid: {reason}")]
-    InvalidParameter {
-        /// Parameter name as in the FMU interface.
-        name: String,
-        /// Offending value.
-        value: f64,
-        /// What is expected.
-        reason: &'static str,
-    },
+    #[error(transparent)]
+    InvalidParameter(#[from] InvalidParameter),
     /// The trajectory specification is invalid.
     #[error("trajectory: {0}")]
     Trajectory(#[from] TrajectoryError),
@@ -64,11 +63,7 @@ pub enum ControlError {
 }
 
 fn invalid(name: impl Into<String>, value: f64, reason: &'static str) -> ControlError {
-    ControlError::InvalidParameter {
-        name: name.into(),
-        value,
-        reason,
-    }
+    InvalidParameter::new(name, value, reason).into()
 }
 
 /// Result of one control update.
@@ -124,8 +119,8 @@ fn signed_power(x: &Vector6<f64>, p: f64) -> Vector6<f64> {
 
 /// `x^p` entry by entry for x >= 0: a square root for the common p = 1/2
 /// (gamma = 1.5 gives it in the law), else the six powers at once in vector
-/// registers (`elementary::powf_vector`): glibc's `powf` was 4.5 % of a
-/// whole Case B run in a profile, about a quarter of the controller's share.
+/// registers (`elementary::powf_vector`), which is cheaper than six calls
+/// of glibc's `powf`.
 #[inline]
 fn power(x: &Vector6<f64>, p: f64) -> Vector6<f64> {
     if p == 0.5 {
@@ -226,7 +221,7 @@ impl AdaptiveNtsm {
         if !(limits.max.is_finite() && limits.max > limits.min) {
             return Err(invalid("t_max", limits.max, "must be finite and > t_min"));
         }
-        validate_known_model(&config.model)?;
+        validate_shared_parameters(&config.model)?;
         validate_trajectory(&config.trajectory, &config.model)?;
         let trajectory = Trajectory::new(&config.trajectory)?;
         let chi_hat = config.chi_hat_start;
@@ -281,7 +276,7 @@ impl AdaptiveNtsm {
     }
 
     /// [`Self::compute`] for a pose inside the workspace, else `Err(j)` with
-    /// the position coordinate at fault, exactly as [`outside_workspace`]
+    /// the position coordinate at fault, exactly as [`crate::robot::outside_workspace`]
     /// (whose platform points the update computes anyway: the test reuses them).
     pub fn compute_in_workspace(
         &self,
@@ -474,7 +469,7 @@ pub fn validate_trajectory(
                 return Err(invalid(name(j), pose[j], "must be finite"));
             }
         }
-        if orientation_margin(pose) < 0.1 {
+        if orientation_margin(pose) < MIN_TRAJECTORY_ORIENTATION_MARGIN {
             return Err(invalid(
                 name(4),
                 pose[4],
@@ -492,83 +487,11 @@ pub fn validate_trajectory(
     Ok(())
 }
 
-/// The workspace test of a pose: `Some(j)` (0..3, the position coordinate
-/// at fault) when a cable attach point is outside the frame, i.e. x or y
-/// beyond the extent of the cable exit points, z below the floor (z = 0 of
-/// the base frame) or above the highest exit point, or not finite.
-pub fn outside_workspace(geometry: &crate::preset::Geometry, pose: &Vector6<f64>) -> Option<usize> {
-    let (position, angles) = crate::kinematics::split(pose);
-    let rotation = crate::kinematics::rotation(&angles);
-    let lever_arms = geometry.platform_points.map(|b| rotation * b);
-    FrameBounds::new(geometry).attach_point_outside(&position, &CableVectors::from(&lever_arms))
-}
-
-/// Checks the parts of a robot model that both plant and controller rely on.
-pub fn validate_known_model(model: &RobotParameters) -> Result<(), ControlError> {
-    for i in 0..CABLES {
-        let r = model.winches.ratio[i];
-        if !(r.is_finite() && r > 0.0) {
-            return Err(invalid(format!("r[{}]", i + 1), r, "must be > 0"));
-        }
-        for k in 0..3 {
-            let a = model.geometry.base_points[i][k];
-            if !a.is_finite() {
-                return Err(invalid(
-                    format!("base_point[{},{}]", i + 1, k + 1),
-                    a,
-                    "must be finite",
-                ));
-            }
-            let b = model.geometry.platform_points[i][k];
-            if !b.is_finite() {
-                return Err(invalid(
-                    format!("platform_point[{},{}]", i + 1, k + 1),
-                    b,
-                    "must be finite",
-                ));
-            }
-        }
-    }
-    for k in 0..3 {
-        if !model.gravity[k].is_finite() {
-            return Err(invalid(
-                format!("gravity[{}]", k + 1),
-                model.gravity[k],
-                "must be finite",
-            ));
-        }
-    }
-    if !(model.friction_speed.is_finite() && model.friction_speed > 0.0) {
-        return Err(invalid(
-            "friction_speed",
-            model.friction_speed,
-            "must be > 0",
-        ));
-    }
-    Ok(())
-}
-
-/// Motor torques that hold the platform `platform` at rest at `pose` \[N m\],
-/// with the tensions of the feasible-polygon centroid (friction is zero at rest).
-pub fn holding_torques(
-    model: &RobotParameters,
-    platform: &crate::preset::InertialParameters,
-    pose: &Vector6<f64>,
-) -> (CableVector, crate::tension::TensionSolution) {
-    let cables = CableState::new(&model.geometry, pose);
-    let zero = Vector6::zeros();
-    let weight = crate::dynamics::platform_force(platform, &cables, &zero, &zero, &model.gravity);
-    let solution = distribute_from_jacobian(&cables.jacobian, &weight, &model.tension_limits);
-    (
-        model.winches.ratio.component_mul(&solution.tensions),
-        solution,
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::dynamics::parameter_vector;
+    use crate::kinematics::FrameBounds;
     use crate::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory};
 
     /// The frame box is derived, never stale: built from the geometry by

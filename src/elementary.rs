@@ -2,9 +2,8 @@
 //! eight winches and the controller's six fractional powers.
 //!
 //! glibc's `tanh` and `pow` branch on their argument, so each call runs
-//! alone, at about 60 and 140 instructions. The plant evaluates tanh 24
-//! times per 1 ms step (8 winches, 3 right-hand sides), the controller 8
-//! times, and the controller 6 powers: together 11 % of a closed-loop step.
+//! alone. The plant evaluates tanh 24 times per 1 ms step (8 winches, 3
+//! right-hand sides), the controller 8 times, and the controller 6 powers.
 //! Here every lane runs the same straight-line code: both branches of the
 //! classic algorithm are computed and one is selected. The compiler then
 //! evaluates 2 (SSE2) or 4 (AVX2) lanes per instruction.
@@ -39,7 +38,7 @@ const RATIONAL_LIMIT: f64 = 0.625;
 /// tanh(x) for every entry: the same results as [`tanh`] entry by entry.
 /// NaN stays NaN, +-infinity gives +-1.
 ///
-/// When every |x| is at least [`SATURATION`], where tanh is +-1 to the last
+/// When every |x| is at least `SATURATION`, where tanh is +-1 to the last
 /// bit (and [`tanh`] returns exactly that), the lanes are not computed: the
 /// winches of a moving platform spin fast enough for their smooth Coulomb
 /// signs to saturate together, most of the time.

@@ -12,8 +12,8 @@ use nalgebra::{ArrayStorage, Matrix3, SMatrix, Vector3, Vector6};
 use crate::preset::{CableVector, Geometry, CABLES};
 
 /// Sines and cosines of the Euler angles \[phi theta psi\], computed once per
-/// pose: every matrix below is built from them (with ten calls per plant
-/// right-hand side, `sin_cos`/`cos` were 7 % of a whole Case B run in a profile).
+/// pose: every matrix below is built from them (instead of ten `sin_cos`/`cos`
+/// calls per plant right-hand side).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EulerTrig {
     /// sin(phi).
@@ -211,7 +211,7 @@ pub struct CableState {
     /// Cable lengths l_i, eq. (7) \[m\].
     pub lengths: CableVector,
     /// 1 / l_i \[1/m\]: the unit vectors and J_dot x_dot multiply by it (one
-    /// division per cable instead of four: the whole Case B 1.4 % faster).
+    /// division per cable instead of four).
     pub inverse_lengths: CableVector,
     /// Jacobian J (8 x 6) with L_dot = J x_dot, eq. (8); its first three
     /// columns are the unit vectors u_i / l_i (see [`CableState::unit_vector`]).
@@ -393,7 +393,7 @@ impl FrameBounds {
         // Plain comparisons, one `minsd`/`maxsd` each (the plant builds the
         // box at every step): `inf`/`sup` (`f64::min`/`max`) also handle NaN,
         // four instructions a comparison, and no exit point is NaN here
-        // (`validate_known_model` refuses a non-finite one).
+        // (`robot::validate_shared_parameters` refuses a non-finite one).
         for p in &base[1..] {
             for j in 0..3 {
                 if p[j] < lower[j] {

@@ -14,5 +14,6 @@ pub mod kinematics;
 pub mod ode;
 pub mod plant;
 pub mod preset;
+pub mod robot;
 pub mod tension;
 pub mod trajectory;

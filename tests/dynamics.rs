@@ -4,11 +4,12 @@
 
 use cogiro::dynamics::{
     forward_dynamics, parameter_vector, platform_force, platform_mass_matrix, platform_regressor,
-    platform_regressor_with, regressor, OperationalSpaceModel, PlatformRegressor,
+    platform_regressor_with, regressor, ForwardDynamics, ForwardModel, Inputs,
+    OperationalSpaceModel, PlatformRegressor, PlatformState, WinchFactors,
 };
 use cogiro::kinematics::{rotation, CableState};
-use cogiro::ode::{integrate, Statistics, Tolerance};
-use cogiro::preset::{cogiro_robot, CableVector, InertialParameters};
+use cogiro::ode::{Integrator, Solver, Tolerance};
+use cogiro::preset::{cogiro_robot, CableVector, InertialParameters, RobotParameters};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 use proptest::prelude::*;
 
@@ -26,6 +27,28 @@ fn workspace_pose() -> impl Strategy<Value = Vector6<f64>> {
 
 fn six(range: f64) -> impl Strategy<Value = Vector6<f64>> {
     prop::array::uniform6(-range..range).prop_map(Vector6::from)
+}
+
+/// [`forward_dynamics`] of `robot` with its unloaded platform at the pose
+/// of `cables` and the rates `velocity`.
+fn forward(
+    robot: &RobotParameters,
+    cables: &CableState,
+    velocity: &Vector6<f64>,
+    torque: &CableVector,
+    disturbance: &Vector6<f64>,
+) -> ForwardDynamics {
+    let factors = WinchFactors::new(robot);
+    let model = ForwardModel {
+        robot,
+        factors: &factors,
+        platform: &robot.platform,
+    };
+    let inputs = Inputs {
+        torque,
+        disturbance,
+    };
+    forward_dynamics(&model, &PlatformState::new(cables, velocity), &inputs).unwrap()
 }
 
 /// Newton-Euler written about the centre of mass, independently of the
@@ -191,7 +214,7 @@ proptest! {
         let robot = cogiro_robot();
         let cables = CableState::new(&robot.geometry, &pose);
         let torque = CableVector::from(tau);
-        let out = forward_dynamics(&robot, &robot.platform, &cables, &v, &torque, &fd).unwrap();
+        let out = forward(&robot, &cables, &v, &torque, &fd);
         // Phi(x, x_dot, x_ddot) chi = F_ext + E^T F_d with F_ext = -J^T R^-1 Gamma.
         let chi = parameter_vector(&robot.platform, &robot.winches);
         let lhs = regressor(&robot, &cables, &v, &out.acceleration) * chi;
@@ -223,15 +246,13 @@ fn static_torques_are_ratio_times_tension() {
     let w = cables.wrench_matrix();
     let t = w.transpose() * (w * w.transpose()).try_inverse().unwrap() * weight;
     let torque = robot.winches.ratio.component_mul(&t);
-    let out = forward_dynamics(
+    let out = forward(
         &robot,
-        &robot.platform,
         &cables,
         &Vector6::zeros(),
         &torque,
         &Vector6::zeros(),
-    )
-    .unwrap();
+    );
     assert!(out.acceleration.norm() < 1e-9, "{}", out.acceleration);
     assert!((out.tensions - t).norm() < 1e-9 * t.norm());
     // Weight is carried upwards: the z-component of the cable force is +M g.
@@ -244,24 +265,20 @@ fn more_torque_winds_the_cables_in() {
     let robot = cogiro_robot();
     let pose = Vector6::new(0.0, 0.0, 1.296, 0.0, 0.0, 0.0);
     let cables = CableState::new(&robot.geometry, &pose);
-    let base = forward_dynamics(
+    let base = forward(
         &robot,
-        &robot.platform,
         &cables,
         &Vector6::zeros(),
         &CableVector::repeat(20.0),
         &Vector6::zeros(),
-    )
-    .unwrap();
-    let more = forward_dynamics(
+    );
+    let more = forward(
         &robot,
-        &robot.platform,
         &cables,
         &Vector6::zeros(),
         &CableVector::repeat(25.0),
         &Vector6::zeros(),
-    )
-    .unwrap();
+    );
     assert!(more.acceleration[2] > base.acceleration[2] + 1e-3);
     // And the cables shorten faster: J x_ddot decreases.
     assert!((cables.jacobian * (more.acceleration - base.acceleration)).max() < 0.0);
@@ -305,11 +322,11 @@ fn free_platform_conserves_energy() {
         relative: 1e-13,
         absolute: 1e-13,
     };
-    let (mut h, mut stats) = (1e-3, Statistics::default());
+    let mut integrator = Integrator::new(Solver::DormandPrince, tol, 1e-3);
     let mut worst: f64 = 0.0;
     for k in 0..200 {
         let t0 = k as f64 * 0.01;
-        y = integrate(rhs, t0, t0 + 0.01, &y, &tol, &mut h, &mut stats).unwrap();
+        y = integrator.integrate(rhs, t0, t0 + 0.01, &y, None).unwrap();
         worst = worst.max(((energy(&y) - e0) / e0).abs());
     }
     eprintln!("free platform: relative energy drift over 2 s = {worst:e}");

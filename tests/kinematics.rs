@@ -1,9 +1,9 @@
 //! Kinematics against finite differences: a wrong sign or factor in J, T or
 //! J_dot x_dot makes these fail.
 
-use cogiro::control::outside_workspace;
 use cogiro::kinematics::{rotation, CableState, EulerTrig, FrameBounds};
 use cogiro::preset::{cogiro_geometry, CableVector, Geometry};
+use cogiro::robot::outside_workspace;
 use nalgebra::{Vector3, Vector6};
 use proptest::prelude::*;
 

@@ -4,9 +4,7 @@
 //! stable where the fixed step blows up, and a supplied first derivative
 //! changes nothing.
 
-use cogiro::ode::{
-    integrate, integrate_from, integrate_kutta3, integrate_kutta32, Statistics, Tolerance,
-};
+use cogiro::ode::{Integrator, Solver, Tolerance};
 use nalgebra::SVector;
 
 type V2 = SVector<f64, 2>;
@@ -20,6 +18,16 @@ fn exact(w: f64, t: f64) -> V2 {
     V2::new((w * t).cos(), -w * (w * t).sin())
 }
 
+/// The fixed-step method with substeps of at most `max_step` (it reads no
+/// tolerance and no step hint).
+fn fixed(max_step: f64) -> Integrator {
+    let unused = Tolerance {
+        relative: f64::NAN,
+        absolute: f64::NAN,
+    };
+    Integrator::new(Solver::Kutta3 { max_step }, unused, f64::NAN)
+}
+
 #[test]
 fn dormand_prince_meets_its_tolerance() {
     let w = 3.0;
@@ -27,20 +35,13 @@ fn dormand_prince_meets_its_tolerance() {
         relative: 1e-10,
         absolute: 1e-12,
     };
-    let (mut h, mut stats) = (1e-3, Statistics::default());
-    let y = integrate(
-        oscillator(w),
-        0.0,
-        2.0,
-        &V2::new(1.0, 0.0),
-        &tol,
-        &mut h,
-        &mut stats,
-    )
-    .unwrap();
+    let mut integrator = Integrator::new(Solver::DormandPrince, tol, 1e-3);
+    let y = integrator
+        .integrate(oscillator(w), 0.0, 2.0, &V2::new(1.0, 0.0), None)
+        .unwrap();
     let err = (y - exact(w, 2.0)).amax();
     assert!(err < 1e-8, "error {err:e}");
-    assert!(stats.accepted > 10, "{stats:?}");
+    assert!(integrator.statistics.accepted > 10, "{integrator:?}");
 }
 
 #[test]
@@ -51,19 +52,11 @@ fn kutta32_meets_its_tolerance_and_tighter_costs_more() {
             relative,
             absolute: relative * 1e-2,
         };
-        let (mut h, mut stats) = (1e-3, Statistics::default());
-        let y = integrate_kutta32(
-            oscillator(w),
-            0.0,
-            2.0,
-            &V2::new(1.0, 0.0),
-            None,
-            &tol,
-            &mut h,
-            &mut stats,
-        )
-        .unwrap();
-        ((y - exact(w, 2.0)).amax(), stats)
+        let mut integrator = Integrator::new(Solver::Kutta32, tol, 1e-3);
+        let y = integrator
+            .integrate(oscillator(w), 0.0, 2.0, &V2::new(1.0, 0.0), None)
+            .unwrap();
+        ((y - exact(w, 2.0)).amax(), integrator.statistics)
     };
     let (loose, loose_stats) = run(1e-6);
     let (tight, tight_stats) = run(1e-9);
@@ -86,23 +79,17 @@ fn kutta32_step_the_tolerance_accepts_is_the_fixed_step_bit_for_bit() {
         relative: 1e-3,
         absolute: 1e-3,
     };
-    let (mut h, mut stats) = (1.0, Statistics::default());
-    let a = integrate_kutta32(
-        oscillator(2.0),
-        0.0,
-        1e-3,
-        &y0,
-        None,
-        &tol,
-        &mut h,
-        &mut stats,
-    )
-    .unwrap();
+    let mut integrator = Integrator::new(Solver::Kutta32, tol, 1.0);
+    let a = integrator
+        .integrate(oscillator(2.0), 0.0, 1e-3, &y0, None)
+        .unwrap();
+    let stats = integrator.statistics;
     assert_eq!((stats.accepted, stats.rejected), (1, 0));
     // The accepted step proposes a larger one for the next call.
-    assert!(h > 1e-3, "{h}");
-    let mut fixed = Statistics::default();
-    let b = integrate_kutta3(oscillator(2.0), 0.0, 1e-3, &y0, None, 1e-3, &mut fixed).unwrap();
+    assert!(integrator.step_hint > 1e-3, "{integrator:?}");
+    let b = fixed(1e-3)
+        .integrate(oscillator(2.0), 0.0, 1e-3, &y0, None)
+        .unwrap();
     assert_eq!(a, b);
 }
 
@@ -117,26 +104,17 @@ fn kutta32_keeps_a_stiff_problem_stable_where_the_fixed_step_blows_up() {
         relative: 1e-6,
         absolute: 1e-6,
     };
-    let (mut h, mut stats) = (1e-3, Statistics::default());
+    let mut integrator = Integrator::new(Solver::Kutta32, tol, 1e-3);
     let mut y = SVector::<f64, 1>::new(1.0);
     for k in 0..100 {
         let t = k as f64 * 1e-3;
-        y = integrate_kutta32(f, t, t + 1e-3, &y, None, &tol, &mut h, &mut stats).unwrap();
+        y = integrator.integrate(f, t, t + 1e-3, &y, None).unwrap();
         assert!(y[0].abs() <= 1.0, "not decaying at step {k}: {y}");
     }
     // exp(-500) is 0: what is left is below the absolute tolerance.
     assert!(y[0].abs() < 1e-6, "{y}");
-    assert!(stats.accepted > 200, "{stats:?}");
-    let mut fixed = Statistics::default();
-    let blown = integrate_kutta3(
-        f,
-        0.0,
-        0.1,
-        &SVector::<f64, 1>::new(1.0),
-        None,
-        1e-3,
-        &mut fixed,
-    );
+    assert!(integrator.statistics.accepted > 200, "{integrator:?}");
+    let blown = fixed(1e-3).integrate(f, 0.0, 0.1, &SVector::<f64, 1>::new(1.0), None);
     assert!(blown.map_or(true, |y| y[0].abs() > 1.0));
 }
 
@@ -144,18 +122,14 @@ fn kutta32_keeps_a_stiff_problem_stable_where_the_fixed_step_blows_up() {
 fn kutta3_converges_at_third_order() {
     let w = 3.0;
     let error = |max_step: f64| {
-        let mut stats = Statistics::default();
-        let y = integrate_kutta3(
-            oscillator(w),
-            0.0,
-            1.0,
-            &V2::new(1.0, 0.0),
-            None,
-            max_step,
-            &mut stats,
-        )
-        .unwrap();
-        assert_eq!(stats.accepted, (1.0 / max_step).round() as u64);
+        let mut integrator = fixed(max_step);
+        let y = integrator
+            .integrate(oscillator(w), 0.0, 1.0, &V2::new(1.0, 0.0), None)
+            .unwrap();
+        assert_eq!(
+            integrator.statistics.accepted,
+            (1.0 / max_step).round() as u64
+        );
         (y - exact(w, 1.0)).amax()
     };
     let (e1, e2, e3) = (error(0.02), error(0.01), error(0.005));
@@ -171,42 +145,24 @@ fn kutta3_converges_at_third_order() {
 
 #[test]
 fn kutta3_takes_equal_substeps_no_longer_than_max_step() {
-    let mut stats = Statistics::default();
+    let mut integrator = fixed(1e-3);
+    let y0 = V2::new(1.0, 0.0);
     // 1 ms late in a run is not exactly 1e-3: still one substep.
     let (t0, t1) = (100.0, 100.0 + 1e-3);
-    integrate_kutta3(
-        oscillator(1.0),
-        t0,
-        t1,
-        &V2::new(1.0, 0.0),
-        None,
-        1e-3,
-        &mut stats,
-    )
-    .unwrap();
-    assert_eq!(stats.accepted, 1);
-    integrate_kutta3(
-        oscillator(1.0),
-        0.0,
-        0.01,
-        &V2::new(1.0, 0.0),
-        None,
-        1e-3,
-        &mut stats,
-    )
-    .unwrap();
-    assert_eq!(stats.accepted, 11);
-    integrate_kutta3(
-        oscillator(1.0),
-        0.0,
-        0.0105,
-        &V2::new(1.0, 0.0),
-        None,
-        1e-3,
-        &mut stats,
-    )
-    .unwrap();
-    assert_eq!(stats.accepted, 22);
+    integrator
+        .integrate(oscillator(1.0), t0, t1, &y0, None)
+        .unwrap();
+    assert_eq!(integrator.statistics.accepted, 1);
+    integrator
+        .integrate(oscillator(1.0), 0.0, 0.01, &y0, None)
+        .unwrap();
+    assert_eq!(integrator.statistics.accepted, 11);
+    integrator
+        .integrate(oscillator(1.0), 0.0, 0.0105, &y0, None)
+        .unwrap();
+    assert_eq!(integrator.statistics.accepted, 22);
+    // The fixed step neither reads nor changes the step hint.
+    assert!(integrator.step_hint.is_nan());
 }
 
 #[test]
@@ -217,83 +173,44 @@ fn a_supplied_start_derivative_gives_the_same_bits() {
         relative: 1e-8,
         absolute: 1e-10,
     };
-    let (mut h1, mut h2) = (1e-3, 1e-3);
-    let (mut s1, mut s2) = (Statistics::default(), Statistics::default());
-    let a = integrate(oscillator(2.0), 0.0, 0.05, &y0, &tol, &mut h1, &mut s1).unwrap();
-    let b = integrate_from(
-        oscillator(2.0),
-        0.0,
-        0.05,
-        &y0,
-        Some(&dy0),
-        &tol,
-        &mut h2,
-        &mut s2,
-    )
-    .unwrap();
-    assert_eq!(a, b);
-    assert_eq!(h1, h2);
-    let c = integrate_kutta3(oscillator(2.0), 0.0, 0.05, &y0, None, 1e-3, &mut s1).unwrap();
-    let d = integrate_kutta3(oscillator(2.0), 0.0, 0.05, &y0, Some(&dy0), 1e-3, &mut s2).unwrap();
-    assert_eq!(c, d);
-    let (mut h3, mut h4) = (1e-3, 1e-3);
-    let k = integrate_kutta32(
-        oscillator(2.0),
-        0.0,
-        0.05,
-        &y0,
-        None,
-        &tol,
-        &mut h3,
-        &mut s1,
-    );
-    let m = integrate_kutta32(
-        oscillator(2.0),
-        0.0,
-        0.05,
-        &y0,
-        Some(&dy0),
-        &tol,
-        &mut h4,
-        &mut s2,
-    );
-    assert_eq!(k.unwrap(), m.unwrap());
-    assert_eq!(h3, h4);
-    // And a wrong one is really used (the test above could not fail otherwise).
-    let wrong = dy0 * 2.0;
-    let e = integrate_kutta3(oscillator(2.0), 0.0, 0.05, &y0, Some(&wrong), 1e-3, &mut s2).unwrap();
-    assert_ne!(c, e);
+    for solver in [
+        Solver::DormandPrince,
+        Solver::Kutta32,
+        Solver::Kutta3 { max_step: 1e-3 },
+    ] {
+        let (mut without, mut with) = (
+            Integrator::new(solver, tol, 1e-3),
+            Integrator::new(solver, tol, 1e-3),
+        );
+        let a = without
+            .integrate(oscillator(2.0), 0.0, 0.05, &y0, None)
+            .unwrap();
+        let b = with
+            .integrate(oscillator(2.0), 0.0, 0.05, &y0, Some(&dy0))
+            .unwrap();
+        assert_eq!(a, b, "{solver:?}");
+        assert_eq!(without, with, "{solver:?}");
+        // And a wrong one is really used (the test above could not fail otherwise).
+        let wrong = dy0 * 2.0;
+        let c = Integrator::new(solver, tol, 1e-3)
+            .integrate(oscillator(2.0), 0.0, 0.05, &y0, Some(&wrong))
+            .unwrap();
+        assert_ne!(a, c, "{solver:?}");
+    }
 }
 
 #[test]
 fn kutta3_reports_a_blow_up() {
     // y' = -5000 y with 1 ms steps: |h lambda| = 5, outside RK3's stability region.
     let f = |_t: f64, y: &SVector<f64, 1>| -> Result<SVector<f64, 1>, ()> { Ok(y * -5000.0) };
-    let mut stats = Statistics::default();
-    let r = integrate_kutta3(
-        f,
-        0.0,
-        10.0,
-        &SVector::<f64, 1>::new(1.0),
-        None,
-        1e-3,
-        &mut stats,
-    );
+    let r = fixed(1e-3).integrate(f, 0.0, 10.0, &SVector::<f64, 1>::new(1.0), None);
     assert!(r.is_err(), "{r:?}");
 }
 
 #[test]
 fn kutta3_refuses_an_absurd_number_of_substeps() {
-    let mut stats = Statistics::default();
-    let r = integrate_kutta3(
-        oscillator(1.0),
-        0.0,
-        1.0,
-        &V2::new(1.0, 0.0),
-        None,
-        1e-12,
-        &mut stats,
-    );
+    let mut integrator = fixed(1e-12);
+    let r = integrator.integrate(oscillator(1.0), 0.0, 1.0, &V2::new(1.0, 0.0), None);
     assert!(r.is_err(), "{r:?}");
-    assert_eq!(stats.accepted, 0);
+    assert_eq!(integrator.statistics.accepted, 0);
 }

@@ -4,12 +4,16 @@
 use cogiro::kinematics::CableState;
 use cogiro::preset::{cogiro_geometry, CableVector, TensionLimits, CABLES};
 use cogiro::tension::{
-    distribute, distribute_from_jacobian, distribute_with_basis, feasible_polygon, general_qp,
+    distribute, distribute_from_jacobian, distribute_with_basis, feasible_polygon,
     null_space_basis, particular_solution, FeasiblePolygon, NullSpaceBasis, TensionError,
     TensionStatus, WrenchMatrix,
 };
 use nalgebra::{DMatrix, DVector, Matrix2, SMatrix, Vector2, Vector6};
 use proptest::prelude::*;
+
+#[path = "support/general_qp.rs"]
+mod general_qp;
+use general_qp::{general_qp, QpError};
 
 const LIMITS: TensionLimits = TensionLimits {
     min: 0.0,
@@ -278,7 +282,7 @@ fn general_qp_handles_other_cable_counts() {
     }
     let w = random_matrix(&mut rng, 5);
     let err = general_qp(&w, &DVector::zeros(6), &LIMITS).unwrap_err();
-    assert!(matches!(err, TensionError::Dimensions { .. }));
+    assert!(matches!(err, QpError::Dimensions { .. }));
     let w = random_matrix(&mut rng, 8);
     let bad = TensionLimits {
         min: 10.0,
@@ -286,11 +290,11 @@ fn general_qp_handles_other_cable_counts() {
     };
     assert!(matches!(
         general_qp(&w, &DVector::zeros(6), &bad),
-        Err(TensionError::InvalidLimits { .. })
+        Err(QpError::InvalidLimits { .. })
     ));
     let mut nan = DVector::zeros(6);
     nan[2] = f64::NAN;
-    assert_eq!(general_qp(&w, &nan, &LIMITS), Err(TensionError::NonFinite));
+    assert_eq!(general_qp(&w, &nan, &LIMITS), Err(QpError::NonFinite));
 }
 
 /// Shoelace area and centroid of a simple polygon, written independently.

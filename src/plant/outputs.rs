@@ -1,0 +1,170 @@
+//! What the plant shows at one instant: the outputs the state alone
+//! determines, and those that also depend on the inputs.
+
+use nalgebra::Vector6;
+
+use super::memo::{Evaluated, Kinematics};
+use super::{state_derivative, Plant, PlantError};
+use crate::dynamics::{forward_dynamics, ForwardModel, Inputs, PlatformState, WinchFactors};
+use crate::kinematics::{winch_angles, CableState, PreparedGeometry};
+use crate::preset::CableVector;
+
+/// What the plant shows the outside world at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantOutputs {
+    /// Pose, rates, cable and winch positions and speeds: what the state
+    /// alone determines.
+    pub kinematic: KinematicOutputs,
+    /// x_ddot \[m/s^2, rad/s^2\].
+    pub acceleration: Vector6<f64>,
+    /// Cable tensions t \[N\].
+    pub tensions: CableVector,
+    /// Number of cables whose rigid-cable tension is negative (they would go slack).
+    pub slack_cables: u32,
+}
+
+/// The part of [`PlantOutputs`] that depends on the inputs, see
+/// [`Plant::feedthrough_outputs`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FeedthroughOutputs {
+    /// x_ddot \[m/s^2, rad/s^2\].
+    pub acceleration: Vector6<f64>,
+    /// Cable tensions t \[N\].
+    pub tensions: CableVector,
+    /// Number of cables whose rigid-cable tension is negative (they would go slack).
+    pub slack_cables: u32,
+}
+
+/// The part of [`PlantOutputs`] that the state alone determines (no input).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KinematicOutputs {
+    /// x \[m, rad\].
+    pub pose: Vector6<f64>,
+    /// x_dot \[m/s, rad/s\].
+    pub velocity: Vector6<f64>,
+    /// Cable lengths L \[m\].
+    pub cable_lengths: CableVector,
+    /// Cable speeds L_dot \[m/s\].
+    pub cable_speeds: CableVector,
+    /// Winch angles q = L / r \[rad\].
+    pub winch_angles: CableVector,
+    /// Winch speeds q_dot \[rad/s\].
+    pub winch_speeds: CableVector,
+}
+
+impl Plant {
+    /// Outputs at the current time for the inputs `torque` \[N m\] and `disturbance` \[N, N m\].
+    pub fn outputs(
+        &self,
+        torque: &CableVector,
+        disturbance: &Vector6<f64>,
+    ) -> Result<PlantOutputs, PlantError> {
+        let FeedthroughOutputs {
+            acceleration,
+            tensions,
+            slack_cables,
+        } = self.feedthrough_outputs(torque, disturbance)?;
+        Ok(PlantOutputs {
+            kinematic: *self.kinematic_outputs(),
+            acceleration,
+            tensions,
+            slack_cables,
+        })
+    }
+
+    /// The outputs that depend on the inputs: the same values as the
+    /// corresponding fields of [`Plant::outputs`], without copying the
+    /// [`Plant::kinematic_outputs`] (an FMU writes those from the reference).
+    pub fn feedthrough_outputs(
+        &self,
+        torque: &CableVector,
+        disturbance: &Vector6<f64>,
+    ) -> Result<FeedthroughOutputs, PlantError> {
+        let Kinematics {
+            cables,
+            outputs: kinematic,
+        } = self.kinematics();
+        let platform = self.platform_at(self.time);
+        // The cable speeds of the kinematic outputs: the same J x_dot.
+        let model = ForwardModel {
+            robot: &self.config.robot,
+            factors: self.factors(),
+            platform,
+        };
+        let state = PlatformState {
+            cables,
+            velocity: &kinematic.velocity,
+            cable_speeds: kinematic.cable_speeds,
+        };
+        let dynamics = forward_dynamics(
+            &model,
+            &state,
+            &Inputs {
+                torque,
+                disturbance,
+            },
+        )?;
+        self.derivative_memo.keep(Evaluated {
+            time: self.time,
+            state: self.state,
+            torque: *torque,
+            disturbance: *disturbance,
+            platform: *platform,
+            derivative: state_derivative(&kinematic.velocity, &dynamics.acceleration),
+        });
+        Ok(FeedthroughOutputs {
+            acceleration: dynamics.acceleration,
+            tensions: dynamics.tensions,
+            slack_cables: dynamics.tensions.iter().filter(|&&t| t < 0.0).count() as u32,
+        })
+    }
+
+    /// The outputs that depend on the state alone, not on the inputs: the
+    /// same values as the corresponding fields of [`Plant::outputs`].
+    pub fn kinematic_outputs(&self) -> &KinematicOutputs {
+        &self.kinematics().outputs
+    }
+
+    /// The workspace test of [`crate::robot::outside_workspace`] for the
+    /// current pose, from the kinematics the outputs use (no second
+    /// rotation): `Some(j)` (0..3, the position coordinate at fault) when a
+    /// cable attach point is outside the frame.
+    pub fn outside_workspace(&self) -> Option<usize> {
+        let Kinematics { cables, outputs } = self.kinematics();
+        self.geometry().frame.attach_point_outside(
+            &outputs.pose.fixed_rows::<3>(0).into_owned(),
+            &cables.lever_arms,
+        )
+    }
+
+    /// The winch constants inverted.
+    pub(super) fn factors(&self) -> &WinchFactors {
+        self.factors_memo.factors(&self.config.robot)
+    }
+
+    /// The geometry prepared for the per-pose computations.
+    pub(super) fn geometry(&self) -> &PreparedGeometry {
+        self.geometry_memo.geometry(&self.config.robot)
+    }
+
+    /// The kinematics of the current state, computed on first use.
+    fn kinematics(&self) -> &Kinematics {
+        self.kinematics_memo.get_or_init(|| {
+            let robot = &self.config.robot;
+            let pose = self.pose();
+            let velocity = self.velocity();
+            let cables = CableState::from_prepared(self.geometry(), &pose);
+            let cable_speeds = cables.cable_speeds(&velocity);
+            let ratio = &robot.winches.ratio;
+            let outputs = KinematicOutputs {
+                pose,
+                velocity,
+                cable_lengths: cables.lengths,
+                cable_speeds,
+                winch_angles: winch_angles(&cables.lengths, ratio),
+                winch_speeds: cable_speeds.component_div(ratio),
+            };
+            Kinematics { cables, outputs }
+        })
+    }
+}

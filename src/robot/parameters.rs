@@ -1,0 +1,114 @@
+//! Validation of the robot model's parameters, with the names of the FMU
+//! interface in the errors.
+
+use crate::preset::{InertialParameters, RobotParameters, CABLES};
+
+/// A model parameter out of its range, named as in the FMU interface
+/// (1-based indices, e.g. `r[3]`, `chi_p[10]`).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{name} = {value} is invalid: {reason}")]
+pub struct InvalidParameter {
+    /// Parameter name as in the FMU interface.
+    pub name: String,
+    /// Offending value.
+    pub value: f64,
+    /// What is expected.
+    pub reason: &'static str,
+}
+
+impl InvalidParameter {
+    /// `name` = `value` is refused because it does not satisfy `reason`.
+    pub fn new(name: impl Into<String>, value: f64, reason: &'static str) -> Self {
+        Self {
+            name: name.into(),
+            value,
+            reason,
+        }
+    }
+}
+
+/// Checks the parts of a robot model that both plant and controller rely
+/// on: winch ratios, cable attach points, gravity and the width of the
+/// smooth Coulomb sign.
+pub fn validate_shared_parameters(model: &RobotParameters) -> Result<(), InvalidParameter> {
+    for i in 0..CABLES {
+        let r = model.winches.ratio[i];
+        if !(r.is_finite() && r > 0.0) {
+            return Err(InvalidParameter::new(
+                format!("r[{}]", i + 1),
+                r,
+                "must be > 0",
+            ));
+        }
+        for k in 0..3 {
+            let a = model.geometry.base_points[i][k];
+            if !a.is_finite() {
+                return Err(InvalidParameter::new(
+                    format!("base_point[{},{}]", i + 1, k + 1),
+                    a,
+                    "must be finite",
+                ));
+            }
+            let b = model.geometry.platform_points[i][k];
+            if !b.is_finite() {
+                return Err(InvalidParameter::new(
+                    format!("platform_point[{},{}]", i + 1, k + 1),
+                    b,
+                    "must be finite",
+                ));
+            }
+        }
+    }
+    for k in 0..3 {
+        if !model.gravity[k].is_finite() {
+            return Err(InvalidParameter::new(
+                format!("gravity[{}]", k + 1),
+                model.gravity[k],
+                "must be finite",
+            ));
+        }
+    }
+    if !(model.friction_speed.is_finite() && model.friction_speed > 0.0) {
+        return Err(InvalidParameter::new(
+            "friction_speed",
+            model.friction_speed,
+            "must be > 0",
+        ));
+    }
+    Ok(())
+}
+
+/// Checks inertial parameters chi_p = \[XX XY XZ YY YZ ZZ MX MY MZ M\]
+/// named `name` in the FMU interface: finite, a positive mass, and an
+/// inertia tensor about the centre of mass that is positive definite.
+pub fn validate_inertial(name: &str, p: &InertialParameters) -> Result<(), InvalidParameter> {
+    for (i, &v) in p.0.iter().enumerate() {
+        if !v.is_finite() {
+            return Err(InvalidParameter::new(
+                format!("{name}[{}]", i + 1),
+                v,
+                "must be finite",
+            ));
+        }
+    }
+    if p.mass() <= 0.0 {
+        return Err(InvalidParameter::new(
+            format!("{name}[10]"),
+            p.mass(),
+            "the mass M must be > 0",
+        ));
+    }
+    // The inertia about the centre of mass, I_p + M [S]x [S]x, must be positive definite.
+    let s = p.first_moment() / p.mass();
+    let sx = s.cross_matrix();
+    let about_com = p.inertia() + sx * sx * p.mass();
+    let min_eig = about_com.symmetric_eigen().eigenvalues.min();
+    if min_eig.is_nan() || min_eig <= 0.0 {
+        return Err(InvalidParameter::new(
+            format!("{name}[1..6]"),
+            min_eig,
+            "the inertia tensor about the centre of mass is not positive definite (smallest eigenvalue shown)",
+        ));
+    }
+    Ok(())
+}
