@@ -3,7 +3,7 @@
 use nalgebra::SVector;
 
 use super::embedded::{EmbeddedPair, Trial};
-use super::IntegrationError;
+use super::{IntegrationError, TaggedRhs};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -47,7 +47,7 @@ impl EmbeddedPair for DormandPrince {
 
     #[inline(always)]
     fn trial<const N: usize, E>(
-        rhs: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>,
+        rhs: &mut impl TaggedRhs<N, E>,
         t: f64,
         y: &SVector<f64, N>,
         k1: &SVector<f64, N>,

@@ -2,7 +2,7 @@
 
 use nalgebra::SVector;
 
-use super::{tag_time, IntegrationError, Integrator};
+use super::{tag_time, IntegrationError, Integrator, TaggedRhs};
 
 /// One tried step of an embedded pair.
 pub(super) struct Trial<const N: usize> {
@@ -27,7 +27,7 @@ pub(super) trait EmbeddedPair {
 
     /// One step of size `h` from (t, y) with k1 = f(t, y), landing at `t_new`.
     fn trial<const N: usize, E>(
-        rhs: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>,
+        rhs: &mut impl TaggedRhs<N, E>,
         t: f64,
         y: &SVector<f64, N>,
         k1: &SVector<f64, N>,
@@ -39,7 +39,6 @@ pub(super) trait EmbeddedPair {
 /// Integrates y' = f(t, y) from `t0` to `t1` with the pair `P` under the
 /// integrator's tolerance, starting from its step hint and leaving there
 /// the step proposed next; counts the steps in its statistics.
-#[inline(always)]
 pub(super) fn integrate_adaptive<P: EmbeddedPair, const N: usize, E, F>(
     f: F,
     t0: f64,

@@ -4,7 +4,7 @@
 use nalgebra::SVector;
 
 use super::embedded::{EmbeddedPair, Trial};
-use super::{tag_time, IntegrationError, Statistics};
+use super::{tag_time, IntegrationError, Statistics, TaggedRhs};
 
 /// Kutta's third-order method with the midpoint method as embedded
 /// second-order solution.
@@ -17,7 +17,7 @@ impl EmbeddedPair for Kutta32 {
 
     #[inline(always)]
     fn trial<const N: usize, E>(
-        rhs: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>,
+        rhs: &mut impl TaggedRhs<N, E>,
         t: f64,
         y: &SVector<f64, N>,
         k1: &SVector<f64, N>,
@@ -37,7 +37,7 @@ impl EmbeddedPair for Kutta32 {
 /// The second and third stages of Kutta's method from (t, y) with k1.
 #[inline(always)]
 fn kutta3_stages<const N: usize, E>(
-    rhs: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>,
+    rhs: &mut impl TaggedRhs<N, E>,
     t: f64,
     y: &SVector<f64, N>,
     k1: &SVector<f64, N>,

@@ -147,48 +147,32 @@ impl Integrator {
         F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
     {
         match self.solver {
-            Solver::DormandPrince => self.dormand_prince(f, t0, t1, y0, dy0),
+            Solver::DormandPrince => {
+                integrate_adaptive::<DormandPrince, N, E, F>(f, t0, t1, y0, dy0, self)
+            }
             Solver::Kutta3 { max_step } => {
                 integrate_fixed(f, t0, t1, y0, dy0, max_step, &mut self.statistics)
             }
-            Solver::Kutta32 => self.kutta32(f, t0, t1, y0, dy0),
+            Solver::Kutta32 => integrate_adaptive::<Kutta32, N, E, F>(f, t0, t1, y0, dy0, self),
         }
     }
+}
 
-    /// [`Solver::DormandPrince`].
-    fn dormand_prince<const N: usize, E, F>(
-        &mut self,
-        f: F,
-        t0: f64,
-        t1: f64,
-        y0: &SVector<f64, N>,
-        dy0: Option<&SVector<f64, N>>,
-    ) -> Result<SVector<f64, N>, IntegrationError<E>>
-    where
-        F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
-    {
-        integrate_adaptive::<DormandPrince, N, E, F>(f, t0, t1, y0, dy0, self)
-    }
+/// A right-hand side y' = f(t, y) whose errors carry the time of the
+/// evaluation (what the methods call, see [`tag_time`]).
+trait TaggedRhs<const N: usize, E>:
+    FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>
+{
+}
 
-    /// [`Solver::Kutta32`].
-    fn kutta32<const N: usize, E, F>(
-        &mut self,
-        f: F,
-        t0: f64,
-        t1: f64,
-        y0: &SVector<f64, N>,
-        dy0: Option<&SVector<f64, N>>,
-    ) -> Result<SVector<f64, N>, IntegrationError<E>>
-    where
-        F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
-    {
-        integrate_adaptive::<Kutta32, N, E, F>(f, t0, t1, y0, dy0, self)
-    }
+impl<const N: usize, E, F> TaggedRhs<N, E> for F where
+    F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>>
+{
 }
 
 /// The right-hand side with its errors tagged with the time of the evaluation.
 fn tag_time<const N: usize, E>(
     mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
-) -> impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, IntegrationError<E>> {
+) -> impl TaggedRhs<N, E> {
     move |t, y| f(t, y).map_err(|source| IntegrationError::RightHandSide { time: t, source })
 }
