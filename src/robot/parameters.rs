@@ -112,3 +112,73 @@ pub fn validate_inertial(name: &str, p: &InertialParameters) -> Result<(), Inval
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    //! Each refusal names the FMU parameter (1-based) and its value.
+    use super::*;
+    use crate::preset::cogiro_robot;
+
+    fn refused(result: Result<(), InvalidParameter>) -> (String, f64) {
+        let e = result.expect_err("must be refused");
+        (e.name, e.value)
+    }
+
+    #[test]
+    fn the_preset_passes_and_each_bad_value_is_named() {
+        let robot = cogiro_robot();
+        assert_eq!(validate_shared_parameters(&robot), Ok(()));
+        assert_eq!(validate_inertial("chi_p", &robot.platform), Ok(()));
+        assert_eq!(
+            validate_inertial("payload_chi_p", &robot.platform_with_payload),
+            Ok(())
+        );
+
+        let mut bad = robot.clone();
+        bad.winches.ratio[2] = 0.0;
+        assert_eq!(
+            refused(validate_shared_parameters(&bad)),
+            ("r[3]".into(), 0.0)
+        );
+        let mut bad = robot.clone();
+        bad.geometry.base_points[1][2] = f64::INFINITY;
+        assert_eq!(
+            refused(validate_shared_parameters(&bad)),
+            ("base_point[2,3]".into(), f64::INFINITY)
+        );
+        let mut bad = robot.clone();
+        bad.geometry.platform_points[7][0] = f64::NEG_INFINITY;
+        assert_eq!(
+            refused(validate_shared_parameters(&bad)),
+            ("platform_point[8,1]".into(), f64::NEG_INFINITY)
+        );
+        let mut bad = robot.clone();
+        bad.friction_speed = -0.05;
+        assert_eq!(
+            refused(validate_shared_parameters(&bad)),
+            ("friction_speed".into(), -0.05)
+        );
+        let mut bad = robot.clone();
+        bad.gravity[1] = f64::NAN;
+        assert!(validate_shared_parameters(&bad).is_err());
+
+        let mut p = robot.platform;
+        p.0[3] = f64::NAN;
+        let (name, value) = refused(validate_inertial("chi_p", &p));
+        assert_eq!(name, "chi_p[4]");
+        assert!(value.is_nan());
+        let mut p = robot.platform;
+        p.0[9] = -1.0;
+        assert_eq!(
+            refused(validate_inertial("payload_chi_p", &p)),
+            ("payload_chi_p[10]".into(), -1.0)
+        );
+        // XX = 0: the moment about x through the centre of mass,
+        // XX - M (S_y^2 + S_z^2) = -MY^2 / M, is negative.
+        let mut p = robot.platform;
+        p.0[0] = 0.0;
+        let (name, value) = refused(validate_inertial("chi_p", &p));
+        assert_eq!(name, "chi_p[1..6]");
+        assert!(value <= 0.0, "{value}");
+    }
+}
