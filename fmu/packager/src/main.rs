@@ -3,8 +3,9 @@
 //! ```text
 //! fmu-packager [--out DIR] [--no-build] [--workspace DIR] [--target-dir DIR]
 //!              [--target-cpu CPU | --no-cpu-dispatch] [--lib PATH] [--lib-v3 PATH]
-//!              [--xml PATH] [--doc PATH] MODEL_IDENTIFIER...
+//!              [--xml PATH] [--doc PATH] (MODEL_IDENTIFIER... | --all)
 //! ```
+//! `--all` packages every FMU of `<workspace>/fmu/fmus.txt`, in its order.
 //! For each identifier `<id>`: `cargo build --profile fmu -p <id>` (unless
 //! `--no-build`; the workspace's `fmu` profile is release with fat LTO), then
 //! `<out>/<id>.fmu` with
@@ -50,7 +51,7 @@ use zip::{CompressionMethod, ZipWriter};
 const USAGE: &str =
     "usage: fmu-packager [--out DIR] [--no-build] [--workspace DIR] [--target-dir DIR] \
 [--target-cpu CPU | --no-cpu-dispatch] [--lib PATH] [--lib-v3 PATH] [--xml PATH] [--doc PATH] \
-MODEL_IDENTIFIER...";
+(MODEL_IDENTIFIER... | --all)";
 
 // The CPU level of the sibling binary the portable one dispatches to (its
 // `-C target-cpu`) and its file name: from fmi2-export's dispatch, which
@@ -73,6 +74,8 @@ struct Args {
     lib_v3: Option<PathBuf>,
     xml: Option<PathBuf>,
     doc: Option<PathBuf>,
+    /// `--all`: the identifiers of fmu/fmus.txt.
+    all: bool,
     ids: Vec<String>,
 }
 
@@ -105,13 +108,20 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Args, String> {
             "--xml" => a.xml = Some(value("--xml")?),
             "--doc" => a.doc = Some(value("--doc")?),
             "--no-build" => a.no_build = true,
+            "--all" => a.all = true,
             "-h" | "--help" => return Err(USAGE.to_owned()),
             s if s.starts_with('-') => return Err(format!("unknown option {s}\n{USAGE}")),
             s => a.ids.push(s.to_owned()),
         }
     }
+    if a.all {
+        if !a.ids.is_empty() {
+            return Err("--all or model identifiers, not both".to_owned());
+        }
+        a.ids = fmu_packager::fmu_ids(&workspace_root(&a))?;
+    }
     if a.ids.is_empty() {
-        return Err(format!("no model identifier given\n{USAGE}"));
+        return Err(format!("no model identifier given (or --all)\n{USAGE}"));
     }
     if a.ids.len() > 1
         && (a.lib.is_some() || a.lib_v3.is_some() || a.xml.is_some() || a.doc.is_some())
@@ -491,6 +501,11 @@ mod tests {
             .unwrap_err()
             .contains("not a C identifier"));
         assert!(args(&["--out"]).unwrap_err().contains("needs a value"));
+        let all = args(&["--all"]).unwrap();
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        assert_eq!(all.ids, fmu_packager::fmu_ids(&root).unwrap());
+        assert!(all.ids.iter().any(|id| id == "cogiro_plant"));
+        assert!(args(&["--all", "a"]).unwrap_err().contains("not both"));
         let a = args(&["--target-cpu", "x86-64-v3", "a"]).unwrap();
         assert_eq!(a.target_cpu.as_deref(), Some("x86-64-v3"));
         assert!(args(&["--target-cpu", "x86-64 -C opt-level=0", "a"])
