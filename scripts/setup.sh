@@ -36,5 +36,5 @@ fi
 
 if [ "${1:-}" != "--no-fmus" ]; then
   echo "setup: building the FMUs into build/fmus (each model twice: portable and x86-64-v3)"
-  cargo run -q --release -p fmu-packager -- --out build/fmus cogiro_plant cogiro_controller
+  cargo run -q --release -p fmu-packager -- --out build/fmus --all   # the FMUs of fmu/fmus.txt
 fi

@@ -22,9 +22,13 @@ if ! command -v valgrind >/dev/null 2>&1; then
 fi
 fmus=${COGIRO_FMU_DIR:-$here/build/fmus}
 if [ -z "$bin" ]; then
-  if [ ! -f "$fmus/cogiro_plant.fmu" ] || [ ! -f "$fmus/cogiro_controller.fmu" ]; then
-    cargo run -q --release -p fmu-packager -- --out "$fmus" cogiro_plant cogiro_controller
-  fi
+  # Build the FMUs of fmu/fmus.txt if one is missing.
+  for id in $(sed 's/#.*//' "$here/fmu/fmus.txt"); do
+    if [ ! -f "$fmus/$id.fmu" ]; then
+      cargo run -q --release -p fmu-packager -- --out "$fmus" --all
+      break
+    fi
+  done
   cargo build -q --release -p fmu-robustness --example valgrind_loop
   bin=${CARGO_TARGET_DIR:-$here/target}/release/examples/valgrind_loop
 fi

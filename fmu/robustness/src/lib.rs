@@ -8,7 +8,8 @@
 //!
 //! The archives are built by `scripts/setup.sh` (the first step of
 //! `scripts/test.sh`) or by
-//! `cargo run --release -p fmu-packager -- --out build/fmus cogiro_plant cogiro_controller`.
+//! `cargo run --release -p fmu-packager -- --out build/fmus --all`; the FMUs
+//! are those of `fmu/fmus.txt` ([`Fmu::all`]).
 
 use std::collections::HashMap;
 use std::ffi::{c_char, c_int, c_void, CString};
@@ -23,7 +24,9 @@ use fmi::fmi2::schema::{Causality, ScalarVariableElement, Variability};
 use fmi::traits::FmiImport;
 use fmi2_test_logger::{fmi2_test_logger, Capture, Record};
 
+/// The FMU in the plant's role of the closed-loop tests (in `fmu/fmus.txt`).
 pub const PLANT: &str = "cogiro_plant";
+/// The FMU in the controller's role (in `fmu/fmus.txt`).
 pub const CONTROLLER: &str = "cogiro_controller";
 
 /// The workspace root (two levels above this crate).
@@ -34,63 +37,20 @@ pub fn workspace_root() -> PathBuf {
         .expect("workspace root")
 }
 
-/// `build/fmus/<id>.fmu`; panics with the build command when it is missing
-/// (the test command builds it first: these tests must not silently skip).
+/// The model identifiers of `fmu/fmus.txt`: the FMUs every test that
+/// holds for any FMU runs on.
+pub fn fmu_ids() -> Vec<String> {
+    fmu_packager::fmu_ids(&workspace_root()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// `build/fmus/<id>.fmu` (or under `COGIRO_FMU_DIR`); panics with the build
+/// command when it is missing, or stale under CI (the one check of
+/// `fmu_packager::require_built`): these tests must not silently skip.
 pub fn fmu_path(id: &str) -> PathBuf {
     let dir = std::env::var_os("COGIRO_FMU_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| workspace_root().join("build/fmus"));
-    let path = dir.join(format!("{id}.fmu"));
-    assert!(
-        path.exists(),
-        "{} is missing: build it with `cargo run -q --release -p fmu-packager -- --out build/fmus cogiro_plant cogiro_controller` (scripts/setup.sh does)",
-        path.display()
-    );
-    warn_if_stale(&path);
-    path
-}
-
-/// Warns (stderr) when a source file is newer than the archive.
-fn warn_if_stale(path: &Path) {
-    let Ok(built) = path.metadata().and_then(|m| m.modified()) else {
-        return;
-    };
-    let root = workspace_root();
-    let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
-    let mut stack: Vec<PathBuf> = [
-        "src",
-        "fmu/fmi2-export/src",
-        "fmu/cogiro_fmu_common/src",
-        "fmu/cogiro_plant/src",
-        "fmu/cogiro_controller/src",
-    ]
-    .iter()
-    .map(|d| root.join(d))
-    .collect();
-    while let Some(d) = stack.pop() {
-        let Ok(entries) = std::fs::read_dir(&d) else {
-            continue;
-        };
-        for e in entries.flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if let Ok(t) = e.metadata().and_then(|m| m.modified()) {
-                if newest.as_ref().is_none_or(|(n, _)| t > *n) {
-                    newest = Some((t, p));
-                }
-            }
-        }
-    }
-    if let Some((t, p)) = newest {
-        if t > built {
-            eprintln!(
-                "WARNING: {} is older than {}: rebuild the FMUs (scripts/setup.sh) or these tests check stale binaries",
-                path.display(),
-                p.display()
-            );
-        }
-    }
+    fmu_packager::require_built(&workspace_root(), &dir, id).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Type of a variable.
@@ -133,7 +93,7 @@ impl VarDesc {
 /// One loaded FMU: the importer (unpacked archive, parsed description) and
 /// the variables by name.
 pub struct Fmu {
-    pub id: &'static str,
+    pub id: String,
     pub import: Fmi2Import,
     pub vars: Vec<VarDesc>,
     pub guid: String,
@@ -142,7 +102,7 @@ pub struct Fmu {
 
 impl Fmu {
     /// Loads `build/fmus/<id>.fmu` with `fmi::import::from_path`.
-    pub fn load(id: &'static str) -> Fmu {
+    pub fn load(id: &str) -> Fmu {
         let import: Fmi2Import = fmi::import::from_path(fmu_path(id))
             .unwrap_or_else(|e| panic!("cannot import {id}: {e}"));
         Self::from_import(id, import)
@@ -156,7 +116,12 @@ impl Fmu {
         Self::load(CONTROLLER)
     }
 
-    pub fn from_import(id: &'static str, import: Fmi2Import) -> Fmu {
+    /// Every FMU of `fmu/fmus.txt`, loaded.
+    pub fn all() -> Vec<Fmu> {
+        fmu_ids().iter().map(|id| Self::load(id)).collect()
+    }
+
+    pub fn from_import(id: &str, import: Fmi2Import) -> Fmu {
         let md = import.model_description();
         let guid = md.guid.clone();
         let vars: Vec<VarDesc> = md
@@ -187,7 +152,7 @@ impl Fmu {
             .map(|(i, v)| (v.name.clone(), i))
             .collect();
         Fmu {
-            id,
+            id: id.to_owned(),
             import,
             vars,
             guid,
@@ -235,7 +200,7 @@ impl Fmu {
     /// the safe instances use: `dlopen` of one path is reference-counted).
     pub fn binding(&self) -> Fmi2Binding {
         self.import
-            .binding(self.id)
+            .binding(&self.id)
             .unwrap_or_else(|e| panic!("{}: cannot load the shared library: {e}", self.id))
     }
 

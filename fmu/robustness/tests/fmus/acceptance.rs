@@ -11,7 +11,7 @@ use crate::common::*;
 
 #[test]
 fn instantiation_through_the_importer() {
-    for fmu in [plant(), controller()] {
+    for fmu in Fmu::all() {
         let md = fmu.import.model_description();
         assert_eq!(md.fmi_version, "2.0");
         let cs = md.co_simulation.as_ref().expect("CoSimulation element");
@@ -27,7 +27,7 @@ fn instantiation_through_the_importer() {
 
 #[test]
 fn wrong_guid_is_refused() {
-    for fmu in [plant(), controller()] {
+    for fmu in Fmu::all() {
         // Through the importer: the same unpacked archive with a
         // modelDescription.xml whose GUID differs.
         let dir = tempfile::tempdir().unwrap();

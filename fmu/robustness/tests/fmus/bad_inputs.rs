@@ -19,7 +19,7 @@ fn output_bits(fmu: &Fmu, i: &RawInstance) -> Vec<u64> {
 /// variable); the outputs keep their values and stepping goes on.
 #[test]
 fn non_finite_inputs_are_refused_and_outputs_stay_valid() {
-    for fmu in [plant(), controller()] {
+    for fmu in Fmu::all() {
         let b = fmu.binding();
         let i = RawInstance::ready(&fmu, &b);
         assert!(i.do_step(0.0, 0.01).is_success());

@@ -61,7 +61,7 @@ fn both_fmus_run_their_x86_64_v3_build_on_this_cpu() {
         eprintln!("SKIP: {reason}");
         return;
     }
-    for fmu in [plant(), controller()] {
+    for fmu in Fmu::all() {
         let (_, sibling) = binaries(&fmu);
         assert!(
             sibling.is_file(),
