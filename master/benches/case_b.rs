@@ -16,7 +16,7 @@
 
 use std::time::Instant;
 
-use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
+use cogiro_cosim::cogiro::scenario::{self, Case, GainPreset, Scenario};
 use cogiro_cosim::VarRef;
 
 fn main() {

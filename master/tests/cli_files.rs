@@ -1,7 +1,7 @@
 //! The files `cosim case-a`/`case-b` leave: the rows stream to
 //! `<stem>.csv.part`, which becomes `<stem>.csv` at the end, or
 //! `<stem>-partial.csv` when an FMU stops the run; a run that fails before
-//! its first step leaves no file.
+//! its first step leaves no file; a Jacobi run has its own names.
 
 mod common;
 
@@ -88,4 +88,51 @@ fn a_run_that_fails_before_its_first_step_leaves_no_file() {
     assert!(!out.status.success(), "{stderr}");
     assert!(stderr.contains("max_step"), "{stderr}");
     assert_eq!(files_in(dir.path()), Vec::<String>::new());
+}
+
+/// `--coupling jacobi`: its own file names (a Gauss-Seidel run beside it
+/// keeps its own), the coupling named in the summaries, and the one-step lag
+/// in the pose: the first two points equal, the later ones not.
+#[test]
+fn a_jacobi_run_has_its_own_files_and_lags() {
+    let dir = tempfile::tempdir().unwrap();
+    for extra in [&[][..], &["--coupling", "jacobi"][..]] {
+        let mut args = vec!["case-b", "--stop", "0.05", "--csv-every", "1"];
+        args.extend_from_slice(extra);
+        let out = cosim(dir.path(), &args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    assert_eq!(
+        files_in(dir.path()),
+        [
+            "case-b-tuned-jacobi-summary.json",
+            "case-b-tuned-jacobi-summary.txt",
+            "case-b-tuned-jacobi.csv",
+            "case-b-tuned-summary.json",
+            "case-b-tuned-summary.txt",
+            "case-b-tuned.csv"
+        ]
+    );
+    let read = |name: &str| std::fs::read_to_string(dir.path().join(name)).unwrap();
+    assert!(read("case-b-tuned-jacobi-summary.txt").contains("jacobi coupling"));
+    assert!(read("case-b-tuned-jacobi-summary.json").contains("\"coupling\": \"jacobi\""));
+    assert!(!read("case-b-tuned-summary.json").contains("coupling"));
+    let pose1 = |name: &str| -> Vec<String> {
+        read(name)
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').nth(1).unwrap().to_owned())
+            .collect()
+    };
+    let (gs, jac) = (pose1("case-b-tuned.csv"), pose1("case-b-tuned-jacobi.csv"));
+    assert_eq!(gs.len(), 51);
+    assert_eq!(gs[..2], jac[..2]);
+    assert!(
+        gs[2..].iter().zip(&jac[2..]).all(|(a, b)| a != b),
+        "{gs:?}\n{jac:?}"
+    );
 }

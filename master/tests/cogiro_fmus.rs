@@ -1,19 +1,16 @@
-//! The default CoGiRo loop on the real FMUs; skipped with a message until
-//! `build/fmus/cogiro_{plant,controller}.fmu` exist.
+//! The default CoGiRo loop on the real FMUs (`build/fmus`, required).
 
 mod common;
 
-use cogiro_cosim::{cogiro_connections, System};
+use cogiro_cosim::{cogiro, System};
 
 #[test]
 fn default_loop_half_second_at_1ms() {
-    let Some((plant, controller)) = common::cogiro_fmus() else {
-        return;
-    };
+    let (plant, controller) = common::require_cogiro_fmus();
     let mut sys = System::new();
     sys.add_fmu("plant", &plant).unwrap();
     sys.add_fmu("controller", &controller).unwrap();
-    sys.add_connections(&cogiro_connections()).unwrap();
+    sys.add_connections(&cogiro::connections()).unwrap();
     assert_eq!(sys.connections().len(), 20);
     let levels = sys.exchange_levels().unwrap();
     assert!(

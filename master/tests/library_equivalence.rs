@@ -21,7 +21,7 @@ use cogiro::ode::Tolerance;
 use cogiro::plant::{PayloadSchedule, PlantConfig, Solver};
 use cogiro::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ControllerGains};
 use cogiro::trajectory::Trajectory;
-use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
+use cogiro_cosim::cogiro::scenario::{self, Case, GainPreset, Scenario};
 use cogiro_cosim::{Preset, System, VarRef};
 use nalgebra::Vector6;
 

@@ -3,11 +3,11 @@
 
 use std::collections::BTreeMap;
 
-use cogiro_cosim::connections::{array_elements, split_index};
+use cogiro_cosim::engine::connections::{array_elements, split_index};
+use cogiro_cosim::engine::schedule::{schedule, Feedthrough, Link};
 use cogiro_cosim::{
-    cogiro_connections, expand_connections, format_f64, parse_assignment, parse_connections,
-    schedule, ColumnStats, Connection, Error, Feedthrough, Link, Preset, Recorder, Value, VarKind,
-    VarRef,
+    cogiro, expand_connections, format_f64, parse_assignment, parse_connections, ColumnStats,
+    Connection, Error, Preset, Recorder, Value, VarKind, VarRef,
 };
 
 fn names(prefix: &str, n: usize) -> Vec<String> {
@@ -58,7 +58,7 @@ fn connection_parse_errors_have_line_numbers() {
 
 #[test]
 fn builtin_cogiro_loop_expands_to_20_connections() {
-    let c = expand_connections(&cogiro_connections(), &cogiro_vars()).unwrap();
+    let c = expand_connections(&cogiro::connections(), &cogiro_vars()).unwrap();
     assert_eq!(c.len(), 6 + 6 + 8);
     assert_eq!(c[0].to_string(), "plant.pose[1] -> controller.pose[1]");
     assert_eq!(

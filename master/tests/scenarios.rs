@@ -7,7 +7,7 @@
 
 mod common;
 
-use cogiro_cosim::scenario::{self, Case, GainPreset, RunResult, Scenario};
+use cogiro_cosim::cogiro::scenario::{self, Case, GainPreset, RunResult, Scenario};
 
 /// `case` with `preset` on the built FMUs, their logging off.
 fn scenario_of(case: Case, preset: GainPreset) -> Scenario {

@@ -1,8 +1,11 @@
 //! `Summary::from_recorder` and the online `SummaryBuilder` on hand-made
 //! series (no FMU needed).
 
-use cogiro_cosim::summary::{Point, SummaryBuilder, INPUTS, LIMIT_BAND, RECOVERY_THRESHOLD};
-use cogiro_cosim::{LoadChange, Recorder, RunInfo, Summary};
+use cogiro_cosim::cogiro::summary::{LoadChange, RunInfo, Summary};
+use cogiro_cosim::cogiro::summary::{
+    Point, SummaryBuilder, INPUTS, LIMIT_BAND, RECOVERY_THRESHOLD,
+};
+use cogiro_cosim::Recorder;
 
 fn columns() -> Vec<String> {
     let mut c: Vec<String> = (1..=6)
@@ -233,6 +236,7 @@ fn reference_summary(rec: &Recorder, info: &RunInfo) -> Summary {
     Summary {
         case: info.case.clone(),
         preset: info.preset.clone(),
+        coupling: None,
         step: info.step,
         start: info.start,
         stop: end,
@@ -321,6 +325,7 @@ fn online_builder_equals_whole_series_reference() {
             case: "case-b".into(),
             preset: "synthetic".into(),
             step: 0.01,
+            coupling: Default::default(),
             start: 0.0,
             stop,
             t_min: 10.0,

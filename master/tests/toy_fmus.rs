@@ -2,7 +2,7 @@
 
 mod common;
 
-use cogiro_cosim::{parse_connections, Error, Preset, System, Value, VarRef};
+use cogiro_cosim::{parse_connections, Coupling, Error, Preset, Recorder, System, Value, VarRef};
 
 fn toy_system() -> Option<(tempfile::TempDir, System)> {
     let (dir, plant, controller) = common::toy_pair()?;
@@ -274,11 +274,19 @@ fn recording_selection_interval_csv_and_reset() {
 /// The monitored values equal what `get` reads at every point, recorded or
 /// not; recorded columns taken from the exchange (pose) or the monitor
 /// (tension, slack_cables) equal the values read at the recorded points.
+/// With Jacobi too, where the exchange reads the controller's torque before
+/// it sets the pose the torque depends on (so it must be read again).
 #[test]
 fn monitor_every_point_and_recorded_copies() {
+    monitor_and_copies(Coupling::GaussSeidel);
+    monitor_and_copies(Coupling::Jacobi);
+}
+
+fn monitor_and_copies(coupling: Coupling) {
     let Some((_dir, mut sys)) = toy_system() else {
         return;
     };
+    sys.set_coupling(coupling).unwrap();
     sys.add_connections(&parse_connections(LOOP, "loop").unwrap())
         .unwrap();
     sys.monitor(&[
@@ -334,4 +342,119 @@ fn monitor_every_point_and_recorded_copies() {
     let rows: Vec<Vec<f64>> = sys.recorder().rows().map(<[f64]>::to_vec).collect();
     assert_eq!(rows.len(), 1 + 14 + 1);
     assert_eq!(rows, expected_rows);
+}
+
+/// One Jacobi run of the toy loop for `stop` s at 1 ms, every point recorded.
+fn jacobi_run(stop: f64) -> Option<(tempfile::TempDir, Recorder)> {
+    let (dir, mut sys) = toy_system()?;
+    sys.add_connections(&parse_connections(LOOP, "loop").unwrap())
+        .unwrap();
+    sys.set_coupling(Coupling::Jacobi).unwrap();
+    assert_eq!(
+        sys.exchange_levels().unwrap().len(),
+        1,
+        "one level: all reads, then all sets"
+    );
+    sys.run(stop, 1e-3, |_, _| Ok(())).unwrap();
+    sys.terminate().unwrap();
+    Some((dir, sys.take_recorder()))
+}
+
+/// Jacobi against a hand derivation of the scheme on the toy loop (explicit
+/// Euler plant x' = v, v' = a/m; PD controller u(x, v) = -(kp x + kd v)
+/// with direct feedthrough). After initialization the exchange has passed
+/// on u(x_0, v_0); then at each step both FMUs step with the inputs they
+/// hold, and the exchange reads the torque before it sets the new pose: the
+/// plant integrates a_0 = u(x_0, v_0) over the first step and
+/// a_k = u(x_{k-1}, v_{k-1}) over step k >= 1, one step behind
+/// Gauss-Seidel. Recorded after the exchange: the plant's tension (= the
+/// torque input it holds) is a_k, the controller's torque (its inputs now
+/// hold x_k) is u(x_k, v_k).
+#[test]
+fn jacobi_lags_one_step_as_derived_by_hand() {
+    let Some((_dir, rec)) = jacobi_run(0.5) else {
+        return;
+    };
+    assert_eq!(rec.len(), 501);
+    let (m, kp, kd, h) = (2.0, 40.0, 12.0, 1e-3);
+    let u = |x: [f64; 2], v: [f64; 2]| [-(kp * x[0] + kd * v[0]), -(kp * x[1] + kd * v[1])];
+    let (mut x, mut v) = ([0.5f64, -0.25], [0.0f64; 2]);
+    let mut held = u(x, v);
+    let col = |n: &str| rec.column(n).unwrap();
+    let (px, py, vx) = (
+        col("plant.pose[1]"),
+        col("plant.pose[2]"),
+        col("plant.velocity[1]"),
+    );
+    let (tq, ten) = (col("controller.torque[1]"), col("plant.tension[1]"));
+    for k in 0..rec.len() {
+        assert!(
+            (px[k] - x[0]).abs() < 1e-12,
+            "step {k}: {} vs {}",
+            px[k],
+            x[0]
+        );
+        assert!((py[k] - x[1]).abs() < 1e-12, "step {k}");
+        assert!((vx[k] - v[0]).abs() < 1e-12, "step {k}");
+        assert!((ten[k] - held[0]).abs() < 1e-12, "step {k}: applied torque");
+        assert!(
+            (tq[k] - u(x, v)[0]).abs() < 1e-12,
+            "step {k}: torque after the exchange"
+        );
+        let next_held = u(x, v);
+        for i in 0..2 {
+            let (xo, vo) = (x[i], v[i]);
+            x[i] = xo + h * vo;
+            v[i] = vo + h * held[i] / m;
+        }
+        held = next_held;
+    }
+}
+
+/// Jacobi and Gauss-Seidel agree while the lag has not reached the pose
+/// (x_1 and x_2 do not depend on the second torque), then differ.
+#[test]
+fn jacobi_differs_from_gauss_seidel_after_two_steps() {
+    let Some((_dir, jac)) = jacobi_run(0.05) else {
+        return;
+    };
+    let Some((_d, mut sys)) = toy_system() else {
+        return;
+    };
+    sys.add_connections(&parse_connections(LOOP, "loop").unwrap())
+        .unwrap();
+    sys.run(0.05, 1e-3, |_, _| Ok(())).unwrap();
+    let gs = sys.recorder();
+    let (pj, pg) = (
+        jac.column("plant.pose[1]").unwrap(),
+        gs.column("plant.pose[1]").unwrap(),
+    );
+    assert_eq!(pj[..3], pg[..3]);
+    assert!(pj[3..].iter().zip(&pg[3..]).all(|(a, b)| a != b));
+}
+
+/// Two Jacobi runs give the same series bit for bit.
+#[test]
+fn jacobi_is_deterministic() {
+    let (Some((_a, first)), Some((_b, second))) = (jacobi_run(0.3), jacobi_run(0.3)) else {
+        return;
+    };
+    assert_eq!(first.columns(), second.columns());
+    let bits = |r: &Recorder| -> Vec<u64> { r.rows().flatten().map(|x| x.to_bits()).collect() };
+    assert_eq!(bits(&first), bits(&second));
+}
+
+/// Jacobi needs no exchange order: a feedthrough cycle, refused by
+/// Gauss-Seidel, runs (each FMU sees the other's outputs one step late).
+#[test]
+fn jacobi_runs_an_algebraic_loop() {
+    let Some((_dir, mut sys)) = toy_system() else {
+        return;
+    };
+    let text = "plant.tension -> controller.pose\ncontroller.torque -> plant.torque\n";
+    sys.add_connections(&parse_connections(text, "loop").unwrap())
+        .unwrap();
+    sys.set_coupling(Coupling::Jacobi).unwrap();
+    sys.run(0.01, 1e-3, |_, _| Ok(())).unwrap();
+    assert_eq!(sys.recorder().len(), 11);
 }

@@ -11,12 +11,12 @@ use std::process::ExitCode;
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-use clap::{Parser, Subcommand};
 use super::scenario::{self, Case, GainPreset, Scenario};
 use crate::engine::{
     load_connections, parse_assignment, Coupling, Error, FmuOptions, Preset, StepInfo, System,
     VarRef,
 };
+use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 #[derive(Parser)]

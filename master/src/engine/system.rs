@@ -4,14 +4,13 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::fmi2::instance::Common;
 
-use super::connections::{array_elements, expand_connections, Connection, VarRef};
+use super::connections::{expand_connections, Connection, VarRef};
 use super::error::{Error, Result};
-use super::exchange::{self, At, Conn, Coupling, Plan};
+use super::exchange::{self, Conn, Coupling, Plan};
 use super::instance::{check, Batch, FmuOptions, Member};
 use super::model::{Causality, VariableInfo};
-use super::preset::{split_list, Preset};
 use super::recorder::{CsvStream, Recorder};
 use super::value::{Value, VarKind};
 
@@ -333,13 +332,12 @@ impl System {
             )?;
             for (v, value) in m.starts.clone() {
                 let vr = m.info.vars[v].value_reference;
-                m.set_value(vr, value, t0)
-                    .map_err(|e| Error::BadValue {
-                        instance: n.clone(),
-                        var: m.info.vars[v].name.clone(),
-                        value: value.to_string(),
-                        msg: e.to_string(),
-                    })?;
+                m.set_value(vr, value, t0).map_err(|e| Error::BadValue {
+                    instance: n.clone(),
+                    var: m.info.vars[v].name.clone(),
+                    value: value.to_string(),
+                    msg: e.to_string(),
+                })?;
             }
             check(
                 &n,

@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Compile `fixtures/toy_fmu.c` for `which` ("plant" or "controller") and zip it
-/// as `<dir>/toy_<which>.fmu`. `None` (with a message) when no C compiler works.
+/// as `<dir>/toy_<which>.fmu`. `None` (with a message) when no C compiler
+/// works, a failure under CI.
 pub fn build_toy(dir: &Path, which: &str) -> Option<PathBuf> {
     let fixtures = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures");
     let ident = format!("toy_{which}");
@@ -25,16 +26,19 @@ pub fn build_toy(dir: &Path, which: &str) -> Option<PathBuf> {
         .arg(fixtures.join("toy_fmu.c"))
         .arg("-lm")
         .output();
-    match out {
-        Ok(o) if o.status.success() => {}
-        Ok(o) => {
-            eprintln!("SKIP: cc failed: {}", String::from_utf8_lossy(&o.stderr));
-            return None;
-        }
-        Err(e) => {
-            eprintln!("SKIP: no C compiler (cc) to build the toy FMUs: {e}");
-            return None;
-        }
+    let failure = match out {
+        Ok(o) if o.status.success() => None,
+        Ok(o) => Some(format!("cc failed: {}", String::from_utf8_lossy(&o.stderr))),
+        Err(e) => Some(format!("no C compiler (cc) to build the toy FMUs: {e}")),
+    };
+    if let Some(why) = failure {
+        // Under CI a missing prerequisite fails: install gcc (scripts/setup.sh).
+        assert!(
+            !fmu_packager::under_ci(),
+            "{why} (install a C compiler: apt-get install gcc)"
+        );
+        eprintln!("SKIP: {why}");
+        return None;
     }
     let xml = std::fs::read(fixtures.join(format!("{ident}.xml"))).unwrap();
     let lib = std::fs::read(&so).unwrap();
@@ -60,83 +64,24 @@ pub fn toy_pair() -> Option<(tempfile::TempDir, PathBuf, PathBuf)> {
     Some((dir, plant, controller))
 }
 
-/// The real CoGiRo FMUs under `<workspace>/build/fmus`, if they were built.
-pub fn cogiro_fmus() -> Option<(PathBuf, PathBuf)> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let plant = root.join("build/fmus/cogiro_plant.fmu");
-    let controller = root.join("build/fmus/cogiro_controller.fmu");
-    if plant.exists() && controller.exists() {
-        Some((plant, controller))
-    } else {
-        eprintln!(
-            "SKIP: {} / {} not built yet (cargo run --release -p fmu-packager -- --out build/fmus cogiro_plant cogiro_controller)",
-            plant.display(),
-            controller.display()
-        );
-        None
-    }
-}
-
-/// Newest modification time of the files under `dir` (recursively).
-fn newest_mtime(dir: &Path) -> Option<std::time::SystemTime> {
-    let mut newest = None;
-    for entry in std::fs::read_dir(dir).ok()?.flatten() {
-        let path = entry.path();
-        let t = if path.is_dir() {
-            newest_mtime(&path)
-        } else {
-            entry.metadata().ok().and_then(|m| m.modified().ok())
-        };
-        if let Some(t) = t {
-            newest = Some(newest.map_or(t, |n: std::time::SystemTime| n.max(t)));
-        }
-    }
-    newest
-}
-
-/// The real CoGiRo FMUs under `<workspace>/build/fmus`, required: panics with
-/// the command to build them when they are missing (`scripts/setup.sh`, run by
-/// `scripts/test.sh`, builds them). When they are older than their sources
-/// (`src/`, `fmu/*/src/` of the crates they are built from) a warning is
-/// printed, or, with `COGIRO_REQUIRE_FRESH_FMUS=1`, the test fails.
+/// The real CoGiRo FMUs (plant, controller) under `<workspace>/build/fmus`,
+/// required: panics with the command to build them when they are missing,
+/// or older than their sources under CI (`fmu_packager::require_built`, the
+/// one check of the project; elsewhere a warning). `scripts/setup.sh`, run
+/// by `scripts/test.sh`, builds them.
 pub fn require_cogiro_fmus() -> (PathBuf, PathBuf) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let plant = root.join("build/fmus/cogiro_plant.fmu");
-    let controller = root.join("build/fmus/cogiro_controller.fmu");
-    let build = "cargo run -q --release -p fmu-packager -- --out build/fmus cogiro_plant cogiro_controller (or scripts/setup.sh)";
-    for f in [&plant, &controller] {
+    let dir = root.join("build/fmus");
+    let ids = fmu_packager::fmu_ids(&root).unwrap_or_else(|e| panic!("{e}"));
+    let built = |id: &str| {
         assert!(
-            f.exists(),
-            "{} is missing: these tests run the FMUs, build them first with: {build}",
-            f.display()
+            ids.iter().any(|i| i == id),
+            "{id} is not in {}",
+            fmu_packager::FMU_LIST
         );
-    }
-    let sources = [
-        "src",
-        "fmu/cogiro_plant/src",
-        "fmu/cogiro_controller/src",
-        "fmu/cogiro_fmu_common/src",
-        "fmu/fmi2-export/src",
-    ];
-    let newest_source = sources
-        .iter()
-        .filter_map(|d| newest_mtime(&root.join(d)))
-        .max();
-    let require_fresh = std::env::var_os("COGIRO_REQUIRE_FRESH_FMUS").is_some_and(|v| v == "1");
-    for f in [&plant, &controller] {
-        let built = std::fs::metadata(f).and_then(|m| m.modified()).ok();
-        if let (Some(src), Some(built)) = (newest_source, built) {
-            if src > built {
-                let msg = format!(
-                    "{} is older than its sources: rebuild it with: {build}",
-                    f.display()
-                );
-                assert!(!require_fresh, "{msg}");
-                eprintln!("WARNING: {msg}");
-            }
-        }
-    }
-    (plant, controller)
+        fmu_packager::require_built(&root, &dir, id).unwrap_or_else(|e| panic!("{e}"))
+    };
+    (built("cogiro_plant"), built("cogiro_controller"))
 }
 
 /// A summary's JSON without its wall-clock fields (`wall_time_s`,
