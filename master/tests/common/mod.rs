@@ -70,7 +70,10 @@ pub fn toy_pair() -> Option<(tempfile::TempDir, PathBuf, PathBuf)> {
 /// one check of the project; elsewhere a warning). `scripts/setup.sh`, run
 /// by `scripts/test.sh`, builds them.
 pub fn require_cogiro_fmus() -> (PathBuf, PathBuf) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .canonicalize()
+        .expect("the workspace root");
     let dir = root.join("build/fmus");
     let ids = fmu_packager::fmu_ids(&root).unwrap_or_else(|e| panic!("{e}"));
     let built = |id: &str| {
