@@ -6,7 +6,7 @@
 //! - [`instance`]: loading and instantiating one FMU, its calls;
 //! - [`model`]: what the engine reads from a model description;
 //! - [`connections`], [`preset`]: the connection-list and start-value files;
-//! - [`schedule`], [`exchange`]: the exchange order and plan of a coupling;
+//! - [`schedule`](mod@schedule), [`exchange`]: the exchange order and plan of a coupling;
 //! - [`system`], [`start`], [`record`]: the [`System`] that runs it all;
 //! - [`recorder`]: the recorded series and their CSV.
 
