@@ -5,11 +5,11 @@
 //! feedthrough from input `a.v` (ModelStructure/Outputs `dependencies`): `a.v` must
 //! be set before `a.y` is read. Links are grouped into levels: level 0 holds the
 //! links whose source depends on no connected input (outputs without feedthrough,
-//! e.g. the plant's pose), level n+1 the links that depend on links of level <= n.
+//! e.g. a state), level n+1 the links that depend on links of level <= n.
 //! A cycle in this relation is an algebraic loop and is refused.
 
-use crate::connections::VarRef;
-use crate::error::{Error, Result};
+use super::connections::VarRef;
+use super::error::{Error, Result};
 
 /// Which inputs of its own instance an output depends on directly.
 #[derive(Clone, Debug, PartialEq, Eq)]

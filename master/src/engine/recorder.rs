@@ -4,7 +4,7 @@ use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
-use crate::error::{Error, Result};
+use super::error::{Error, Result};
 
 /// Row-major store of recorded samples; column 0 is `time`.
 #[derive(Clone, Debug, Default)]
@@ -133,7 +133,7 @@ impl Recorder {
         self.columns.iter().position(|c| c == name)
     }
 
-    /// One column as a vector, e.g. `column("plant.pose[1]")`.
+    /// One column as a vector, e.g. `column("a.y[1]")`.
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
         let j = self.column_index(name)?;
         Some(self.rows().map(|r| r[j]).collect())
@@ -288,7 +288,7 @@ mod tests {
             [1e-3, 1e17, f64::INFINITY, -0.0],
         ];
         let mut recorder = Recorder::new(columns[1..].iter().cloned());
-        let path = std::env::temp_dir().join(format!("cogiro-stream-{}.csv", std::process::id()));
+        let path = std::env::temp_dir().join(format!("cosim-stream-{}.csv", std::process::id()));
         let mut stream = CsvStream::create(&path, recorder.columns()).unwrap();
         for row in &rows {
             recorder.push_row(row);

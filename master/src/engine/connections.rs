@@ -1,10 +1,10 @@
-//! Connection lists: `plant.pose[1] -> controller.pose[1]`, one per line.
+//! Connection lists: `a.y[1] -> b.u[1]`, one per line.
 //!
 //! Format:
 //! * one connection per line, `FROM -> TO`, each side `instance.variable`;
 //! * everything after `#` is a comment, blank lines are ignored;
-//! * array shorthand: `plant.pose -> controller.pose` connects every element
-//!   `pose[i]` of the left side to the element of the same rank on the right
+//! * array shorthand: `a.y -> b.u` connects every element
+//!   `y[i]` of the left side to the element of the same rank on the right
 //!   side (elements sorted by index); the two arrays must have the same size.
 //!
 //! The instance name is everything before the first `.`; the variable name is the
@@ -14,10 +14,7 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::path::Path;
 
-use crate::error::{Error, Result};
-
-/// The built-in CoGiRo loop (also shipped as `master/connections/cogiro.txt`).
-pub const COGIRO_CONNECTIONS: &str = include_str!("../connections/cogiro.txt");
+use super::error::{Error, Result};
 
 /// A variable of an instance: `instance.var`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -106,12 +103,6 @@ pub fn load_connections(path: impl AsRef<Path>) -> Result<Vec<Connection>> {
     let path = path.as_ref();
     let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
     parse_connections(&text, &path.display().to_string())
-}
-
-/// The built-in CoGiRo loop (array form, before expansion).
-pub fn cogiro_connections() -> Vec<Connection> {
-    parse_connections(COGIRO_CONNECTIONS, "connections/cogiro.txt")
-        .expect("built-in connection list parses")
 }
 
 pub(crate) fn strip_comment(line: &str) -> &str {

@@ -1,7 +1,7 @@
 //! Preset files: start values, one `name = value` per line.
 //!
 //! ```text
-//! # controller gains
+//! # gains of a controller
 //! K1[3] = 250
 //! use_adaptation = true
 //! mode = 2
@@ -10,12 +10,12 @@
 //! ```
 //!
 //! The text after `=` is kept as written and parsed with the variable's declared
-//! type when the preset is applied to an instance ([`crate::System::apply_preset`]).
+//! type when the preset is applied to an instance ([`super::System::apply_preset`]).
 
 use std::path::Path;
 
-use crate::connections::strip_comment;
-use crate::error::{Error, Result};
+use super::connections::strip_comment;
+use super::error::{Error, Result};
 
 /// One `name = value` line.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -99,10 +99,10 @@ pub fn split_list(text: &str) -> Option<Vec<&str>> {
 }
 
 /// Parse a `--set` argument `instance.var=value`.
-pub fn parse_assignment(arg: &str) -> Result<(crate::VarRef, String)> {
+pub fn parse_assignment(arg: &str) -> Result<(super::connections::VarRef, String)> {
     let bad = || Error::InvalidArgument(format!("expected instance.var=value, got '{arg}'"));
     let (lhs, value) = arg.split_once('=').ok_or_else(bad)?;
-    let target = crate::VarRef::parse(lhs).ok_or_else(bad)?;
+    let target = super::connections::VarRef::parse(lhs).ok_or_else(bad)?;
     let value = value.trim();
     if value.is_empty() {
         return Err(bad());
