@@ -143,3 +143,14 @@ def test_jacobi_starts_as_gauss_seidel_then_lags(fmus):
     assert np.array_equal(gs.data[0], jac.data[0])  # the row at t0, torque included
     assert np.array_equal(gs.data[1, :7], jac.data[1, :7])  # the pose at t1
     assert not np.array_equal(gs.data[2], jac.data[2])
+
+
+def test_jacobi_matches_rust_bit_for_bit(fmus, tmp_path):
+    """Both masters implement the same Jacobi scheme (master/README.md, "Coupling"):
+    every recorded output equal to the last bit over 10 s of Case B, not just close."""
+    rs = read_csv(run_rust(tmp_path / "rust.csv", "b", "tuned", 10.0, coupling="jacobi"))
+    py = run_closed_loop(*fmus, case="b", preset="tuned", step=1e-3, stop=10.0,
+                         coupling="jacobi")
+    pose, anything = _compare(py, rs)
+    print(f"\nCase B tuned, Jacobi, 10 s: max |py - rust| = {anything:.3e} over every output")
+    assert anything == 0.0
