@@ -12,8 +12,10 @@
 //! beyond x86-64 and never refuses.
 //!
 //! The same table tells the run-time dispatch of a portable binary
-//! ([`crate::dispatch`]) whether the running CPU can execute the x86-64-v3
-//! build ([`lacking_for_level`]).
+//! ([`crate::dispatch`], compiled on x86-64 Linux only) whether the running
+//! CPU can execute the x86-64-v3 build ([`lacking_for_level`]). On other
+//! architectures (the ARM Linux build) the table is empty: nothing to check
+//! or refuse; a Windows x86-64 build checks as on Linux but never dispatches.
 
 /// One feature above the x86-64 baseline.
 struct Feature {
@@ -28,6 +30,7 @@ struct Feature {
     detected: fn() -> bool,
 }
 
+#[cfg(target_arch = "x86_64")]
 macro_rules! features {
     ($($level:literal: $($name:tt),+;)*) => {
         [$($(Feature {
@@ -72,8 +75,16 @@ fn missing(features: &[Feature]) -> Vec<&'static str> {
 /// The features of the x86-64 levels up to `level` that the running CPU
 /// lacks (empty: it can run a build for that level). On another
 /// architecture every feature is lacking: the list names the level.
-/// (Unused where the dispatch is compiled out.)
-#[cfg_attr(target_feature = "avx2", allow(dead_code))]
+/// (Unused where the dispatch is compiled out: in a binary built for AVX2,
+/// and off x86-64 Linux.)
+#[cfg_attr(
+    not(all(
+        target_os = "linux",
+        target_arch = "x86_64",
+        not(target_feature = "avx2")
+    )),
+    allow(dead_code)
+)]
 pub fn lacking_for_level(level: u8) -> Vec<&'static str> {
     if cfg!(target_arch = "x86_64") {
         lacking(&level_features(), level)
@@ -82,7 +93,14 @@ pub fn lacking_for_level(level: u8) -> Vec<&'static str> {
     }
 }
 
-#[cfg_attr(target_feature = "avx2", allow(dead_code))]
+#[cfg_attr(
+    not(all(
+        target_os = "linux",
+        target_arch = "x86_64",
+        not(target_feature = "avx2")
+    )),
+    allow(dead_code)
+)]
 fn lacking(features: &[Feature], level: u8) -> Vec<&'static str> {
     features
         .iter()

@@ -26,8 +26,14 @@
 //!
 //! In a binary compiled for AVX2 (the sibling itself, or a `fmu-packager
 //! --target-cpu x86-64-v3` FMU) the decision is compiled out: it never
-//! forwards, so the sibling cannot forward back. The same holds off
-//! x86-64 Linux.
+//! forwards, so the sibling cannot forward back.
+//!
+//! **x86-64 Linux only.** Everywhere else (the `win64` and ARM Linux
+//! binaries of `fmu-packager --platforms`) the decision is compiled out the
+//! same way (`cfg`): the FMU carries one binary for that platform, built for
+//! its baseline CPU, which runs its own code; [`sibling`] is always None.
+//! (`own_library_path`, for the instantiate log, uses `dladdr`: on Windows
+//! the log says "path unknown".)
 
 use std::ffi::{CStr, OsStr};
 use std::fmt;
