@@ -7,3 +7,4 @@ cd "$here"
 scripts/setup.sh
 cargo test --workspace --release
 .venv/bin/python -m pytest -q scripts/tests
+scripts/cross.sh

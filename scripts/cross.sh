@@ -1,0 +1,146 @@
+#!/usr/bin/env bash
+# The FMUs for Windows and ARM Linux, built and tried as their users would.
+#
+# 1. Installs (apt-get, idempotent) Debian's Rust 1.96 (rustc-web, cargo-web,
+#    rust-web-src: std's source for -Zbuild-std; rustup cannot add targets
+#    here), the MinGW-w64 and aarch64 GNU toolchains, wine and qemu-user.
+# 2. Builds every FMU of fmu/fmus.txt for x86_64-win7-windows-gnu and
+#    aarch64-unknown-linux-gnu with Debian's cargo (RUSTC_BOOTSTRAP=1,
+#    -Zbuild-std=std,panic_abort) into target/cross; rustup's cargo, first on
+#    PATH, is kept out of these builds.
+# 3. Packages them with fmu-packager:
+#    build/fmus-all/<id>.fmu      linux64 (x86-64, with its x86-64-v3 sibling),
+#                                 win64, aarch64-linux (the FMI 3.0 folder name)
+#    build/fmus-aarch64/<id>.fmu  the ARM binary in binaries/linux64: the folder
+#                                 FMI 2.0 importers on ARM Linux load (fmpy,
+#                                 the FMI Library), so one FMU cannot hold both
+#                                 x86-64 and ARM Linux binaries for them.
+# 4. Tests (unless --no-test): tests/cross/cross_master.c, a C master built for
+#    each platform (host cc, MinGW gcc, aarch64-linux-gnu-gcc), runs the closed
+#    loop of both FMUs for 1 s at 1 ms natively from build/fmus-all (linux64),
+#    under wine from build/fmus-all (win64) and under qemu-aarch64 from
+#    build/fmus-aarch64 (linux64); each trajectory must equal the native one
+#    bit for bit (tests/cross/compare.awk; it prints the largest difference
+#    otherwise and fails beyond 1e-9 m). Then `fmpy validate` on the FMUs.
+#
+# Usage: scripts/cross.sh [--no-test]
+# Under CI (CI=true) a tool that is missing after the install fails the run;
+# elsewhere the script says what to install and stops with status 0.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+test_them=1
+case "${1:-}" in
+  "") ;;
+  --no-test) test_them=0 ;;
+  *) echo "usage: scripts/cross.sh [--no-test]" >&2; exit 2 ;;
+esac
+
+# --- 1. tools -----------------------------------------------------------------
+# Debian package: a file it installs that the build or the test runs.
+tools=(
+  "rustc-web:/usr/bin/rustc" "cargo-web:/usr/bin/cargo"
+  "rust-web-src:/usr/lib/rustlib/src/rust/library/Cargo.lock"
+  "gcc-mingw-w64-x86-64:/usr/bin/x86_64-w64-mingw32-gcc"
+  "gcc-aarch64-linux-gnu:/usr/bin/aarch64-linux-gnu-gcc"
+  "libc6-dev-arm64-cross:/usr/aarch64-linux-gnu/lib/libc.so"
+  "wine64:/usr/lib/wine/wine64" "wine:/usr/bin/wine"
+  "qemu-user:/usr/bin/qemu-aarch64"
+)
+missing() {
+  for t in "${tools[@]}"; do [ -e "${t#*:}" ] || echo "${t%%:*}"; done
+}
+need=($(missing))
+if [ ${#need[@]} -gt 0 ]; then
+  if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
+  echo "cross: installing ${need[*]}"
+  if ! { $sudo apt-get update -qq &&
+         DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+           "${need[@]}" >/dev/null; }; then
+    echo "cross: apt-get install ${need[*]} failed" >&2
+  fi
+  need=($(missing))
+fi
+if [ ${#need[@]} -gt 0 ]; then
+  echo "cross: missing Debian packages: ${need[*]} (apt-get install ${need[*]})" >&2
+  if [ "${CI:-}" = true ]; then exit 1; fi
+  echo "cross: skipped (not under CI)" >&2
+  exit 0
+fi
+
+mapfile -t ids < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' fmu/fmus.txt | grep -v '^$')
+target="${CARGO_TARGET_DIR:-$here/target}"
+cross_target="$target/cross"
+rust_targets=(x86_64-win7-windows-gnu aarch64-unknown-linux-gnu)
+
+# --- 2. cross builds ----------------------------------------------------------
+packages=()
+for id in "${ids[@]}"; do packages+=(-p "$id"); done
+for rust_target in "${rust_targets[@]}"; do
+  echo "cross: building ${ids[*]} for $rust_target (Debian's cargo, -Zbuild-std)"
+  # Only Debian's toolchain on PATH; the caller's flags are left out.
+  env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS -u CARGO_BUILD_TARGET -u RUSTC_WRAPPER \
+    PATH=/usr/bin:/bin RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BOOTSTRAP=1 \
+    CARGO_TARGET_DIR="$cross_target" \
+    CARGO_TARGET_X86_64_WIN7_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+    CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc \
+    /usr/bin/cargo build --quiet --profile fmu -Zbuild-std=std,panic_abort \
+      --target "$rust_target" "${packages[@]}"
+done
+
+# --- 3. packaging -------------------------------------------------------------
+packager=(cargo run -q --release -p fmu-packager -- --cross-target-dir "$cross_target")
+"${packager[@]}" --platforms all --out build/fmus-all "${ids[@]}"
+"${packager[@]}" --platforms linux64-aarch64 --no-build --out build/fmus-aarch64 "${ids[@]}"
+
+[ "$test_them" = 1 ] || exit 0
+
+# --- 4. closed loops on each platform ----------------------------------------
+work="$here/build/cross-test"
+rm -rf "$work/fmus"
+mkdir -p "$work"
+for edition in all aarch64; do
+  for id in "${ids[@]}"; do
+    mkdir -p "$work/fmus/$edition/$id"
+    (cd "$work/fmus/$edition/$id" && unzip -q "$here/build/fmus-$edition/$id.fmu")
+  done
+done
+# Both editions carry the same ARM build.
+for id in "${ids[@]}"; do
+  cmp "$work/fmus/all/$id/binaries/aarch64-linux/$id.so" \
+      "$work/fmus/aarch64/$id/binaries/linux64/$id.so"
+done
+master=tests/cross/cross_master.c
+flags=(-std=c99 -O2 -Wall -Wextra -Werror)
+cc "${flags[@]}" -o "$work/master-linux64" "$master" -ldl
+x86_64-w64-mingw32-gcc "${flags[@]}" -o "$work/master-win64.exe" "$master"
+aarch64-linux-gnu-gcc "${flags[@]}" -o "$work/master-aarch64" "$master" -ldl
+
+step=1e-3 stop=1
+all="$work/fmus/all" arm="$work/fmus/aarch64"
+"$work/master-linux64" "$all/cogiro_plant" "$all/cogiro_controller" linux64 $step $stop \
+  "$work/linux64.csv"
+echo "cross: linux64 closed loop ($(($(wc -l <"$work/linux64.csv") - 1)) points)"
+
+# wine: its own prefix in build/, no Mono/Gecko install prompts, Windows paths.
+export WINEPREFIX="$work/wine-prefix" WINEDEBUG=-all WINEDLLOVERRIDES="mscoree,mshtml="
+win() { winepath -w "$1" 2>/dev/null; }
+wine "$work/master-win64.exe" "$(win "$all/cogiro_plant")" "$(win "$all/cogiro_controller")" \
+  win64 $step $stop "$(win "$work/win64.csv")"
+qemu-aarch64 -L /usr/aarch64-linux-gnu "$work/master-aarch64" \
+  "$arm/cogiro_plant" "$arm/cogiro_controller" linux64 $step $stop "$work/aarch64.csv"
+
+for platform in win64 aarch64; do
+  awk -F, -v name="$platform" -v tolerance=1e-9 -f tests/cross/compare.awk \
+    "$work/linux64.csv" "$work/$platform.csv"
+done
+
+if [ -x .venv/bin/fmpy ]; then
+  for fmu in build/fmus-all/*.fmu build/fmus-aarch64/*.fmu; do
+    report=$(.venv/bin/fmpy validate "$fmu" 2>&1) || { echo "$report" >&2; exit 1; }
+    echo "cross: fmpy validate $fmu: ${report:-clean}"
+  done
+elif [ "${CI:-}" = true ]; then
+  echo "cross: .venv/bin/fmpy missing (run scripts/setup.sh)" >&2
+  exit 1
+fi
