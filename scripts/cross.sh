@@ -19,9 +19,10 @@
 #    each platform (host cc, MinGW gcc, aarch64-linux-gnu-gcc), runs the closed
 #    loop of both FMUs for 1 s at 1 ms natively from build/fmus-all (linux64),
 #    under wine from build/fmus-all (win64) and under qemu-aarch64 from
-#    build/fmus-aarch64 (linux64); each trajectory must equal the native one
-#    bit for bit (tests/cross/compare.awk; it prints the largest difference
-#    otherwise and fails beyond 1e-9 m). Then `fmpy validate` on the FMUs.
+#    build/fmus-aarch64 (linux64); each trajectory is compared with the
+#    native one, and the native one with the Rust master's
+#    (tests/cross/compare.awk: "bit for bit", else the largest differences;
+#    it fails beyond 1e-9 m in the pose). Then `fmpy validate` on the FMUs.
 #
 # Usage: scripts/cross.sh [--no-test]
 # Under CI (CI=true) a tool that is missing after the install fails the run;
@@ -86,6 +87,7 @@ for rust_target in "${rust_targets[@]}"; do
     CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc \
     /usr/bin/cargo build --quiet --profile fmu -Zbuild-std=std,panic_abort \
       --target "$rust_target" "${packages[@]}"
+  echo "cross: $rust_target done after ${SECONDS} s"
 done
 
 # --- 3. packaging -------------------------------------------------------------
@@ -130,11 +132,21 @@ wine "$work/master-win64.exe" "$(win "$all/cogiro_plant")" "$(win "$all/cogiro_c
 qemu-aarch64 -L /usr/aarch64-linux-gnu "$work/master-aarch64" \
   "$arm/cogiro_plant" "$arm/cogiro_controller" linux64 $step $stop "$work/aarch64.csv"
 
+# The C master against the project's Rust master (same columns), then each
+# platform against the native run.
+cargo run -q --release -p cogiro-cosim --bin cosim -- run -q --no-fmu-logging \
+  --plant build/fmus-all/cogiro_plant.fmu --controller build/fmus-all/cogiro_controller.fmu \
+  --step $step --stop $stop --record plant.pose --record plant.velocity \
+  --record controller.torque --csv "$work/rust-master.csv" >/dev/null
+compare() {
+  awk -F, -v name="$1" -v reference="$2" -v tolerance=1e-9 -f tests/cross/compare.awk "$3" "$4"
+}
+compare "linux64 C master" "Rust master" "$work/rust-master.csv" "$work/linux64.csv"
 for platform in win64 aarch64; do
-  awk -F, -v name="$platform" -v tolerance=1e-9 -f tests/cross/compare.awk \
-    "$work/linux64.csv" "$work/$platform.csv"
+  compare "$platform" "native linux64 run" "$work/linux64.csv" "$work/$platform.csv"
 done
 
+echo "cross: tested after ${SECONDS} s"
 if [ -x .venv/bin/fmpy ]; then
   for fmu in build/fmus-all/*.fmu build/fmus-aarch64/*.fmu; do
     report=$(.venv/bin/fmpy validate "$fmu" 2>&1) || { echo "$report" >&2; exit 1; }

@@ -5,7 +5,8 @@
  * LoadLibrary / dlopen, couples them as the project's master does
  * (master/README.md, "Coupling scheme": at each t_k the plant's pose and
  * velocity go to the controller, then the controller's torque to the plant,
- * then both step from t_k) and writes the trajectory.
+ * then both step from t_k; t_k = k h, as the Rust master counts time) and
+ * writes the trajectory.
  *
  *   cross_master PLANT_DIR CONTROLLER_DIR PLATFORM STEP STOP OUT.csv
  *
@@ -241,9 +242,12 @@ int main(int argc, char **argv) {
     start(&plant, argv[1], stop);
     start(&controller, argv[2], stop);
     fmi2Real state[2 * N_POSE], torque[N_TORQUE];
+    /* Time as the Rust master keeps it (master/README.md): t_k = k h, and
+     * each step goes from t_k to t_{k+1}, of size t_{k+1} - t_k (which
+     * differs from h in the last bits at some k). */
     long steps = (long)(stop / h + 0.5);
     for (long k = 0;; k++) {
-        double t = (double)k * h;
+        double t = (double)k * h, t_next = (double)(k + 1) * h;
         /* Gauss-Seidel exchange at t_k: the plant has no feedthrough, the
          * controller's torque depends on the pose it has just been given. */
         check(plant.get_real(plant.c, plant_pose, 2 * N_POSE, state), &plant, "fmi2GetReal", t);
@@ -257,8 +261,8 @@ int main(int argc, char **argv) {
         for (int i = 0; i < N_TORQUE; i++) fprintf(out, ",%.17g", torque[i]);
         fputc('\n', out);
         if (k == steps) break;
-        check(plant.do_step(plant.c, t, h, 1), &plant, "fmi2DoStep", t);
-        check(controller.do_step(controller.c, t, h, 1), &controller, "fmi2DoStep", t);
+        check(plant.do_step(plant.c, t, t_next - t, 1), &plant, "fmi2DoStep", t);
+        check(controller.do_step(controller.c, t, t_next - t, 1), &controller, "fmi2DoStep", t);
     }
     if (fclose(out) != 0) die("cannot finish", argv[6]);
     Fmu *both[2] = {&plant, &controller};
