@@ -76,7 +76,8 @@ fn missing(features: &[Feature]) -> Vec<&'static str> {
 /// lacks (empty: it can run a build for that level). On another
 /// architecture every feature is lacking: the list names the level.
 /// (Unused where the dispatch is compiled out: in a binary built for AVX2,
-/// and off x86-64 Linux.)
+/// and off x86-64 Linux; the condition of lib.rs. An allowed dead function
+/// keeps what it calls alive.)
 #[cfg_attr(
     not(all(
         target_os = "linux",
@@ -93,14 +94,6 @@ pub fn lacking_for_level(level: u8) -> Vec<&'static str> {
     }
 }
 
-#[cfg_attr(
-    not(all(
-        target_os = "linux",
-        target_arch = "x86_64",
-        not(target_feature = "avx2")
-    )),
-    allow(dead_code)
-)]
 fn lacking(features: &[Feature], level: u8) -> Vec<&'static str> {
     features
         .iter()
