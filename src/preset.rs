@@ -1,11 +1,22 @@
-//! The CoGiRo preset: every number of the paper's Tables 1-6 in one home.
+//! The CoGiRo preset: every number of the paper's Tables 1-6 and every
+//! default of the plant and the controller, in one home.
 //!
-//! Nothing else in the project writes these values down again: the FMUs take
-//! their start values from here and the generated modelDescription.xml files
-//! carry them to the outside world.
+//! [`plant_config`] and [`controller_config`] are the defaults whole: the
+//! FMUs take their start values from them (through their one variable
+//! declaration each), the generated modelDescription.xml files carry them to
+//! the outside world, and the tests, benches and scripts read them from here
+//! or from those files. `presets/paper.txt` (Table 6 by the controller's
+//! names) is checked equal to [`cogiro_paper_gains`] by the controller FMU's
+//! tests.
 
 use nalgebra::{SVector, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
+
+use crate::control::ControllerConfig;
+use crate::dynamics::parameter_vector;
+use crate::ode::Tolerance;
+use crate::plant::{PayloadSchedule, PlantConfig, Solver};
+use crate::trajectory::Trajectory;
 
 /// Number of cables (and winches) of CoGiRo.
 pub const CABLES: usize = 8;
@@ -269,5 +280,118 @@ pub fn cogiro_trajectory() -> TrajectorySpec {
         #[allow(clippy::approx_constant)]
         max_velocity: Vector6::new(1.0, 1.0, 1.0, 1.5708, 1.5708, 1.5708),
         max_acceleration: Vector6::new(0.1, 0.1, 0.1, 0.1571, 0.1571, 0.1571),
+    }
+}
+
+/// Default error tolerances of the plant's integrator, relative and absolute
+/// \[m, rad, m/s, rad/s\]. Chosen for the default solver: 1 um (or 1 urad,
+/// 1 um/s) per step on the estimate of the embedded second-order solution
+/// lets Kutta 3(2) take the 1 ms communication step whole, and the
+/// third-order solution it keeps stays within a few um of a Dormand-Prince
+/// reference at 1e-10 over Case B, where the closed loop is sensitive to
+/// round-off (docs/model.md, section 5).
+pub const DEFAULT_TOLERANCE: Tolerance = Tolerance {
+    relative: 1e-6,
+    absolute: 1e-6,
+};
+
+/// Default integrator of the plant: Kutta's third-order method with error control.
+pub const DEFAULT_SOLVER: Solver = Solver::Kutta32;
+
+/// Default largest substep \[s\] of the fixed-step solver
+/// ([`Solver::Kutta3`]), when it is chosen.
+pub const DEFAULT_MAX_STEP: f64 = 1e-3;
+
+/// Fraction of the true no-load parameters the controller's estimate starts
+/// from: the paper's 20 % parametric error.
+pub const ESTIMATE_START_FACTOR: f64 = 0.8;
+
+/// The plant FMU's `solver` numbers: 1 = Dormand-Prince 5(4), 2 = Kutta's
+/// third order in fixed substeps of at most `max_step` \[s\], 3 = Kutta 3(2);
+/// `None` for any other number.
+pub fn solver_from_code(code: i32, max_step: f64) -> Option<Solver> {
+    match code {
+        1 => Some(Solver::DormandPrince),
+        2 => Some(Solver::Kutta3 { max_step }),
+        3 => Some(Solver::Kutta32),
+        _ => None,
+    }
+}
+
+/// The number of `solver` in the plant FMU's `solver` parameter (the inverse
+/// of [`solver_from_code`]).
+pub fn solver_code(solver: Solver) -> i32 {
+    match solver {
+        Solver::DormandPrince => 1,
+        Solver::Kutta3 { .. } => 2,
+        Solver::Kutta32 => 3,
+    }
+}
+
+/// The paper's Case B schedule: the payload is attached when the trajectory
+/// reaches x3 and released when it reaches x6.
+pub fn cogiro_payload_schedule() -> PayloadSchedule {
+    let trajectory = Trajectory::new(&cogiro_trajectory()).expect("the preset trajectory is valid");
+    PayloadSchedule {
+        enabled: true,
+        attach_time: trajectory.arrival_time(3),
+        release_time: trajectory.arrival_time(6),
+    }
+}
+
+/// Every default of the plant: Tables 1-3, Case B's payload schedule, at
+/// rest at x0, the default integrator and tolerance.
+pub fn plant_config() -> PlantConfig {
+    PlantConfig {
+        robot: cogiro_robot(),
+        payload: cogiro_payload_schedule(),
+        pose_start: cogiro_trajectory().poses[0],
+        velocity_start: Vector6::zeros(),
+        tolerance: DEFAULT_TOLERANCE,
+        solver: DEFAULT_SOLVER,
+    }
+}
+
+/// Every default of the controller: the robot model of Tables 1 and 3,
+/// Table 6's gains, the estimate at [`ESTIMATE_START_FACTOR`] times the true
+/// no-load parameters, the trajectory of Tables 4 and 5.
+pub fn controller_config() -> ControllerConfig {
+    let model = cogiro_robot();
+    ControllerConfig {
+        chi_hat_start: parameter_vector(&model.platform, &model.winches) * ESTIMATE_START_FACTOR,
+        model,
+        gains: cogiro_paper_gains(),
+        trajectory: cogiro_trajectory(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solver_codes_are_inverse() {
+        for code in 1..=3 {
+            let solver = solver_from_code(code, DEFAULT_MAX_STEP).unwrap();
+            assert_eq!(solver_code(solver), code);
+        }
+        assert_eq!(solver_from_code(0, 1e-3), None);
+        assert_eq!(solver_from_code(4, 1e-3), None);
+        assert_eq!(solver_code(DEFAULT_SOLVER), 3);
+    }
+
+    /// The schedule is the paper's: the platform is at rest at x3 when the
+    /// payload comes and at x6 when it goes.
+    #[test]
+    fn the_payload_comes_at_x3_and_goes_at_x6() {
+        let spec = cogiro_trajectory();
+        let trajectory = Trajectory::new(&spec).unwrap();
+        let payload = cogiro_payload_schedule();
+        for (t, pose) in [(payload.attach_time, 3), (payload.release_time, 6)] {
+            let sample = trajectory.sample(t);
+            assert!((sample.position - spec.poses[pose]).amax() < 1e-12);
+            assert!(sample.velocity.amax() < 1e-12);
+        }
+        assert!(payload.enabled && payload.attach_time < payload.release_time);
     }
 }
