@@ -529,14 +529,9 @@ pub fn validate_known_model(model: &RobotParameters) -> Result<(), ControlError>
             }
         }
     }
-    for k in 0..3 {
-        if !model.gravity[k].is_finite() {
-            return Err(invalid(
-                format!("gravity[{}]", k + 1),
-                model.gravity[k],
-                "must be finite",
-            ));
-        }
+    // The FMUs declare gravity as `g` along -z (the other components are 0).
+    if !model.gravity.iter().all(|g| g.is_finite()) {
+        return Err(invalid("g", -model.gravity.z, "must be finite"));
     }
     if !(model.friction_speed.is_finite() && model.friction_speed > 0.0) {
         return Err(invalid(
