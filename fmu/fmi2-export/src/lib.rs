@@ -14,6 +14,8 @@
 mod cpu;
 // The decision's pure parts are unused where it is compiled out (a binary
 // built for AVX2, or off x86-64 Linux); they are still compiled and tested.
+#[deny(unsafe_code)]
+mod declare;
 #[cfg_attr(
     not(all(
         target_os = "linux",
@@ -34,6 +36,8 @@ mod log;
 #[deny(unsafe_code)]
 mod model;
 #[deny(unsafe_code)]
+pub mod probe;
+#[deny(unsafe_code)]
 pub mod state;
 #[deny(unsafe_code)]
 pub mod types;
@@ -44,6 +48,7 @@ mod variables;
 #[deny(unsafe_code)]
 mod xml;
 
+pub use declare::{Access, Declaration, Dep, Emit, Interface, Vars, Written};
 pub use log::Category;
 pub use model::{
     BaseUnit, CoSimModel, DefaultExperiment, DisplayUnit, Logger, ModelError, ModelInfo,

@@ -144,6 +144,10 @@ pub struct Variable {
     /// Outputs only: the value references of the inputs this output depends
     /// on directly (at the same instant); `Some(vec![])` = no direct feedthrough.
     pub depends_on: Option<Vec<u32>>,
+    /// Initial unknowns only: the knowns of initialization (inputs and
+    /// variables with `initial="exact"`) this one depends on; `None` = not
+    /// stated (a master must assume all of them).
+    pub initial_depends_on: Option<Vec<u32>>,
 }
 
 impl Variable {
@@ -179,6 +183,23 @@ impl Variable {
             }
             _ => false,
         }
+    }
+
+    /// Listed under `<InitialUnknowns>`: an output with `initial` approx or
+    /// calculated, or a calculated parameter.
+    pub fn is_initial_unknown(&self) -> bool {
+        let calculated = matches!(
+            self.effective_initial(),
+            Some(Initial::Approx | Initial::Calculated)
+        );
+        (self.causality == Causality::Output && calculated)
+            || self.causality == Causality::CalculatedParameter
+    }
+
+    /// A known of initialization (FMI 2.0: an input or a variable with
+    /// `initial="exact"`).
+    pub fn is_initial_known(&self) -> bool {
+        self.causality == Causality::Input || self.effective_initial() == Some(Initial::Exact)
     }
 
     /// An output without direct feedthrough: it depends on the state alone.
@@ -239,6 +260,7 @@ pub struct Var {
     min: Option<f64>,
     max: Option<f64>,
     depends_on: Option<Vec<u32>>,
+    initial_depends_on: Option<Vec<u32>>,
 }
 
 impl Var {
@@ -256,7 +278,20 @@ impl Var {
             min: None,
             max: None,
             depends_on: None,
+            initial_depends_on: None,
         }
+    }
+    /// The name given.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The causality given.
+    pub fn causality_of(&self) -> Causality {
+        self.causality
+    }
+    pub(crate) fn renamed(mut self, name: String) -> Var {
+        self.name = name;
+        self
     }
     pub fn real(name: &str, causality: Causality, variability: Variability) -> Var {
         Var::new(name, VarType::Real, causality, variability)
@@ -311,6 +346,15 @@ impl Var {
     /// Outputs: no direct feedthrough from any input (`dependencies=""`).
     pub fn no_feedthrough(mut self) -> Var {
         self.depends_on = Some(Vec::new());
+        self
+    }
+    /// Initial unknowns: the knowns of initialization (inputs, variables
+    /// with `initial="exact"`) this one depends on.
+    pub fn initial_depends_on(mut self, knowns: impl IntoIterator<Item = u32>) -> Var {
+        let mut v: Vec<u32> = knowns.into_iter().collect();
+        v.sort_unstable();
+        v.dedup();
+        self.initial_depends_on = Some(v);
         self
     }
 }
@@ -421,8 +465,14 @@ impl VariableTable {
             min: var.min,
             max: var.max,
             depends_on: var.depends_on,
+            initial_depends_on: var.initial_depends_on,
         });
         vr
+    }
+
+    /// Records a mistake found while declaring, for [`VariableTable::validate`].
+    pub(crate) fn report(&mut self, error: String) {
+        self.build_errors.push(error);
     }
 
     /// Add one scalar; returns its value reference.
@@ -608,6 +658,25 @@ impl VariableTable {
                     }
                 }
                 _ => {}
+            }
+            if let Some(deps) = &v.initial_depends_on {
+                if !v.is_initial_unknown() {
+                    errors.push(format!(
+                        "{n}: initial dependencies are only for initial unknowns"
+                    ));
+                }
+                for &d in deps {
+                    match self.get(d) {
+                        Some(x) if x.is_initial_known() => {}
+                        Some(x) => errors.push(format!(
+                            "{n}: depends at initialization on {}, which is not a known (input or initial=\"exact\")",
+                            x.name
+                        )),
+                        None => errors.push(format!(
+                            "{n}: depends on unknown value reference {d}"
+                        )),
+                    }
+                }
             }
         }
         if errors.is_empty() {

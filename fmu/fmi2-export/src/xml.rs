@@ -258,46 +258,41 @@ fn scalar(v: &Variable) -> ScalarVariable {
     }
 }
 
-/// `<ModelStructure>`: outputs with their direct dependencies (1-based
-/// indices of inputs); initial unknowns = outputs with initial
-/// approx/calculated plus calculated parameters, without a `dependencies`
-/// attribute (which means "may depend on everything").
+/// An `<Unknown>` with its dependencies (1-based indices, each "dependent");
+/// no attributes when they are not stated.
+fn unknown(index: usize, deps: Option<&[u32]>) -> Unknown {
+    Unknown {
+        index,
+        dependencies: deps.map(|d| {
+            d.iter()
+                .map(|&vr| (vr as usize + 1).to_string())
+                .collect::<Vec<_>>()
+                .join(" ")
+        }),
+        dependencies_kind: deps
+            .filter(|d| !d.is_empty())
+            .map(|d| vec!["dependent"; d.len()].join(" ")),
+    }
+}
+
+/// `<ModelStructure>`: outputs with their direct dependencies (inputs);
+/// initial unknowns (outputs with initial approx/calculated, calculated
+/// parameters) with their dependencies on the knowns of initialization
+/// (inputs and initial="exact" variables) where the table states them (no
+/// attribute otherwise, which means "may depend on every known").
 fn structure(table: &VariableTable) -> ModelStructure {
     let vars = table.variables();
     let outputs: Vec<Unknown> = vars
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, v)| {
-            let deps = v.depends_on.clone().unwrap_or_default();
-            let list: Vec<String> = deps
-                .iter()
-                .map(|&vr| (vr as usize + 1).to_string())
-                .collect();
-            Unknown {
-                index: i + 1,
-                dependencies: Some(list.join(" ")),
-                dependencies_kind: (!deps.is_empty())
-                    .then(|| vec!["dependent"; deps.len()].join(" ")),
-            }
-        })
+        .map(|(i, v)| unknown(i + 1, Some(v.depends_on.as_deref().unwrap_or_default())))
         .collect();
     let initial: Vec<Unknown> = vars
         .iter()
         .enumerate()
-        .filter(|(_, v)| {
-            let calculated = matches!(
-                v.effective_initial(),
-                Some(Initial::Approx | Initial::Calculated)
-            );
-            (v.causality == Causality::Output && calculated)
-                || v.causality == Causality::CalculatedParameter
-        })
-        .map(|(i, _)| Unknown {
-            index: i + 1,
-            dependencies: None,
-            dependencies_kind: None,
-        })
+        .filter(|(_, v)| v.is_initial_unknown())
+        .map(|(i, v)| unknown(i + 1, v.initial_depends_on.as_deref()))
         .collect();
     ModelStructure {
         outputs: (!outputs.is_empty()).then_some(Unknowns { unknowns: outputs }),

@@ -1,0 +1,288 @@
+//! What a model's unknowns really depend on, found by perturbing each known
+//! in turn through the instance an importer drives: the check of the
+//! dependencies a model declares (`ModelStructure` of its
+//! modelDescription.xml) against its behaviour.
+
+use std::collections::BTreeMap;
+use std::ptr;
+
+use crate::ffi::LogSink;
+use crate::instance::Instance;
+use crate::log::Log;
+use crate::model::CoSimModel;
+use crate::types::fmi2Status;
+use crate::variables::{Causality, VarType, Variable};
+
+/// For each unknown (value reference), the knowns whose perturbation
+/// changed its value (bit for bit).
+pub type Observed = BTreeMap<u32, Vec<u32>>;
+
+/// One value of any type, compared bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Bits {
+    Real(u64),
+    Integer(i32),
+}
+
+struct Probe<M: CoSimModel> {
+    instance: Instance<M>,
+}
+
+impl<M: CoSimModel> Probe<M> {
+    fn new() -> Result<Probe<M>, String> {
+        let sink = LogSink::new(None, ptr::null_mut(), "probe");
+        let instance = Instance::new(M::info(), M::variables(), Log::new(sink, false));
+        Ok(Probe { instance })
+    }
+
+    fn ok(status: fmi2Status, what: &str) -> Result<(), String> {
+        match status {
+            fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
+            s => Err(format!("{what}: {s:?}")),
+        }
+    }
+
+    fn read(&mut self, vars: &[Variable]) -> Result<Vec<Bits>, String> {
+        vars.iter()
+            .map(|v| {
+                let vr = [v.value_reference];
+                match v.ty {
+                    VarType::Real => {
+                        let mut x = [0.0];
+                        Self::ok(self.instance.get_real(&vr, &mut x), &v.name)?;
+                        Ok(Bits::Real(x[0].to_bits()))
+                    }
+                    VarType::Integer => {
+                        let mut x = [0];
+                        Self::ok(self.instance.get_integer(&vr, &mut x), &v.name)?;
+                        Ok(Bits::Integer(x[0]))
+                    }
+                    VarType::Boolean => {
+                        let mut x = [0];
+                        Self::ok(self.instance.get_boolean(&vr, &mut x), &v.name)?;
+                        Ok(Bits::Integer(x[0]))
+                    }
+                }
+            })
+            .collect()
+    }
+
+    /// Sets `known` to `value` (a Real, or an Integer or Boolean as f64).
+    fn set(&mut self, known: &Variable, value: f64) -> fmi2Status {
+        let vr = [known.value_reference];
+        match known.ty {
+            VarType::Real => self.instance.set_real(&vr, &[value]),
+            VarType::Integer => self.instance.set_integer(&vr, &[value as i32]),
+            VarType::Boolean => self.instance.set_boolean(&vr, &[value as i32]),
+        }
+    }
+
+    fn value(&mut self, known: &Variable) -> Result<f64, String> {
+        let vr = [known.value_reference];
+        let (status, x) = match known.ty {
+            VarType::Real => {
+                let mut x = [0.0];
+                (self.instance.get_real(&vr, &mut x), x[0])
+            }
+            VarType::Integer => {
+                let mut x = [0];
+                (self.instance.get_integer(&vr, &mut x), f64::from(x[0]))
+            }
+            VarType::Boolean => {
+                let mut x = [0];
+                (self.instance.get_boolean(&vr, &mut x), f64::from(x[0]))
+            }
+        };
+        Self::ok(status, &known.name)?;
+        Ok(x)
+    }
+
+    /// For each of `unknowns`, the `knowns` that change it: each known is
+    /// moved a little (a Real by 1e-6 of its size, at least 1e-6; an Integer
+    /// by one, up or else down; a Boolean flipped) and put back.
+    fn observe(&mut self, knowns: &[Variable], unknowns: &[Variable]) -> Result<Observed, String> {
+        let base = self.read(unknowns)?;
+        let mut observed: Observed = unknowns
+            .iter()
+            .map(|u| (u.value_reference, Vec::new()))
+            .collect();
+        for known in knowns {
+            let original = self.value(known)?;
+            let moves = match known.ty {
+                VarType::Real => {
+                    let d = 1e-6 * original.abs().max(1.0);
+                    vec![original + d, original - d]
+                }
+                VarType::Integer => vec![original + 1.0, original - 1.0],
+                VarType::Boolean => vec![1.0 - original],
+            };
+            let mut after = None;
+            for moved in moves {
+                if self.set(known, moved) != fmi2Status::fmi2OK {
+                    continue;
+                }
+                if let Ok(values) = self.read(unknowns) {
+                    after = Some(values);
+                    break;
+                }
+            }
+            Self::ok(self.set(known, original), &known.name)?;
+            let after = after.ok_or_else(|| {
+                format!("{}: the model refuses every perturbation tried", known.name)
+            })?;
+            for ((u, b), a) in unknowns.iter().zip(&base).zip(&after) {
+                if a != b {
+                    if let Some(list) = observed.get_mut(&u.value_reference) {
+                        list.push(known.value_reference);
+                    }
+                }
+            }
+        }
+        // Put back, the unknowns are what they were.
+        if self.read(unknowns)? != base {
+            return Err("the unknowns do not come back with the knowns".to_owned());
+        }
+        Ok(observed)
+    }
+}
+
+/// In initialization mode at `start_time`, from the start values: for each
+/// initial unknown, the knowns of initialization (inputs and variables with
+/// `initial="exact"`, constants excepted) that change it.
+pub fn initial_dependencies<M: CoSimModel>(start_time: f64) -> Result<Observed, String> {
+    let mut probe = Probe::<M>::new()?;
+    Probe::<M>::ok(probe.instance.setup_experiment(start_time, None), "setup")?;
+    Probe::<M>::ok(
+        probe.instance.enter_initialization_mode(),
+        "enter initialization",
+    )?;
+    let table = M::variables();
+    let vars = table.variables();
+    let knowns: Vec<Variable> = vars
+        .iter()
+        .filter(|v| v.is_initial_known() && v.variability != crate::Variability::Constant)
+        .cloned()
+        .collect();
+    let unknowns: Vec<Variable> = vars
+        .iter()
+        .filter(|v| v.is_initial_unknown())
+        .cloned()
+        .collect();
+    probe.observe(&knowns, &unknowns)
+}
+
+/// At the first communication point after initialization at `start_time`,
+/// from the start values: for each output, the inputs that change it.
+pub fn output_dependencies<M: CoSimModel>(start_time: f64) -> Result<Observed, String> {
+    let mut probe = Probe::<M>::new()?;
+    Probe::<M>::ok(probe.instance.setup_experiment(start_time, None), "setup")?;
+    Probe::<M>::ok(
+        probe.instance.enter_initialization_mode(),
+        "enter initialization",
+    )?;
+    Probe::<M>::ok(
+        probe.instance.exit_initialization_mode(),
+        "exit initialization",
+    )?;
+    let table = M::variables();
+    let vars = table.variables();
+    let inputs: Vec<Variable> = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .cloned()
+        .collect();
+    let outputs: Vec<Variable> = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .cloned()
+        .collect();
+    probe.observe(&inputs, &outputs)
+}
+
+/// Compares `observed` with what the table declares (`declared` picks the
+/// declared list of an unknown): every observed dependency must be
+/// declared, and every declared input of a Real unknown observed, but for
+/// the unknowns named in `inert` (which a small perturbation need not move,
+/// e.g. a residual that is zero while a constraint holds); Integers and
+/// Booleans (counts, flags) need not move either. Returns, on success, how
+/// many declared dependencies were observed, of how many.
+fn compare(
+    table: &crate::VariableTable,
+    observed: &Observed,
+    declared: impl Fn(&Variable) -> Option<&Vec<u32>>,
+    inert: &[&str],
+) -> Result<(usize, usize), String> {
+    let name = |vr: &u32| table.get(*vr).map_or("?".to_owned(), |v| v.name.clone());
+    let mut errors = Vec::new();
+    let (mut seen_total, mut declared_total) = (0, 0);
+    for (u, seen) in observed {
+        let v = table.get(*u).ok_or("unknown value reference")?;
+        let Some(list) = declared(v) else {
+            errors.push(format!("{}: no dependencies declared", v.name));
+            continue;
+        };
+        declared_total += list.len();
+        seen_total += seen.len();
+        let undeclared: Vec<String> = seen
+            .iter()
+            .filter(|k| !list.contains(k))
+            .map(name)
+            .collect();
+        if !undeclared.is_empty() {
+            errors.push(format!(
+                "{} changes with undeclared {:?}",
+                v.name, undeclared
+            ));
+        }
+        let base = v.name.split('[').next().unwrap_or(&v.name);
+        if v.ty == VarType::Real && !inert.contains(&base) {
+            let unmoved: Vec<String> = list
+                .iter()
+                .filter(|k| {
+                    table
+                        .get(**k)
+                        .is_some_and(|x| x.causality == Causality::Input)
+                })
+                .filter(|k| !seen.contains(k))
+                .map(name)
+                .collect();
+            if !unmoved.is_empty() {
+                errors.push(format!(
+                    "{} does not change with declared inputs {:?}",
+                    v.name, unmoved
+                ));
+            }
+        }
+    }
+    if errors.is_empty() {
+        Ok((seen_total, declared_total))
+    } else {
+        Err(errors.join("\n"))
+    }
+}
+
+/// [`initial_dependencies`] checked against the declared `InitialUnknowns`
+/// dependencies (see `compare` for `inert`): `Ok((observed, declared))`
+/// counts of dependencies.
+pub fn check_initial_dependencies<M: CoSimModel>(
+    start_time: f64,
+    inert: &[&str],
+) -> Result<(usize, usize), String> {
+    let observed = initial_dependencies::<M>(start_time)?;
+    compare(
+        &M::variables(),
+        &observed,
+        |v| v.initial_depends_on.as_ref(),
+        inert,
+    )
+}
+
+/// [`output_dependencies`] checked against the declared `Outputs`
+/// dependencies (see `compare` for `inert`).
+pub fn check_output_dependencies<M: CoSimModel>(
+    start_time: f64,
+    inert: &[&str],
+) -> Result<(usize, usize), String> {
+    let observed = output_dependencies::<M>(start_time)?;
+    compare(&M::variables(), &observed, |v| v.depends_on.as_ref(), inert)
+}
