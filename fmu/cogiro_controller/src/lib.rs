@@ -9,22 +9,17 @@
 use std::sync::OnceLock;
 
 use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
-use cogiro::dynamics::parameter_vector;
 use cogiro::kinematics::orientation_margin;
 use cogiro::plant::MIN_ORIENTATION_MARGIN;
-use cogiro::preset::{
-    cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ControllerGains, TrajectorySpec, CABLES,
-    PARAMETERS,
-};
+use cogiro::preset::{cogiro_trajectory, controller_config, CABLES, PARAMETERS};
 use cogiro::tension::TensionStatus;
 use cogiro::trajectory::Trajectory;
 use cogiro_fmu_common::{
-    add_dof_array, add_parameter_array, add_robot_model, model_info, read_parameter_vector,
-    read_robot_model, read_vector6, GeometryVrs, PoseQuantity, DOF_NAMES,
+    chi, declare_robot_model, dof, model_info, PoseQuantity, DOF_NAMES, ROBOT_MODEL,
 };
 use fmi2_export::{
-    Causality, CoSimModel, DefaultExperiment, Logger, ModelError, ModelInfo, StepOutcome, Values,
-    Var, Variability, VariableTable, VrRange,
+    Access, Causality, CoSimModel, Declaration, DefaultExperiment, Dep, Emit, Interface, Logger,
+    ModelError, ModelInfo, StepOutcome, Values, Var, Variability, VariableTable, Vars, Written,
 };
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
@@ -34,9 +29,6 @@ pub const MODEL_IDENTIFIER: &str = "cogiro_controller";
 
 /// Number of trajectory poses the interface carries (Table 4).
 pub const TRAJECTORY_POSES: usize = 12;
-
-/// Fraction of the true no-load parameters the estimate starts from (the paper's 20 % error).
-pub const DEFAULT_ESTIMATE_FACTOR: f64 = 0.8;
 
 /// `tension_status` values.
 pub mod status {
@@ -48,347 +40,312 @@ pub mod status {
     pub const SINGULAR: i32 = 2;
 }
 
-/// Value references of the controller's variables.
-#[derive(Clone, Copy, Debug)]
-pub struct Vrs {
-    pub pose: VrRange,
-    pub velocity: VrRange,
-    pub beta: u32,
-    pub gamma: u32,
-    pub rho: u32,
-    pub k1: VrRange,
-    pub k2: VrRange,
-    pub lambda: VrRange,
-    pub chi_hat_start: VrRange,
-    pub t_min: u32,
-    pub t_max: u32,
-    pub geometry: GeometryVrs,
-    pub trajectory_pose: VrRange,
-    pub max_velocity: VrRange,
-    pub max_acceleration: VrRange,
-    pub trajectory_duration: u32,
-    pub arrival_time: VrRange,
-    pub torque: VrRange,
-    pub tension_command: VrRange,
-    pub pose_desired: VrRange,
-    pub velocity_desired: VrRange,
-    pub tracking_error: VrRange,
-    pub sliding_variable: VrRange,
-    pub chi_hat: VrRange,
-    pub tension_status: u32,
-    pub wrench_residual: u32,
+/// The trajectory's parameters: what the desired motion depends on.
+const TRAJECTORY: [Dep; 3] = [
+    Dep::All("trajectory_pose"),
+    Dep::All("max_velocity"),
+    Dep::All("max_acceleration"),
+];
+
+/// What one control update (torques, tensions) depends on, besides the
+/// robot model and the trajectory: the measurements, the gains that act at
+/// the instant (not Lambda, which acts on the estimate's rate), the estimate
+/// and the tension limits.
+const CONTROL: [Dep; 10] = [
+    Dep::All("pose"),
+    Dep::All("velocity"),
+    Dep::All("beta"),
+    Dep::All("gamma"),
+    Dep::All("rho"),
+    Dep::All("K1"),
+    Dep::All("K2"),
+    Dep::All("chi_hat_start"),
+    Dep::All("t_min"),
+    Dep::All("t_max"),
+];
+
+/// The controller's variables, each declared once, in value-reference
+/// order: a new variable goes last, so that the others keep their references.
+pub fn interface() -> &'static Interface<ControllerConfig, Measurement, ControllerFmu> {
+    static INTERFACE: OnceLock<Interface<ControllerConfig, Measurement, ControllerFmu>> =
+        OnceLock::new();
+    INTERFACE.get_or_init(declare)
 }
 
-/// The variable table and its value references, built once from the preset.
-pub fn layout() -> &'static (VariableTable, Vrs) {
-    static LAYOUT: OnceLock<(VariableTable, Vrs)> = OnceLock::new();
-    LAYOUT.get_or_init(build_layout)
-}
-
-fn build_layout() -> (VariableTable, Vrs) {
+fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
     use Causality::*;
     use Variability::*;
-    let robot = cogiro_robot();
-    let gains = cogiro_paper_gains();
-    let spec = cogiro_trajectory();
-    let chi_true = parameter_vector(&robot.platform, &robot.winches);
-    let mut t = VariableTable::new();
-    let pose = add_dof_array(
-        &mut t,
-        "pose",
-        Input,
-        Continuous,
-        PoseQuantity::Pose,
-        Some(&spec.poses[0]),
-        "Measured platform pose",
-        |v| v,
-    );
-    let velocity = add_dof_array(
-        &mut t,
-        "velocity",
-        Input,
-        Continuous,
-        PoseQuantity::Rate,
-        Some(&Vector6::zeros()),
-        "Measured pose rate (Euler-angle rates)",
-        |v| v,
-    );
-    let scalar = |t: &mut VariableTable, name: &str, value: f64, what: &str| {
-        t.add(
-            Var::real(name, Parameter, Tunable)
-                .start(value)
-                .description(what),
-        )
+    let config = controller_config();
+    let measured = Measurement {
+        pose: config.trajectory.poses[0],
+        velocity: Vector6::zeros(),
     };
-    let beta = scalar(
-        &mut t,
-        "beta",
-        gains.beta,
-        "Sliding surface gain beta > 0, eq. (36) (Table 6)",
+    let mut d = Declaration::new(config, measured);
+    d.input(
+        dof(
+            "pose",
+            Input,
+            Continuous,
+            PoseQuantity::Pose,
+            "Measured platform pose",
+        ),
+        Access::reals(|m: &mut Measurement| m.pose.as_mut_slice()),
     );
-    let gamma = scalar(
-        &mut t,
-        "gamma",
-        gains.gamma,
-        "Sliding surface exponent gamma in (1, 2), eq. (36) (Table 6)",
+    d.input(
+        dof(
+            "velocity",
+            Input,
+            Continuous,
+            PoseQuantity::Rate,
+            "Measured pose rate (Euler-angle rates)",
+        ),
+        Access::reals(|m: &mut Measurement| m.velocity.as_mut_slice()),
     );
-    let rho = scalar(
-        &mut t,
-        "rho",
-        gains.rho,
-        "Reaching law exponent rho in (0, 1), eq. (51) (Table 6)",
+    let gain = |name: &str, what: &str| Var::real(name, Parameter, Tunable).description(what);
+    d.parameter(
+        gain("beta", "Sliding surface gain beta > 0, eq. (36) (Table 6)"),
+        Access::real(|c: &mut ControllerConfig| &mut c.gains.beta),
     );
-    let k1 = add_dof_array(
-        &mut t,
-        "K1",
-        Parameter,
-        Tunable,
-        PoseQuantity::None,
-        Some(&gains.k1),
-        "Linear reaching gain K1 [N/m or N.m/rad], eq. (51) (Table 6)",
-        |v| v,
+    d.parameter(
+        gain(
+            "gamma",
+            "Sliding surface exponent gamma in (1, 2), eq. (36) (Table 6)",
+        ),
+        Access::real(|c: &mut ControllerConfig| &mut c.gains.gamma),
     );
-    let k2 = add_dof_array(
-        &mut t,
-        "K2",
-        Parameter,
-        Tunable,
-        PoseQuantity::None,
-        Some(&gains.k2),
-        "Terminal reaching gain K2, eq. (51) (Table 6)",
-        |v| v,
+    d.parameter(
+        gain(
+            "rho",
+            "Reaching law exponent rho in (0, 1), eq. (51) (Table 6)",
+        ),
+        Access::real(|c: &mut ControllerConfig| &mut c.gains.rho),
     );
-    let lambda = add_parameter_array(
-        &mut t,
-        "Lambda",
-        Parameter,
-        Tunable,
-        Some(gains.lambda.as_slice()),
-        PARAMETERS,
-        false,
-        "Adaptation gain (Table 6; the mass gain is ours, see docs/model.md)",
-        |v| v,
+    d.parameter(
+        dof(
+            "K1",
+            Parameter,
+            Tunable,
+            PoseQuantity::None,
+            "Linear reaching gain K1 [N/m or N.m/rad], eq. (51) (Table 6)",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.gains.k1.as_mut_slice()),
     );
-    let start = chi_true * DEFAULT_ESTIMATE_FACTOR;
-    let chi_hat_start = add_parameter_array(
-        &mut t,
-        "chi_hat_start",
-        Parameter,
-        Fixed,
-        Some(start.as_slice()),
-        PARAMETERS,
-        true,
-        "Initial parameter estimate (default 0.8 times the true no-load values)",
-        |v| v,
+    d.parameter(
+        dof(
+            "K2",
+            Parameter,
+            Tunable,
+            PoseQuantity::None,
+            "Terminal reaching gain K2, eq. (51) (Table 6)",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.gains.k2.as_mut_slice()),
     );
-    let t_min = t.add(
+    d.parameter(
+        chi(
+            "Lambda",
+            Parameter,
+            Tunable,
+            PARAMETERS,
+            false,
+            "Adaptation gain (Table 6; the mass gain is ours, see docs/model.md)",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.gains.lambda.as_mut_slice()),
+    );
+    d.parameter(
+        chi(
+            "chi_hat_start",
+            Parameter,
+            Fixed,
+            PARAMETERS,
+            true,
+            "Initial parameter estimate (default 0.8 times the true no-load values)",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.chi_hat_start.as_mut_slice()),
+    );
+    d.parameter(
         Var::real("t_min", Parameter, Fixed)
-            .start(robot.tension_limits.min)
             .unit("N")
             .description("Lowest admissible cable tension"),
+        Access::real(|c: &mut ControllerConfig| &mut c.model.tension_limits.min),
     );
-    let t_max = t.add(
+    d.parameter(
         Var::real("t_max", Parameter, Fixed)
-            .start(robot.tension_limits.max)
             .unit("N")
             .description("Highest admissible cable tension"),
+        Access::real(|c: &mut ControllerConfig| &mut c.model.tension_limits.max),
     );
-    let geometry = add_robot_model(&mut t, &robot);
-    let first = t.len() as u32;
-    for (k, p) in spec.poses.iter().enumerate() {
-        for (j, name) in DOF_NAMES.iter().enumerate() {
-            let mut v = Var::real(
+    declare_robot_model(&mut d, |c: &mut ControllerConfig| &mut c.model);
+    let poses = (0..TRAJECTORY_POSES * 6)
+        .map(|n| {
+            let (k, j) = (n / 6, n % 6);
+            let v = Var::real(
                 &format!("trajectory_pose[{},{}]", k + 1, j + 1),
                 Parameter,
                 Fixed,
             )
-            .start(p[j])
-            .description(&format!("Trajectory pose x{k}, {name} (Table 4)"));
-            v = if j < 3 {
+            .description(&format!("Trajectory pose x{k}, {} (Table 4)", DOF_NAMES[j]));
+            if j < 3 {
                 v.unit("m")
             } else {
                 v.unit("rad").display_unit("deg")
-            };
-            t.add(v);
-        }
-    }
-    let trajectory_pose = VrRange {
-        start: first,
-        len: (TRAJECTORY_POSES * 6) as u32,
-        cols: 6,
-    };
-    let max_velocity = add_dof_array(
-        &mut t,
-        "max_velocity",
-        Parameter,
-        Fixed,
-        PoseQuantity::Rate,
-        Some(&spec.max_velocity),
-        "Velocity limit of the trajectory (Table 5)",
-        |v| v,
+            }
+        })
+        .collect();
+    d.parameter(
+        Vars::from_elements("trajectory_pose", poses, 6),
+        Access::converted(
+            |c: &ControllerConfig| {
+                c.trajectory
+                    .poses
+                    .iter()
+                    .flat_map(|p| p.iter().copied())
+                    .collect()
+            },
+            |c: &mut ControllerConfig, v: &[f64]| {
+                c.trajectory.poses = v.chunks_exact(6).map(Vector6::from_column_slice).collect()
+            },
+        ),
     );
-    let max_acceleration = add_dof_array(
-        &mut t,
-        "max_acceleration",
-        Parameter,
-        Fixed,
-        PoseQuantity::Acceleration,
-        Some(&spec.max_acceleration),
-        "Acceleration limit of the trajectory (Table 5)",
-        |v| v,
+    d.parameter(
+        dof(
+            "max_velocity",
+            Parameter,
+            Fixed,
+            PoseQuantity::Rate,
+            "Velocity limit of the trajectory (Table 5)",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.trajectory.max_velocity.as_mut_slice()),
     );
-    let trajectory_duration = t.add(
+    d.parameter(
+        dof(
+            "max_acceleration",
+            Parameter,
+            Fixed,
+            PoseQuantity::Acceleration,
+            "Acceleration limit of the trajectory (Table 5)",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.trajectory.max_acceleration.as_mut_slice()),
+    );
+    d.emitted(
         Var::real("trajectory_duration", CalculatedParameter, Fixed)
             .unit("s")
             .description("Time at which the trajectory reaches its last pose"),
+        Emit::real(|m: &ControllerFmu| m.controller.trajectory().duration()),
+        &TRAJECTORY,
     );
-    let arrival_time = t.add_array(
+    d.emitted(
         Var::real("arrival_time", CalculatedParameter, Fixed)
             .unit("s")
             .description(
                 "Time at which the trajectory reaches pose x_(i-1) (arrival_time[4] is x3)",
-            ),
-        TRAJECTORY_POSES,
+            )
+            .array(TRAJECTORY_POSES),
+        Emit::computed(|m: &ControllerFmu, out: &mut [f64]| {
+            let trajectory = m.controller.trajectory();
+            let last = trajectory.poses().len() - 1;
+            for (k, t) in out.iter_mut().enumerate() {
+                *t = trajectory.arrival_time(k.min(last));
+            }
+        }),
+        &TRAJECTORY,
     );
-    let inputs: Vec<u32> = pose.iter().chain(velocity.iter()).collect();
-    let feed = |v: Var| v.depends_on(inputs.iter().copied());
-    let torque = t.add_array(
-        feed(Var::real("torque", Output, Continuous).unit("N.m"))
-            .description("Motor torque command, positive when winding the cable in"),
-        CABLES,
+    let control = [&CONTROL[..], &ROBOT_MODEL, &TRAJECTORY].concat();
+    d.emitted(
+        Var::real("torque", Output, Continuous)
+            .unit("N.m")
+            .description("Motor torque command, positive when winding the cable in")
+            .array(CABLES),
+        Emit::reals(|m: &ControllerFmu| m.last_output.torque.as_slice()),
+        &control,
     );
-    let tension_command = t.add_array(
-        feed(Var::real("tension_command", Output, Continuous).unit("N"))
-            .description("Cable tensions from the tension distribution"),
-        CABLES,
+    d.emitted(
+        Var::real("tension_command", Output, Continuous)
+            .unit("N")
+            .description("Cable tensions from the tension distribution")
+            .array(CABLES),
+        Emit::reals(|m: &ControllerFmu| m.last_output.tension_command.as_slice()),
+        &control,
     );
-    let pose_desired = add_dof_array(
-        &mut t,
-        "pose_desired",
-        Output,
-        Continuous,
-        PoseQuantity::Pose,
-        None,
-        "Desired pose x_d",
-        |v| v.no_feedthrough(),
+    d.emitted(
+        dof(
+            "pose_desired",
+            Output,
+            Continuous,
+            PoseQuantity::Pose,
+            "Desired pose x_d",
+        ),
+        Emit::reals(|m: &ControllerFmu| m.last_output.desired.position.as_slice()),
+        &TRAJECTORY,
     );
-    let velocity_desired = add_dof_array(
-        &mut t,
-        "velocity_desired",
-        Output,
-        Continuous,
-        PoseQuantity::Rate,
-        None,
-        "Desired pose rate",
-        |v| v.no_feedthrough(),
+    d.emitted(
+        dof(
+            "velocity_desired",
+            Output,
+            Continuous,
+            PoseQuantity::Rate,
+            "Desired pose rate",
+        ),
+        Emit::reals(|m: &ControllerFmu| m.last_output.desired.velocity.as_slice()),
+        &TRAJECTORY,
     );
-    let tracking_error = add_dof_array(
-        &mut t,
-        "tracking_error",
-        Output,
-        Continuous,
-        PoseQuantity::Pose,
-        None,
-        "Tracking error e = x - x_d",
-        |v| v.depends_on(pose.iter()),
+    // e and s are per DOF: each element depends on its own DOF's measurements.
+    d.emitted(
+        dof(
+            "tracking_error",
+            Output,
+            Continuous,
+            PoseQuantity::Pose,
+            "Tracking error e = x - x_d",
+        ),
+        Emit::reals(|m: &ControllerFmu| m.last_output.tracking_error.as_slice()),
+        &[&[Dep::Same("pose")][..], &TRAJECTORY].concat(),
     );
-    let sliding_variable = add_dof_array(
-        &mut t,
-        "sliding_variable",
-        Output,
-        Continuous,
-        PoseQuantity::None,
-        None,
-        "Sliding variable s = e + beta |e_dot|^gamma sign(e_dot)",
-        feed,
+    d.emitted(
+        dof(
+            "sliding_variable",
+            Output,
+            Continuous,
+            PoseQuantity::None,
+            "Sliding variable s = e + beta |e_dot|^gamma sign(e_dot)",
+        ),
+        Emit::reals(|m: &ControllerFmu| m.last_output.sliding_variable.as_slice()),
+        &[
+            &[
+                Dep::Same("pose"),
+                Dep::Same("velocity"),
+                Dep::All("beta"),
+                Dep::All("gamma"),
+            ][..],
+            &TRAJECTORY,
+        ]
+        .concat(),
     );
-    let chi_hat = add_parameter_array(
-        &mut t,
-        "chi_hat",
-        Output,
-        Continuous,
-        None,
-        PARAMETERS,
-        true,
-        "Parameter estimate",
-        |v| v.no_feedthrough(),
+    d.emitted(
+        chi(
+            "chi_hat",
+            Output,
+            Continuous,
+            PARAMETERS,
+            true,
+            "Parameter estimate",
+        ),
+        Emit::reals(|m: &ControllerFmu| m.controller.chi_hat().as_slice()),
+        &[Dep::Same("chi_hat_start")],
     );
-    let tension_status = t.add(
-        feed(Var::integer("tension_status", Output, Discrete))
+    d.emitted(
+        Var::integer("tension_status", Output, Discrete)
             .description("Tension distribution: 0 feasible, 1 saturated inside the limits, 2 singular pose or invalid wrench"),
+        Emit::integer(|m: &ControllerFmu| status_code(m.last_output.tension_status)),
+        &control,
     );
-    let wrench_residual = t.add(
-        feed(Var::real("wrench_residual", Output, Continuous)).description(
+    d.emitted(
+        Var::real("wrench_residual", Output, Continuous).description(
             "Norm of the platform wrench the saturated tensions miss [N, N.m] (0 when feasible)",
         ),
+        Emit::real(|m: &ControllerFmu| m.last_output.wrench_residual),
+        &control,
     );
-    let vrs = Vrs {
-        pose,
-        velocity,
-        beta,
-        gamma,
-        rho,
-        k1,
-        k2,
-        lambda,
-        chi_hat_start,
-        t_min,
-        t_max,
-        geometry,
-        trajectory_pose,
-        max_velocity,
-        max_acceleration,
-        trajectory_duration,
-        arrival_time,
-        torque,
-        tension_command,
-        pose_desired,
-        velocity_desired,
-        tracking_error,
-        sliding_variable,
-        chi_hat,
-        tension_status,
-        wrench_residual,
-    };
-    (t, vrs)
-}
-
-fn vrs() -> &'static Vrs {
-    &layout().1
-}
-
-fn gains_from_values(values: &Values) -> ControllerGains {
-    let r = vrs();
-    ControllerGains {
-        beta: values.real(r.beta),
-        gamma: values.real(r.gamma),
-        rho: values.real(r.rho),
-        k1: read_vector6(values, r.k1),
-        k2: read_vector6(values, r.k2),
-        lambda: read_parameter_vector(values, r.lambda),
-    }
-}
-
-/// Builds the core controller configuration from the FMU's parameter values.
-pub fn config_from_values(values: &Values) -> ControllerConfig {
-    let r = vrs();
-    let mut model = cogiro_robot();
-    read_robot_model(values, &r.geometry, &mut model);
-    model.tension_limits.min = values.real(r.t_min);
-    model.tension_limits.max = values.real(r.t_max);
-    let poses = (0..TRAJECTORY_POSES)
-        .map(|k| Vector6::from_column_slice(values.reals(r.trajectory_pose.at(k, 0), 6)))
-        .collect();
-    ControllerConfig {
-        model,
-        gains: gains_from_values(values),
-        chi_hat_start: read_parameter_vector(values, r.chi_hat_start),
-        trajectory: TrajectorySpec {
-            poses,
-            max_velocity: read_vector6(values, r.max_velocity),
-            max_acceleration: read_vector6(values, r.max_acceleration),
-        },
-    }
+    d.finish()
 }
 
 /// The controller FMU's model: the core controller and the current time.
@@ -417,29 +374,15 @@ pub struct ControllerFmu {
 
 /// The measured pose x and pose rate x_dot (the inputs), read once per
 /// output calculation or step.
-struct Measurement {
-    pose: Vector6<f64>,
-    velocity: Vector6<f64>,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measurement {
+    /// x \[m, rad\].
+    pub pose: Vector6<f64>,
+    /// x_dot \[m/s, rad/s\].
+    pub velocity: Vector6<f64>,
 }
 
 impl Measurement {
-    fn read(values: &Values) -> Measurement {
-        let r = vrs();
-        if r.velocity.start == r.pose.start + 6 {
-            // The layout declares velocity right after pose: one look-up of
-            // the 12 inputs instead of two (this runs twice per step).
-            let inputs = values.reals(r.pose.start, 12);
-            return Measurement {
-                pose: Vector6::from_column_slice(&inputs[..6]),
-                velocity: Vector6::from_column_slice(&inputs[6..]),
-            };
-        }
-        Measurement {
-            pose: read_vector6(values, r.pose),
-            velocity: read_vector6(values, r.velocity),
-        }
-    }
-
     /// The 12 inputs' bit patterns, to recognise exactly the same inputs.
     fn bits(&self) -> [u64; 12] {
         std::array::from_fn(|i| {
@@ -488,21 +431,6 @@ enum Refusal {
     Implausible(String),
     /// The measured pose is near the Euler-angle singularity: error.
     Singular(String),
-}
-
-impl ControllerFmu {
-    /// trajectory_duration and arrival_time.
-    fn write_calculated_parameters(&self, values: &mut Values) {
-        let r = vrs();
-        let trajectory = self.controller.trajectory();
-        values.set_real(r.trajectory_duration, trajectory.duration());
-        for k in 0..TRAJECTORY_POSES {
-            values.set_real(
-                r.arrival_time.vr(k),
-                trajectory.arrival_time(k.min(trajectory.poses().len() - 1)),
-            );
-        }
-    }
 }
 
 /// The control update of `controller` at `time` for the measured `inputs`,
@@ -556,17 +484,17 @@ impl CoSimModel for ControllerFmu {
             MODEL_IDENTIFIER,
             "CoGiRo adaptive terminal sliding mode controller",
             "Adaptive non-singular terminal sliding mode control with feasible-polygon tension distribution and the pick-and-place trajectory of CoGiRo (El-Ghazaly, Gouttefarde, Creuze 2014)",
-            &layout().0,
+            interface().table(),
             DefaultExperiment { start_time: 0.0, stop_time: duration + 2.0, step_size: 1e-3, tolerance: None },
         )
     }
 
     fn variables() -> VariableTable {
-        layout().0.clone()
+        interface().table().clone()
     }
 
     fn initialize(values: &Values, start_time: f64) -> Result<Self, ModelError> {
-        let controller = AdaptiveNtsm::new(config_from_values(values))
+        let controller = AdaptiveNtsm::new(interface().parameters(values))
             .map_err(|e| ModelError::new(e.to_string()))?;
         Ok(Self {
             controller,
@@ -583,18 +511,17 @@ impl CoSimModel for ControllerFmu {
         values: &mut Values,
         log: &mut Logger,
     ) -> Result<(), ModelError> {
-        let r = vrs();
         if !self.calculated_parameters_written {
-            self.write_calculated_parameters(values);
+            interface().write(Written::CalculatedParameters, self, values);
             self.calculated_parameters_written = true;
         }
-        values.set_reals(r.chi_hat.start, self.controller.chi_hat().as_slice());
-        let inputs = Measurement::read(values);
+        let inputs = interface().inputs(values);
         // The update is computed into the cache and the outputs written from there.
         self.last = None;
         match update_into(&self.controller, &inputs, self.time, &mut self.last_output) {
             Ok(()) => self.last = Some((self.time, inputs.bits())),
             Err(Refusal::Implausible(m) | Refusal::Singular(m)) => {
+                interface().write_only("chi_hat", self, values);
                 log.warning(&format!("{m}: outputs keep their last valid values"));
                 return Ok(());
             }
@@ -609,14 +536,7 @@ impl CoSimModel for ControllerFmu {
         } else if out.tension_status == TensionStatus::Feasible {
             self.saturation_reported = false;
         }
-        values.set_reals(r.torque.start, out.torque.as_slice());
-        values.set_reals(r.tension_command.start, out.tension_command.as_slice());
-        values.set_reals(r.pose_desired.start, out.desired.position.as_slice());
-        values.set_reals(r.velocity_desired.start, out.desired.velocity.as_slice());
-        values.set_reals(r.tracking_error.start, out.tracking_error.as_slice());
-        values.set_reals(r.sliding_variable.start, out.sliding_variable.as_slice());
-        values.set_integer(r.tension_status, status_code(out.tension_status));
-        values.set_real(r.wrench_residual, out.wrench_residual);
+        interface().write(Written::Outputs, self, values);
         Ok(())
     }
 
@@ -629,7 +549,7 @@ impl CoSimModel for ControllerFmu {
     ) -> Result<StepOutcome, ModelError> {
         // The step uses the outputs of the last get when the inputs and the
         // time are the same (the usual master sequence), else recomputes.
-        let inputs = Measurement::read(values);
+        let inputs = interface().inputs(values);
         if !cached(&self.last, &inputs, t) {
             self.last = None;
             match update_into(&self.controller, &inputs, t, &mut self.last_output) {
@@ -649,7 +569,7 @@ impl CoSimModel for ControllerFmu {
     fn tunable_changed(&mut self, values: &Values) -> Result<(), ModelError> {
         self.last = None; // computed with the old gains
         self.controller
-            .set_gains(gains_from_values(values))
+            .set_gains(interface().parameters(values).gains)
             .map_err(|e| ModelError::new(e.to_string()))
     }
 }

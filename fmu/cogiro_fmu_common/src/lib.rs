@@ -1,17 +1,17 @@
 //! What the CoGiRo plant and controller FMUs declare alike: units, the
-//! geometry parameters, pose-like arrays with per-element units, the
+//! robot model parameters, pose-like arrays with per-element units, the
 //! parameter-vector names, and a GUID derived from the variable table.
 //!
 //! Safe code only; the FMU crates use these builders so that a variable
 //! common to both sides is declared once.
 #![forbid(unsafe_code)]
 
-use cogiro::preset::{CableVector, Geometry, ParameterVector, RobotParameters, CABLES, PARAMETERS};
+use cogiro::preset::{RobotParameters, CABLES};
 use fmi2_export::{
-    BaseUnit, Causality, DefaultExperiment, ModelInfo, UnitDefinition, Values, Var, Variability,
-    VariableTable, VrRange,
+    Access, BaseUnit, Causality, Declaration, DefaultExperiment, Dep, ModelInfo, UnitDefinition,
+    Var, Variability, VariableTable, Vars,
 };
-use nalgebra::{Vector3, Vector6};
+use nalgebra::Vector3;
 
 /// Degrees per radian, for the `deg` display units.
 pub const DEG_PER_RAD: f64 = 57.29577951308232;
@@ -86,40 +86,30 @@ impl PoseQuantity {
 /// Names of the pose DOFs, for descriptions.
 pub const DOF_NAMES: [&str; 6] = ["x", "y", "z", "phi", "theta", "psi"];
 
-/// Adds `name[1..6]` over the pose DOFs with per-element units (m or rad, ...).
-/// `configure` finishes each element (causality-specific settings).
-#[allow(clippy::too_many_arguments)] // a declaration: every argument is one attribute of the variables
-pub fn add_dof_array(
-    table: &mut VariableTable,
+/// `name[1..6]` over the pose DOFs, each with its unit (m or rad, ...) and
+/// the DOF's name in its description.
+pub fn dof(
     name: &str,
     causality: Causality,
     variability: Variability,
     quantity: PoseQuantity,
-    start: Option<&Vector6<f64>>,
     description: &str,
-    configure: impl Fn(Var) -> Var,
-) -> VrRange {
-    let first = table.len() as u32;
-    for i in 0..6 {
-        let rotational = i >= 3;
-        let mut v = Var::real(&format!("{name}[{}]", i + 1), causality, variability)
-            .description(&format!("{description} ({})", DOF_NAMES[i]));
-        if let Some(u) = quantity.unit(rotational) {
-            v = v.unit(u);
-        }
-        if let Some(d) = quantity.display(rotational) {
-            v = v.display_unit(d);
-        }
-        if let Some(s) = start {
-            v = v.start(s[i]);
-        }
-        table.add(configure(v));
-    }
-    VrRange {
-        start: first,
-        len: 6,
-        cols: 6,
-    }
+) -> Vars {
+    let elements = (0..6)
+        .map(|i| {
+            let rotational = i >= 3;
+            let mut v = Var::real(&format!("{name}[{}]", i + 1), causality, variability)
+                .description(&format!("{description} ({})", DOF_NAMES[i]));
+            if let Some(u) = quantity.unit(rotational) {
+                v = v.unit(u);
+            }
+            if let Some(d) = quantity.display(rotational) {
+                v = v.display_unit(d);
+            }
+            v
+        })
+        .collect();
+    Vars::from_elements(name, elements, 6)
 }
 
 /// Unit of each entry of chi = [XX XY XZ YY YZ ZZ MX MY MZ M, Ia\[8\], Fv\[8\], Fc\[8\]].
@@ -145,150 +135,105 @@ pub fn parameter_name(i: usize) -> String {
     }
 }
 
-/// Adds `name[1..n]` over (a prefix of) the parameter vector chi with per-element units.
-#[allow(clippy::too_many_arguments)]
-pub fn add_parameter_array(
-    table: &mut VariableTable,
+/// `name[1..n]` over (a prefix of) the parameter vector chi, each entry
+/// named in its description and, `with_units`, with its unit.
+pub fn chi(
     name: &str,
     causality: Causality,
     variability: Variability,
-    start: Option<&[f64]>,
     n: usize,
     with_units: bool,
     description: &str,
-    configure: impl Fn(Var) -> Var,
-) -> VrRange {
-    let first = table.len() as u32;
-    for i in 0..n {
-        let mut v = Var::real(&format!("{name}[{}]", i + 1), causality, variability)
-            .description(&format!("{description} ({})", parameter_name(i)));
-        if with_units {
-            v = v.unit(parameter_unit(i));
-        }
-        if let Some(s) = start {
-            v = v.start(s[i]);
-        }
-        table.add(configure(v));
-    }
-    VrRange {
-        start: first,
-        len: n as u32,
-        cols: n as u32,
-    }
+) -> Vars {
+    let elements = (0..n)
+        .map(|i| {
+            let v = Var::real(&format!("{name}[{}]", i + 1), causality, variability)
+                .description(&format!("{description} ({})", parameter_name(i)));
+            if with_units {
+                v.unit(parameter_unit(i))
+            } else {
+                v
+            }
+        })
+        .collect();
+    Vars::from_elements(name, elements, n)
 }
 
-/// Value references of the geometry parameters.
-#[derive(Clone, Copy, Debug)]
-pub struct GeometryVrs {
-    /// `base_point[i,k]`: exit point A_i on the frame, R_b \[m\].
-    pub base_point: VrRange,
-    /// `platform_point[i,k]`: attach point B_i on the platform, R_p \[m\].
-    pub platform_point: VrRange,
-    /// `r[i]`: winch transmission ratio \[m/rad\].
-    pub ratio: VrRange,
-    /// `g`: gravity acceleration along -z \[m/s2\].
-    pub gravity: u32,
-    /// `friction_speed`: width of the smooth Coulomb sign \[rad/s\].
-    pub friction_speed: u32,
-}
+/// What the robot model parameters of [`declare_robot_model`] are called:
+/// the dependencies of everything computed from the robot model.
+pub const ROBOT_MODEL: [Dep; 5] = [
+    Dep::All("base_point"),
+    Dep::All("platform_point"),
+    Dep::All("r"),
+    Dep::All("g"),
+    Dep::All("friction_speed"),
+];
 
 /// Declares what plant and controller both know of the robot, as fixed
-/// parameters: `base_point[8,3]`, `platform_point[8,3]`, `r[8]`, `g` and
-/// `friction_speed`.
-pub fn add_robot_model(table: &mut VariableTable, robot: &RobotParameters) -> GeometryVrs {
-    let geometry = &robot.geometry;
-    let ratio = &robot.winches.ratio;
+/// parameters into the [`RobotParameters`] that `robot` reaches in `P`:
+/// `base_point[8,3]`, `platform_point[8,3]`, `r[8]`, `g` and `friction_speed`.
+pub fn declare_robot_model<P: Clone + 'static, I: Clone, M>(
+    d: &mut Declaration<P, I, M>,
+    robot: fn(&mut P) -> &mut RobotParameters,
+) {
     use Causality::Parameter;
     use Variability::Fixed;
-    let flat = |pts: &[Vector3<f64>; CABLES]| {
-        pts.iter()
-            .flat_map(|p| p.iter().copied())
-            .collect::<Vec<_>>()
-    };
-    let base_point = table.add_real_matrix(
+    fn flat(points: &[Vector3<f64>; CABLES]) -> Vec<f64> {
+        points.iter().flat_map(|p| p.iter().copied()).collect()
+    }
+    fn unflat(points: &mut [Vector3<f64>; CABLES], values: &[f64]) {
+        for (p, v) in points.iter_mut().zip(values.chunks_exact(3)) {
+            *p = Vector3::new(v[0], v[1], v[2]);
+        }
+    }
+    // `get` takes the model by shared reference: reach it through a clone.
+    let read = move |p: &P| robot(&mut p.clone()).clone();
+    d.parameter(
         Var::real("base_point", Parameter, Fixed)
             .unit("m")
-            .description("Cable exit point A_i on the frame, base frame (Table 1)"),
-        CABLES,
-        3,
-        &flat(&geometry.base_points),
+            .description("Cable exit point A_i on the frame, base frame (Table 1)")
+            .matrix(CABLES, 3),
+        Access::converted(
+            move |p| flat(&read(p).geometry.base_points),
+            move |p, v| unflat(&mut robot(p).geometry.base_points, v),
+        ),
     );
-    let platform_point = table.add_real_matrix(
+    d.parameter(
         Var::real("platform_point", Parameter, Fixed)
             .unit("m")
-            .description("Cable attach point B_i on the platform, platform frame (Table 1)"),
-        CABLES,
-        3,
-        &flat(&geometry.platform_points),
+            .description("Cable attach point B_i on the platform, platform frame (Table 1)")
+            .matrix(CABLES, 3),
+        Access::converted(
+            move |p| flat(&read(p).geometry.platform_points),
+            move |p, v| unflat(&mut robot(p).geometry.platform_points, v),
+        ),
     );
-    let ratio = table.add_real_array(
+    d.parameter(
         Var::real("r", Parameter, Fixed)
             .unit("m/rad")
             .min(0.0)
-            .description("Winch transmission ratio r = cable length / winch angle (Table 3)"),
-        ratio.as_slice(),
+            .description("Winch transmission ratio r = cable length / winch angle (Table 3)")
+            .array(CABLES),
+        Access::reals(move |p| robot(p).winches.ratio.as_mut_slice()),
     );
-    let gravity = table.add(
+    d.parameter(
         Var::real("g", Parameter, Fixed)
-            .start(-robot.gravity.z)
             .unit("m/s2")
             .description("Gravity acceleration, acting along -z"),
+        Access::converted(
+            move |p| vec![-read(p).gravity.z],
+            move |p, v| robot(p).gravity = Vector3::new(0.0, 0.0, -v[0]),
+        ),
     );
-    let friction_speed = table.add(
+    d.parameter(
         Var::real("friction_speed", Parameter, Fixed)
-            .start(robot.friction_speed)
             .unit("rad/s")
             .min(0.0)
             .description(
                 "Coulomb friction regularisation: sign(q_dot) is replaced by tanh(q_dot / friction_speed)",
             ),
+        Access::real(move |p| &mut robot(p).friction_speed),
     );
-    GeometryVrs {
-        base_point,
-        platform_point,
-        ratio,
-        gravity,
-        friction_speed,
-    }
-}
-
-/// Reads what [`add_robot_model`] declared into `robot`.
-pub fn read_robot_model(values: &Values, vrs: &GeometryVrs, robot: &mut RobotParameters) {
-    let (geometry, ratio) = read_geometry(values, vrs);
-    robot.geometry = geometry;
-    robot.winches.ratio = ratio;
-    robot.gravity = Vector3::new(0.0, 0.0, -values.real(vrs.gravity));
-    robot.friction_speed = values.real(vrs.friction_speed);
-}
-
-fn read_geometry(values: &Values, vrs: &GeometryVrs) -> (Geometry, CableVector) {
-    let point = |r: &VrRange, i: usize| {
-        Vector3::new(
-            values.real(r.at(i, 0)),
-            values.real(r.at(i, 1)),
-            values.real(r.at(i, 2)),
-        )
-    };
-    let geometry = Geometry {
-        base_points: std::array::from_fn(|i| point(&vrs.base_point, i)),
-        platform_points: std::array::from_fn(|i| point(&vrs.platform_point, i)),
-    };
-    (geometry, read_cable_vector(values, vrs.ratio))
-}
-
-/// Reads 6 consecutive Reals.
-pub fn read_vector6(values: &Values, range: VrRange) -> Vector6<f64> {
-    Vector6::from_column_slice(values.reals(range.start, 6))
-}
-
-/// Reads 8 consecutive Reals.
-pub fn read_cable_vector(values: &Values, range: VrRange) -> CableVector {
-    CableVector::from_column_slice(values.reals(range.start, CABLES))
-}
-
-/// Reads the 34 consecutive Reals of a parameter vector.
-pub fn read_parameter_vector(values: &Values, range: VrRange) -> ParameterVector {
-    ParameterVector::from_column_slice(values.reals(range.start, PARAMETERS))
 }
 
 /// A GUID that changes whenever the variable table changes: two 64-bit

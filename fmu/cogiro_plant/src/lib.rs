@@ -8,355 +8,373 @@
 use std::sync::OnceLock;
 
 use cogiro::control::holding_torques;
-use cogiro::ode::Tolerance;
-use cogiro::plant::{
-    FeedthroughOutputs, KinematicOutputs, PayloadSchedule, Plant, PlantConfig, PlantError, Solver,
-    MIN_MAX_STEP,
+use cogiro::plant::{FeedthroughOutputs, Plant, PlantConfig, PlantError, MIN_MAX_STEP};
+use cogiro::preset::{
+    cogiro_trajectory, plant_config, solver_code, solver_from_code, CableVector, CABLES,
+    DEFAULT_MAX_STEP,
 };
-use cogiro::preset::{cogiro_robot, cogiro_trajectory, InertialParameters, CABLES};
 use cogiro::trajectory::Trajectory;
-use cogiro_fmu_common::{
-    add_dof_array, add_parameter_array, add_robot_model, model_info, read_cable_vector,
-    read_robot_model, read_vector6, GeometryVrs, PoseQuantity,
-};
+use cogiro_fmu_common::{chi, declare_robot_model, dof, model_info, PoseQuantity, ROBOT_MODEL};
 use fmi2_export::{
-    Causality, CoSimModel, DefaultExperiment, Logger, ModelError, ModelInfo, StepOutcome, Values,
-    Var, Variability, VariableTable, VrRange,
+    Access, Causality, CoSimModel, Declaration, DefaultExperiment, Dep, Emit, Interface, Logger,
+    ModelError, ModelInfo, StepOutcome, Values, Var, Variability, VariableTable, Written,
 };
-use nalgebra::{SVector, Vector6};
+use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
 /// The model identifier: the binary is `binaries/linux64/cogiro_plant.so`.
 pub const MODEL_IDENTIFIER: &str = "cogiro_plant";
 
-/// Default relative tolerance of the plant's integrator. Chosen for the
-/// default solver: 1 um (or 1 urad, 1 um/s) per step on the estimate of the
-/// embedded second-order solution lets Kutta 3(2) take the 1 ms
-/// communication step whole (Case B: 1.0085 substeps per ms), and the
-/// third-order solution it keeps stays within 0.4 um of a Dormand-Prince
-/// reference at 1e-10 until t = 99 s, 2.5 um over the whole run, where the
-/// closed loop is sensitive to round-off (docs/model.md, section 5).
-pub const DEFAULT_TOLERANCE: f64 = 1e-6;
-/// Default absolute tolerance of the plant's integrator \[m, rad, m/s, rad/s\].
-pub const DEFAULT_ABSOLUTE_TOLERANCE: f64 = 1e-6;
-
-/// `solver` = 1: Dormand-Prince 5(4) with error control.
-pub const SOLVER_DORMAND_PRINCE: i32 = 1;
-/// `solver` = 2: Kutta's third-order Runge-Kutta in fixed substeps.
-pub const SOLVER_KUTTA3: i32 = 2;
-/// `solver` = 3: Kutta's third-order Runge-Kutta with error control (the default).
-pub const SOLVER_KUTTA32: i32 = 3;
-/// Default `max_step` of the fixed-step solver \[s\].
-pub const DEFAULT_MAX_STEP: f64 = 1e-3;
-
-/// Value references of the plant's variables.
-#[derive(Clone, Copy, Debug)]
-pub struct Vrs {
-    pub torque: VrRange,
-    pub wrench_disturbance: VrRange,
-    pub chi_p: VrRange,
-    pub payload_chi_p: VrRange,
-    pub payload_enabled: u32,
-    pub payload_attach_time: u32,
-    pub payload_release_time: u32,
-    pub ia: VrRange,
-    pub fv: VrRange,
-    pub fc: VrRange,
-    pub geometry: GeometryVrs,
-    pub tolerance: u32,
-    pub absolute_tolerance: u32,
-    pub solver: u32,
-    pub max_step: u32,
-    pub pose_start: VrRange,
-    pub velocity_start: VrRange,
-    pub pose: VrRange,
-    pub velocity: VrRange,
-    pub acceleration: VrRange,
-    pub tension: VrRange,
-    pub cable_length: VrRange,
-    pub cable_speed: VrRange,
-    pub winch_angle: VrRange,
-    pub winch_speed: VrRange,
-    pub slack_cables: u32,
-    pub payload_attached: u32,
-    pub integrator_steps: u32,
-    pub integrator_rejected_steps: u32,
+/// What the plant's parameters set: the core configuration, and the
+/// integrator as the interface states it (a number and a substep).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlantParameters {
+    /// The core plant's configuration.
+    pub config: PlantConfig,
+    /// `solver`: see [`cogiro::preset::solver_from_code`].
+    pub solver: i32,
+    /// `max_step` \[s\] of the fixed-step solver.
+    pub max_step: f64,
 }
 
-/// The default payload schedule: attach at x3, release at x6 (the paper's Case B).
-pub fn default_payload_times() -> (f64, f64) {
-    let trajectory = Trajectory::new(&cogiro_trajectory()).expect("the preset trajectory is valid");
-    (trajectory.arrival_time(3), trajectory.arrival_time(6))
+impl PlantParameters {
+    /// The core's defaults ([`cogiro::preset::plant_config`]).
+    pub fn defaults() -> PlantParameters {
+        let config = plant_config();
+        PlantParameters {
+            solver: solver_code(config.solver),
+            max_step: DEFAULT_MAX_STEP,
+            config,
+        }
+    }
+
+    /// The core configuration, or which parameter is wrong.
+    pub fn into_config(self) -> Result<PlantConfig, ModelError> {
+        let PlantParameters {
+            mut config,
+            solver,
+            max_step,
+        } = self;
+        // max_step is checked whichever solver is chosen, so that a bad value
+        // does not lie in wait for a later switch of `solver`; the core checks
+        // it again, with the stability limit, for the fixed-step solver.
+        if !(max_step >= MIN_MAX_STEP && max_step.is_finite()) {
+            return Err(ModelError::bad_value(
+                "max_step",
+                max_step,
+                "must be finite and >= 1e-6 s",
+            ));
+        }
+        config.solver = solver_from_code(solver, max_step).ok_or_else(|| {
+            ModelError::bad_value(
+                "solver",
+                solver,
+                "must be 1 (Dormand-Prince 5(4)), 2 (Kutta's RK3, fixed step) or 3 (Kutta's RK3 with error control)",
+            )
+        })?;
+        Ok(config)
+    }
 }
 
-/// The variable table and its value references, built once from the preset.
-pub fn layout() -> &'static (VariableTable, Vrs) {
-    static LAYOUT: OnceLock<(VariableTable, Vrs)> = OnceLock::new();
-    LAYOUT.get_or_init(build_layout)
+/// The plant's inputs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantInputs {
+    /// Motor torques Gamma \[N m\].
+    pub torque: CableVector,
+    /// External wrench F_d on the platform \[N, N m\].
+    pub wrench_disturbance: Vector6<f64>,
 }
 
-fn build_layout() -> (VariableTable, Vrs) {
+/// Decimals of the start values of `torque` \[N m\] (a resolution of
+/// 1e-6 N m, [`START_TORQUE_RESOLUTION`]): the holding torques are stated
+/// rounded to them, so that a round-off change in the core's
+/// kinematics or tension distribution (some 1e-13 N m) does not change the
+/// interface (the modelDescription and its GUID). The plant alone with these
+/// torques stays at `pose_start` to within the drift this rounding allows
+/// (see `tests/start_torques.rs`).
+pub const START_TORQUE_DECIMALS: i32 = 6;
+
+/// The resolution \[N m\] of the start values of `torque`.
+pub const START_TORQUE_RESOLUTION: f64 = 1e-6;
+
+/// The start values of `torque`: the torques that hold the platform (without
+/// payload) at rest at the default `pose_start`, with the tensions of the
+/// feasible-polygon centroid, rounded to [`START_TORQUE_DECIMALS`] decimals
+/// (the nearest double to the decimal, which the XML shows as written).
+pub fn start_torques() -> CableVector {
+    let config = plant_config();
+    let (holding, _) = holding_torques(&config.robot, &config.robot.platform, &config.pose_start);
+    let scale = 10f64.powi(START_TORQUE_DECIMALS);
+    holding.map(|x| (x * scale).round() / scale)
+}
+
+/// What the platform's dynamics at one instant (every acceleration, tension
+/// and slack count) depend on besides the robot model: the inputs and the
+/// plant's own parameters, the payload's included (whether it is on the
+/// platform at the start time depends on its schedule).
+const DYNAMICS: [Dep; 12] = [
+    Dep::All("chi_p"),
+    Dep::All("payload_chi_p"),
+    Dep::All("payload_enabled"),
+    Dep::All("payload_attach_time"),
+    Dep::All("payload_release_time"),
+    Dep::All("Ia"),
+    Dep::All("Fv"),
+    Dep::All("Fc"),
+    Dep::All("pose_start"),
+    Dep::All("velocity_start"),
+    Dep::All("torque"),
+    Dep::All("wrench_disturbance"),
+];
+
+/// The plant's variables, each declared once, in value-reference order:
+/// a new variable goes last, so that the others keep their references.
+pub fn interface() -> &'static Interface<PlantParameters, PlantInputs, PlantFmu> {
+    static INTERFACE: OnceLock<Interface<PlantParameters, PlantInputs, PlantFmu>> = OnceLock::new();
+    INTERFACE.get_or_init(declare)
+}
+
+fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
     use Causality::*;
     use Variability::*;
-    let robot = cogiro_robot();
-    let pose_start = cogiro_trajectory().poses[0];
-    let (attach, release) = default_payload_times();
-    // Inputs start at the torques that hold the platform at rest at x0, so
-    // that the plant alone stays put.
-    let (holding, _) = holding_torques(&robot, &robot.platform, &pose_start);
-    let mut t = VariableTable::new();
-    let torque = t.add_real_array(
+    let inputs = PlantInputs {
+        // Inputs start at the torques that hold the platform at rest at x0,
+        // so that the plant alone stays put.
+        torque: start_torques(),
+        wrench_disturbance: Vector6::zeros(),
+    };
+    let mut d = Declaration::new(PlantParameters::defaults(), inputs);
+    d.input(
         Var::real("torque", Input, Continuous)
             .unit("N.m")
-            .description("Motor torque, positive when winding the cable in (at rest without friction torque = r tension)"),
-        holding.as_slice(),
+            .description("Motor torque, positive when winding the cable in (at rest without friction torque = r tension)")
+            .array(CABLES),
+        Access::reals(|i: &mut PlantInputs| i.torque.as_mut_slice()),
     );
-    let wrench_disturbance = add_dof_array(
-        &mut t,
-        "wrench_disturbance",
-        Input,
-        Continuous,
-        PoseQuantity::Wrench,
-        Some(&Vector6::zeros()),
-        "External wrench F_d on the platform: force in the base frame, moment about the platform origin",
-        |v| v,
+    d.input(
+        dof("wrench_disturbance", Input, Continuous, PoseQuantity::Wrench,
+            "External wrench F_d on the platform: force in the base frame, moment about the platform origin"),
+        Access::reals(|i: &mut PlantInputs| i.wrench_disturbance.as_mut_slice()),
     );
-    let chi_p = add_parameter_array(
-        &mut t,
-        "chi_p",
-        Parameter,
-        Fixed,
-        Some(robot.platform.0.as_slice()),
-        10,
-        true,
-        "True platform inertial parameters without payload, eq. (13) order (Table 2, chi_PNL)",
-        |v| v,
+    d.parameter(
+        chi(
+            "chi_p",
+            Parameter,
+            Fixed,
+            10,
+            true,
+            "True platform inertial parameters without payload, eq. (13) order (Table 2, chi_PNL)",
+        ),
+        Access::reals(|p: &mut PlantParameters| p.config.robot.platform.0.as_mut_slice()),
     );
-    let payload_chi_p = add_parameter_array(
-        &mut t, "payload_chi_p", Parameter, Fixed, Some(robot.platform_with_payload.0.as_slice()), 10, true,
-        "Platform with its payload, replacing chi_p while the payload is attached (Table 2, chi_PL)", |v| v,
+    d.parameter(
+        chi("payload_chi_p", Parameter, Fixed, 10, true,
+            "Platform with its payload, replacing chi_p while the payload is attached (Table 2, chi_PL)"),
+        Access::reals(|p: &mut PlantParameters| p.config.robot.platform_with_payload.0.as_mut_slice()),
     );
-    let payload_enabled = t.add(
+    d.parameter(
         Var::boolean("payload_enabled", Parameter, Fixed)
-            .start(true)
             .description("Attach the payload at payload_attach_time and release it at payload_release_time (Case B); false for Case A"),
+        Access::boolean(|p: &mut PlantParameters| &mut p.config.payload.enabled),
     );
-    let payload_attach_time = t.add(
+    d.parameter(
         Var::real("payload_attach_time", Parameter, Fixed)
-            .start(attach)
             .unit("s")
             .description("Instant the payload is attached (default: the trajectory reaches x3)"),
+        Access::real(|p: &mut PlantParameters| &mut p.config.payload.attach_time),
     );
-    let payload_release_time = t.add(
+    d.parameter(
         Var::real("payload_release_time", Parameter, Fixed)
-            .start(release)
             .unit("s")
             .description("Instant the payload is released (default: the trajectory reaches x6)"),
+        Access::real(|p: &mut PlantParameters| &mut p.config.payload.release_time),
     );
-    let winch =
-        |t: &mut VariableTable, name: &str, unit: &'static str, values: &[f64], what: &str| {
-            t.add_real_array(
-                Var::real(name, Parameter, Fixed)
-                    .unit(unit)
-                    .min(0.0)
-                    .description(what),
-                values,
-            )
-        };
-    let ia = winch(
-        &mut t,
-        "Ia",
-        "kg.m2",
-        robot.winches.inertia.as_slice(),
-        "Winch inertia (Table 3)",
+    let winch = |name: &str, unit: &'static str, what: &str| {
+        Var::real(name, Parameter, Fixed)
+            .unit(unit)
+            .min(0.0)
+            .description(what)
+            .array(CABLES)
+    };
+    d.parameter(
+        winch("Ia", "kg.m2", "Winch inertia (Table 3)"),
+        Access::reals(|p: &mut PlantParameters| p.config.robot.winches.inertia.as_mut_slice()),
     );
-    let fv = winch(
-        &mut t,
-        "Fv",
-        "N.m.s/rad",
-        robot.winches.viscous.as_slice(),
-        "Winch viscous friction (Table 3)",
+    d.parameter(
+        winch("Fv", "N.m.s/rad", "Winch viscous friction (Table 3)"),
+        Access::reals(|p: &mut PlantParameters| p.config.robot.winches.viscous.as_mut_slice()),
     );
-    let fc = winch(
-        &mut t,
-        "Fc",
-        "N.m",
-        robot.winches.coulomb.as_slice(),
-        "Winch Coulomb friction torque (Table 3)",
+    d.parameter(
+        winch("Fc", "N.m", "Winch Coulomb friction torque (Table 3)"),
+        Access::reals(|p: &mut PlantParameters| p.config.robot.winches.coulomb.as_mut_slice()),
     );
-    let geometry = add_robot_model(&mut t, &robot);
-    let tolerance = t.add(
+    declare_robot_model(&mut d, |p: &mut PlantParameters| &mut p.config.robot);
+    d.parameter(
         Var::real("tolerance", Parameter, Fixed)
-            .start(DEFAULT_TOLERANCE)
             .min(0.0)
             .description("Relative error tolerance of the plant's error-controlled integrators (solver = 1 or 3)"),
+        Access::real(|p: &mut PlantParameters| &mut p.config.tolerance.relative),
     );
-    let absolute_tolerance = t.add(
+    d.parameter(
         Var::real("absolute_tolerance", Parameter, Fixed)
-            .start(DEFAULT_ABSOLUTE_TOLERANCE)
             .min(0.0)
-            .description("Absolute error tolerance of the integrator, on pose [m, rad] and rates [m/s, rad/s]"),
+            .description(
+            "Absolute error tolerance of the integrator, on pose [m, rad] and rates [m/s, rad/s]",
+        ),
+        Access::real(|p: &mut PlantParameters| &mut p.config.tolerance.absolute),
     );
-    let pose_start = add_dof_array(
-        &mut t,
-        "pose_start",
-        Parameter,
-        Fixed,
-        PoseQuantity::Pose,
-        Some(&pose_start),
-        "Initial pose",
-        |v| v,
+    d.parameter(
+        dof(
+            "pose_start",
+            Parameter,
+            Fixed,
+            PoseQuantity::Pose,
+            "Initial pose",
+        ),
+        Access::reals(|p: &mut PlantParameters| p.config.pose_start.as_mut_slice()),
     );
-    let velocity_start = add_dof_array(
-        &mut t,
-        "velocity_start",
-        Parameter,
-        Fixed,
-        PoseQuantity::Rate,
-        Some(&Vector6::zeros()),
-        "Initial pose rate",
-        |v| v,
+    d.parameter(
+        dof(
+            "velocity_start",
+            Parameter,
+            Fixed,
+            PoseQuantity::Rate,
+            "Initial pose rate",
+        ),
+        Access::reals(|p: &mut PlantParameters| p.config.velocity_start.as_mut_slice()),
     );
-    let inputs: Vec<u32> = torque.iter().chain(wrench_disturbance.iter()).collect();
-    let state_output = |v: Var| v.no_feedthrough();
-    let pose = add_dof_array(
-        &mut t,
-        "pose",
-        Output,
-        Continuous,
-        PoseQuantity::Pose,
-        None,
-        "Platform pose",
-        state_output,
+    // The outputs. The cable quantities depend on the pose (and rates) and
+    // on their own cable's points and winch.
+    let cable = |deps: &[Dep], more: &[Dep]| [deps, more].concat();
+    let lengths = [
+        Dep::All("pose_start"),
+        Dep::Row("base_point"),
+        Dep::Row("platform_point"),
+    ];
+    let speeds = cable(&lengths, &[Dep::All("velocity_start")]);
+    let dynamics = cable(&DYNAMICS, &ROBOT_MODEL);
+    d.emitted(
+        dof(
+            "pose",
+            Output,
+            Continuous,
+            PoseQuantity::Pose,
+            "Platform pose",
+        ),
+        Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().pose.as_slice()),
+        &[Dep::Same("pose_start")],
     );
-    let velocity = add_dof_array(
-        &mut t,
-        "velocity",
-        Output,
-        Continuous,
-        PoseQuantity::Rate,
-        None,
-        "Pose rate (Euler-angle rates, not the angular velocity)",
-        state_output,
+    d.emitted(
+        dof(
+            "velocity",
+            Output,
+            Continuous,
+            PoseQuantity::Rate,
+            "Pose rate (Euler-angle rates, not the angular velocity)",
+        ),
+        Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().velocity.as_slice()),
+        &[Dep::Same("velocity_start")],
     );
-    let acceleration = add_dof_array(
-        &mut t,
-        "acceleration",
-        Output,
-        Continuous,
-        PoseQuantity::Acceleration,
-        None,
-        "Pose acceleration",
-        |v| v.depends_on(inputs.iter().copied()),
+    d.emitted(
+        dof(
+            "acceleration",
+            Output,
+            Continuous,
+            PoseQuantity::Acceleration,
+            "Pose acceleration",
+        ),
+        Emit::reals(|m: &PlantFmu| m.feedthrough.acceleration.as_slice()),
+        &dynamics,
     );
-    let tension = t.add_array(
+    d.emitted(
         Var::real("tension", Output, Continuous)
             .unit("N")
-            .depends_on(inputs.iter().copied())
-            .description("Cable tension (negative: the rigid-cable model would need the cable to push; see slack_cables)"),
-        CABLES,
+            .description("Cable tension (negative: the rigid-cable model would need the cable to push; see slack_cables)")
+            .array(CABLES),
+        Emit::reals(|m: &PlantFmu| m.feedthrough.tensions.as_slice()),
+        &dynamics,
     );
-    let cable = |t: &mut VariableTable, name: &str, unit: &'static str, what: &str| {
-        t.add_array(
-            Var::real(name, Output, Continuous)
-                .unit(unit)
-                .no_feedthrough()
-                .description(what),
-            CABLES,
-        )
+    let output = |name: &str, unit: &'static str, what: &str| {
+        Var::real(name, Output, Continuous)
+            .unit(unit)
+            .description(what)
+            .array(CABLES)
     };
-    let cable_length = cable(
-        &mut t,
-        "cable_length",
-        "m",
-        "Cable length from exit point to platform",
+    d.emitted(
+        output(
+            "cable_length",
+            "m",
+            "Cable length from exit point to platform",
+        ),
+        Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().cable_lengths.as_slice()),
+        &lengths,
     );
-    let cable_speed = cable(
-        &mut t,
-        "cable_speed",
-        "m/s",
-        "Cable length rate (positive when paying out)",
+    d.emitted(
+        output(
+            "cable_speed",
+            "m/s",
+            "Cable length rate (positive when paying out)",
+        ),
+        Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().cable_speeds.as_slice()),
+        &speeds,
     );
-    let winch_angle = cable(
-        &mut t,
-        "winch_angle",
-        "rad",
-        "Winch angle q = cable_length / r",
+    d.emitted(
+        output("winch_angle", "rad", "Winch angle q = cable_length / r"),
+        Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().winch_angles.as_slice()),
+        &cable(&lengths, &[Dep::Same("r")]),
     );
-    let winch_speed = cable(&mut t, "winch_speed", "rad/s", "Winch speed");
-    let slack_cables = t.add(
+    d.emitted(
+        output("winch_speed", "rad/s", "Winch speed"),
+        Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().winch_speeds.as_slice()),
+        &cable(&speeds, &[Dep::Same("r")]),
+    );
+    d.emitted(
         Var::integer("slack_cables", Output, Discrete)
-            .depends_on(inputs.iter().copied())
             .description("Number of cables whose tension is negative (they would go slack)"),
+        Emit::integer(|m: &PlantFmu| m.feedthrough.slack_cables as i32),
+        &dynamics,
     );
-    let payload_attached = t.add(
+    d.emitted(
         Var::boolean("payload_attached", Output, Discrete)
-            .no_feedthrough()
             .description("Whether the payload is on the platform"),
+        Emit::boolean(|m: &PlantFmu| m.plant.payload_attached(m.plant.time())),
+        &[
+            Dep::All("payload_enabled"),
+            Dep::All("payload_attach_time"),
+            Dep::All("payload_release_time"),
+        ],
     );
     // Added after the first release: declared last so that the value
     // references above stay as they were.
-    let solver = t.add(
+    d.parameter(
         Var::integer("solver", Parameter, Fixed)
-            .start(SOLVER_KUTTA32)
             .description("Integrator: 1 = Dormand-Prince 5(4) with error control (tolerance, absolute_tolerance); 2 = Kutta's 3rd-order Runge-Kutta in fixed substeps of at most max_step (no error control); 3 = Kutta's 3rd-order Runge-Kutta with error control (tolerance, absolute_tolerance), the midpoint solution as estimate (default)"),
+        Access::integer(|p: &mut PlantParameters| &mut p.solver),
     );
-    let max_step = t.add(
+    d.parameter(
         Var::real("max_step", Parameter, Fixed)
-            .start(DEFAULT_MAX_STEP)
             .min(0.0)
             .unit("s")
             .description("Largest substep of the fixed-step integrator (solver = 2): from 1e-6 s up to its stability limit, about 1.3 ms for Table 3's winches"),
+        Access::real(|p: &mut PlantParameters| &mut p.max_step),
     );
-    // The integrator's work, for choosing a solver and a tolerance.
-    let integrator_steps = t.add(
-        Var::integer("integrator_steps", Output, Discrete)
-            .no_feedthrough()
-            .description(
-                "Substeps the integrator accepted since initialization (saturates at 2^31 - 1)",
-            ),
+    // The integrator's work, for choosing a solver and a tolerance (0 at
+    // initialization).
+    let count = |n: u64| i32::try_from(n).unwrap_or(i32::MAX);
+    d.emitted(
+        Var::integer("integrator_steps", Output, Discrete).description(
+            "Substeps the integrator accepted since initialization (saturates at 2^31 - 1)",
+        ),
+        Emit::integer(move |m: &PlantFmu| count(m.plant.statistics().accepted)),
+        &[],
     );
-    let integrator_rejected_steps = t.add(
+    d.emitted(
         Var::integer("integrator_rejected_steps", Output, Discrete)
-            .no_feedthrough()
             .description("Substeps the error control rejected and retried shorter since initialization (solver = 1 or 3)"),
+        Emit::integer(move |m: &PlantFmu| count(m.plant.statistics().rejected)),
+        &[],
     );
-    let vrs = Vrs {
-        torque,
-        wrench_disturbance,
-        chi_p,
-        payload_chi_p,
-        payload_enabled,
-        payload_attach_time,
-        payload_release_time,
-        ia,
-        fv,
-        fc,
-        geometry,
-        tolerance,
-        absolute_tolerance,
-        solver,
-        max_step,
-        pose_start,
-        velocity_start,
-        pose,
-        velocity,
-        acceleration,
-        tension,
-        cable_length,
-        cable_speed,
-        winch_angle,
-        winch_speed,
-        slack_cables,
-        payload_attached,
-        integrator_steps,
-        integrator_rejected_steps,
-    };
-    (t, vrs)
-}
-
-fn vrs() -> &'static Vrs {
-    &layout().1
+    d.finish()
 }
 
 /// The plant FMU's model: the core plant plus what the interface needs.
@@ -368,6 +386,18 @@ pub struct PlantFmu {
     /// one episode (a cable hovering at zero tension goes slack and taut at
     /// alternate steps, which would otherwise warn at every other step).
     last_slack_time: Option<f64>,
+    /// The outputs with direct feedthrough last calculated (derived data,
+    /// recalculated before any get after a restore).
+    #[serde(skip, default = "no_feedthrough")]
+    feedthrough: FeedthroughOutputs,
+}
+
+fn no_feedthrough() -> FeedthroughOutputs {
+    FeedthroughOutputs {
+        acceleration: Vector6::zeros(),
+        tensions: CableVector::zeros(),
+        slack_cables: 0,
+    }
 }
 
 /// Taut time \[s\] after which a slack cable is a new episode, warned again.
@@ -375,66 +405,6 @@ pub const SLACK_QUIET_TIME: f64 = 0.1;
 
 fn model_error(e: PlantError) -> ModelError {
     ModelError::new(e.to_string())
-}
-
-/// Builds the core plant configuration from the FMU's parameter values.
-pub fn config_from_values(values: &Values) -> Result<PlantConfig, ModelError> {
-    let r = vrs();
-    let mut robot = cogiro_robot();
-    robot.platform =
-        InertialParameters(SVector::from_column_slice(values.reals(r.chi_p.start, 10)));
-    robot.platform_with_payload = InertialParameters(SVector::from_column_slice(
-        values.reals(r.payload_chi_p.start, 10),
-    ));
-    robot.winches.inertia = read_cable_vector(values, r.ia);
-    robot.winches.viscous = read_cable_vector(values, r.fv);
-    robot.winches.coulomb = read_cable_vector(values, r.fc);
-    read_robot_model(values, &r.geometry, &mut robot);
-    // max_step is checked whichever solver is chosen, so that a bad value
-    // does not lie in wait for a later switch of `solver`; the core checks
-    // it again, with the stability limit, for the fixed-step solver.
-    let max_step = values.real(r.max_step);
-    if !(max_step >= MIN_MAX_STEP && max_step.is_finite()) {
-        return Err(ModelError::bad_value(
-            "max_step",
-            max_step,
-            "must be finite and >= 1e-6 s",
-        ));
-    }
-    Ok(PlantConfig {
-        robot,
-        payload: PayloadSchedule {
-            enabled: values.boolean(r.payload_enabled),
-            attach_time: values.real(r.payload_attach_time),
-            release_time: values.real(r.payload_release_time),
-        },
-        pose_start: read_vector6(values, r.pose_start),
-        velocity_start: read_vector6(values, r.velocity_start),
-        tolerance: Tolerance {
-            relative: values.real(r.tolerance),
-            absolute: values.real(r.absolute_tolerance),
-        },
-        solver: match values.integer(r.solver) {
-            SOLVER_DORMAND_PRINCE => Solver::DormandPrince,
-            SOLVER_KUTTA3 => Solver::Kutta3 { max_step },
-            SOLVER_KUTTA32 => Solver::Kutta32,
-            other => {
-                return Err(ModelError::bad_value(
-                    "solver",
-                    other,
-                    "must be 1 (Dormand-Prince 5(4)), 2 (Kutta's RK3, fixed step) or 3 (Kutta's RK3 with error control)",
-                ))
-            }
-        },
-    })
-}
-
-fn inputs(values: &Values) -> (cogiro::preset::CableVector, Vector6<f64>) {
-    let r = vrs();
-    (
-        read_cable_vector(values, r.torque),
-        read_vector6(values, r.wrench_disturbance),
-    )
 }
 
 impl PlantFmu {
@@ -447,7 +417,10 @@ impl PlantFmu {
         values: &mut Values,
         log: &mut Logger,
     ) -> Result<bool, ModelError> {
-        let (torque, disturbance) = inputs(values);
+        let PlantInputs {
+            torque,
+            wrench_disturbance: disturbance,
+        } = interface().inputs(values);
         let finite = torque
             .iter()
             .chain(disturbance.iter())
@@ -476,39 +449,14 @@ impl PlantFmu {
             }
             self.last_slack_time = Some(t);
         }
-        Self::write_feedthrough(values, &out);
+        self.feedthrough = out;
+        interface().write(Written::FeedthroughOutputs, self, values);
         Ok(true)
     }
 
     /// The outputs without feedthrough, from the plant's kept kinematics.
     fn write_state_outputs(&self, values: &mut Values) {
-        let attached = self.plant.payload_attached(self.plant.time());
-        Self::write_kinematic(values, self.plant.kinematic_outputs(), attached);
-        let r = vrs();
-        let stats = self.plant.statistics();
-        let count = |n: u64| i32::try_from(n).unwrap_or(i32::MAX);
-        values.set_integer(r.integrator_steps, count(stats.accepted));
-        values.set_integer(r.integrator_rejected_steps, count(stats.rejected));
-    }
-
-    /// The outputs with direct feedthrough.
-    fn write_feedthrough(values: &mut Values, o: &FeedthroughOutputs) {
-        let r = vrs();
-        values.set_reals(r.acceleration.start, o.acceleration.as_slice());
-        values.set_reals(r.tension.start, o.tensions.as_slice());
-        values.set_integer(r.slack_cables, o.slack_cables as i32);
-    }
-
-    /// The outputs declared `no_feedthrough`: exactly these, no more.
-    fn write_kinematic(values: &mut Values, o: &KinematicOutputs, attached: bool) {
-        let r = vrs();
-        values.set_reals(r.pose.start, o.pose.as_slice());
-        values.set_reals(r.velocity.start, o.velocity.as_slice());
-        values.set_reals(r.cable_length.start, o.cable_lengths.as_slice());
-        values.set_reals(r.cable_speed.start, o.cable_speeds.as_slice());
-        values.set_reals(r.winch_angle.start, o.winch_angles.as_slice());
-        values.set_reals(r.winch_speed.start, o.winch_speeds.as_slice());
-        values.set_boolean(r.payload_attached, attached);
+        interface().write(Written::StateOutputs, self, values);
     }
 }
 
@@ -523,17 +471,18 @@ impl CoSimModel for PlantFmu {
             MODEL_IDENTIFIER,
             "CoGiRo cable-driven parallel robot (plant)",
             "CoGiRo: 8 rigid cables, winches with inertia, viscous and Coulomb friction, a 6-DOF platform and a payload (El-Ghazaly, Gouttefarde, Creuze 2014)",
-            &layout().0,
-            DefaultExperiment { start_time: 0.0, stop_time: trajectory.duration() + 2.0, step_size: 1e-3, tolerance: Some(DEFAULT_TOLERANCE) },
+            interface().table(),
+            DefaultExperiment { start_time: 0.0, stop_time: trajectory.duration() + 2.0, step_size: 1e-3, tolerance: Some(plant_config().tolerance.relative) },
         )
     }
 
     fn variables() -> VariableTable {
-        layout().0.clone()
+        interface().table().clone()
     }
 
     fn initialize(values: &Values, start_time: f64) -> Result<Self, ModelError> {
-        let mut plant = Plant::new(config_from_values(values)?).map_err(|e| match e {
+        let config = interface().parameters(values).into_config()?;
+        let mut plant = Plant::new(config).map_err(|e| match e {
             // Name the parameter: the core error only knows the angle.
             PlantError::NearSingularOrientation { theta } => {
                 ModelError::bad_value("pose_start[5]", theta, &e.to_string())
@@ -544,6 +493,7 @@ impl CoSimModel for PlantFmu {
         Ok(Self {
             plant,
             last_slack_time: None,
+            feedthrough: no_feedthrough(),
         })
     }
 
@@ -583,7 +533,10 @@ impl CoSimModel for PlantFmu {
         h: f64,
         _log: &mut Logger,
     ) -> Result<StepOutcome, ModelError> {
-        let (torque, disturbance) = inputs(values);
+        let PlantInputs {
+            torque,
+            wrench_disturbance: disturbance,
+        } = interface().inputs(values);
         // A refused step must leave the model as it was (which lets the layer
         // step in place): `Plant::step` does on error; a step that succeeds
         // but ends outside the workspace is undone from a snapshot.
