@@ -603,13 +603,7 @@ mod tests {
     #[test]
     fn compute_in_workspace_is_compute_or_the_workspace_refusal() {
         let robot = cogiro_robot();
-        let controller = AdaptiveNtsm::new(ControllerConfig {
-            model: robot.clone(),
-            gains: cogiro_paper_gains(),
-            chi_hat_start: parameter_vector(&robot.platform, &robot.winches) * 0.8,
-            trajectory: cogiro_trajectory(),
-        })
-        .unwrap();
+        let controller = AdaptiveNtsm::new(crate::preset::controller_config()).unwrap();
         let x0 = cogiro_trajectory().poses[0];
         let velocity = Vector6::new(0.01, -0.02, 0.03, 0.001, 0.002, -0.003);
         let (mut inside, mut outside) = (0, 0);
