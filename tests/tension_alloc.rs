@@ -122,17 +122,8 @@ fn counter_sees_allocations() {
 
 #[test]
 fn controller_update_does_not_allocate() {
-    use cogiro::control::{AdaptiveNtsm, ControllerConfig};
-    use cogiro::dynamics::parameter_vector;
-    use cogiro::preset::{cogiro_paper_gains, cogiro_robot};
-    let robot = cogiro_robot();
-    let config = ControllerConfig {
-        model: robot.clone(),
-        gains: cogiro_paper_gains(),
-        chi_hat_start: parameter_vector(&robot.platform, &robot.winches) * 0.8,
-        trajectory: cogiro_trajectory(),
-    };
-    let mut controller = AdaptiveNtsm::new(config).unwrap();
+    use cogiro::control::AdaptiveNtsm;
+    let mut controller = AdaptiveNtsm::new(cogiro::preset::controller_config()).unwrap();
     let poses = cogiro_trajectory().poses;
     let before = allocations();
     for k in 0..1000 {
