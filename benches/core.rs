@@ -6,12 +6,15 @@
 
 use std::hint::black_box;
 
-use cogiro::control::{AdaptiveNtsm, ControllerConfig};
-use cogiro::dynamics::{forward_dynamics, parameter_vector, regressor};
+use cogiro::control::AdaptiveNtsm;
+use cogiro::dynamics::{forward_dynamics, regressor};
 use cogiro::kinematics::CableState;
 use cogiro::ode::Tolerance;
 use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, Solver};
-use cogiro::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory};
+use cogiro::preset::{
+    cogiro_robot, cogiro_trajectory, controller_config, DEFAULT_MAX_STEP, DEFAULT_SOLVER,
+    DEFAULT_TOLERANCE,
+};
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector6;
 
@@ -42,13 +45,7 @@ fn bench(c: &mut Criterion) {
         })
     });
 
-    let config = ControllerConfig {
-        model: robot.clone(),
-        gains: cogiro_paper_gains(),
-        chi_hat_start: parameter_vector(&robot.platform, &robot.winches) * 0.8,
-        trajectory: cogiro_trajectory(),
-    };
-    let mut controller = AdaptiveNtsm::new(config).unwrap();
+    let mut controller = AdaptiveNtsm::new(controller_config()).unwrap();
     let mut t = 20.0;
     c.bench_function("controller_update", |b| {
         b.iter(|| {
@@ -85,7 +82,9 @@ fn bench(c: &mut Criterion) {
         })
     });
     let mut config = plant.config().clone();
-    config.solver = Solver::Kutta3 { max_step: 1e-3 };
+    config.solver = Solver::Kutta3 {
+        max_step: DEFAULT_MAX_STEP,
+    };
     let mut rk3 = Plant::new(config).unwrap();
     c.bench_function("plant_step_1ms_at_rest_rk3", |b| {
         b.iter(|| {
@@ -95,11 +94,8 @@ fn bench(c: &mut Criterion) {
     });
     // The plant FMU's default: Kutta 3(2) at its default tolerance.
     let mut config = plant.config().clone();
-    config.solver = Solver::Kutta32;
-    config.tolerance = Tolerance {
-        relative: 1e-6,
-        absolute: 1e-6,
-    };
+    config.solver = DEFAULT_SOLVER;
+    config.tolerance = DEFAULT_TOLERANCE;
     let mut kutta32 = Plant::new(config).unwrap();
     c.bench_function("plant_step_1ms_at_rest_kutta32", |b| {
         b.iter(|| {
