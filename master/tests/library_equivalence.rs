@@ -15,12 +15,10 @@
 mod common;
 
 use cogiro::closed_loop::ClosedLoop;
-use cogiro::control::ControllerConfig;
-use cogiro::dynamics::parameter_vector;
 use cogiro::ode::Tolerance;
-use cogiro::plant::{PayloadSchedule, PlantConfig, Solver};
-use cogiro::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ControllerGains};
-use cogiro::trajectory::Trajectory;
+use cogiro::preset::{
+    cogiro_paper_gains, controller_config, plant_config, solver_from_code, ControllerGains,
+};
 use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
 use cogiro_cosim::{Preset, System, VarRef};
 use nalgebra::Vector6;
@@ -101,41 +99,20 @@ fn compare(
         relative: set_or_start("tolerance"),
         absolute: set_or_start("absolute_tolerance"),
     };
-    let solver = match set_or_start("solver") as i32 {
-        1 => Solver::DormandPrince,
-        2 => Solver::Kutta3 {
-            max_step: set_or_start("max_step"),
-        },
-        3 => Solver::Kutta32,
-        other => panic!("unknown solver {other}"),
-    };
+    let code = set_or_start("solver") as i32;
+    let solver = solver_from_code(code, set_or_start("max_step"))
+        .unwrap_or_else(|| panic!("unknown solver {code}"));
     drop(sys);
     let res = scenario::run(&s).unwrap();
 
-    let robot = cogiro_robot();
-    let spec = cogiro_trajectory();
-    let trajectory = Trajectory::new(&spec).unwrap();
-    let payload = PayloadSchedule {
-        enabled: case == Case::B,
-        attach_time: trajectory.arrival_time(3),
-        release_time: trajectory.arrival_time(6),
-    };
-    assert_eq!(payload.attach_time, res.info.payload_attach_time);
-    assert_eq!(payload.release_time, res.info.payload_release_time);
-    let plant = PlantConfig {
-        robot: robot.clone(),
-        payload,
-        pose_start: spec.poses[0],
-        velocity_start: Vector6::zeros(),
-        tolerance,
-        solver,
-    };
-    let controller = ControllerConfig {
-        model: robot.clone(),
-        gains: gains_from_preset(&Preset::load(preset.path()).unwrap()),
-        chi_hat_start: parameter_vector(&robot.platform, &robot.winches) * 0.8,
-        trajectory: spec,
-    };
+    let mut plant = plant_config();
+    plant.payload.enabled = case == Case::B;
+    assert_eq!(plant.payload.attach_time, res.info.payload_attach_time);
+    assert_eq!(plant.payload.release_time, res.info.payload_release_time);
+    plant.tolerance = tolerance;
+    plant.solver = solver;
+    let mut controller = controller_config();
+    controller.gains = gains_from_preset(&Preset::load(preset.path()).unwrap());
     let mut cl = ClosedLoop::new(plant, controller, 0.0).unwrap();
 
     let rec = &res.recorder;
