@@ -80,6 +80,10 @@ impl Var {
 }
 
 type Lens<T, V> = Box<dyn Fn(&mut T) -> &mut V + Send + Sync>;
+type Shown<T> = Box<dyn Fn(&T) -> Vec<f64> + Send + Sync>;
+type Stored<T> = Box<dyn Fn(&mut T, &[f64]) + Send + Sync>;
+type Slice<M> = Box<dyn Fn(&M) -> &[f64] + Send + Sync>;
+type Fill<M> = Box<dyn Fn(&M, &mut [f64]) + Send + Sync>;
 
 /// Where a parameter's or an input's values live in `T` (the configuration,
 /// or the inputs): read into it from the values, and read from its default
@@ -94,9 +98,9 @@ pub enum Access<T> {
     /// Reals stored otherwise (another sign, a nested layout).
     Converted {
         /// The values the interface shows for `T`.
-        get: Box<dyn Fn(&T) -> Vec<f64> + Send + Sync>,
+        get: Shown<T>,
         /// Stores the interface's values into `T`.
-        set: Box<dyn Fn(&mut T, &[f64]) + Send + Sync>,
+        set: Stored<T>,
     },
 }
 
@@ -155,9 +159,9 @@ impl<T> Access<T> {
 /// What an output or a calculated parameter shows of the model `M`.
 pub enum Emit<M> {
     /// Reals the model keeps in a slice.
-    Reals(Box<dyn Fn(&M) -> &[f64] + Send + Sync>),
+    Reals(Slice<M>),
     /// Reals computed into the values' slots.
-    Computed(Box<dyn Fn(&M, &mut [f64]) + Send + Sync>),
+    Computed(Fill<M>),
     /// One Integer.
     Integer(Box<dyn Fn(&M) -> i32 + Send + Sync>),
     /// One Boolean.
