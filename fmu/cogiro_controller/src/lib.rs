@@ -41,27 +41,23 @@ pub mod status {
 }
 
 /// The trajectory's parameters: what the desired motion depends on.
-const TRAJECTORY: [Dep; 3] = [
-    Dep::All("trajectory_pose"),
-    Dep::All("max_velocity"),
-    Dep::All("max_acceleration"),
-];
+const TRAJECTORY: [&str; 3] = ["trajectory_pose", "max_velocity", "max_acceleration"];
 
 /// What one control update (torques, tensions) depends on, besides the
 /// robot model and the trajectory: the measurements, the gains that act at
 /// the instant (not Lambda, which acts on the estimate's rate), the estimate
 /// and the tension limits.
-const CONTROL: [Dep; 10] = [
-    Dep::All("pose"),
-    Dep::All("velocity"),
-    Dep::All("beta"),
-    Dep::All("gamma"),
-    Dep::All("rho"),
-    Dep::All("K1"),
-    Dep::All("K2"),
-    Dep::All("chi_hat_start"),
-    Dep::All("t_min"),
-    Dep::All("t_max"),
+const CONTROL: [&str; 10] = [
+    "pose",
+    "velocity",
+    "beta",
+    "gamma",
+    "rho",
+    "K1",
+    "K2",
+    "chi_hat_start",
+    "t_min",
+    "t_max",
 ];
 
 /// The controller's variables, each declared once, in value-reference
@@ -231,7 +227,7 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
             .unit("s")
             .description("Time at which the trajectory reaches its last pose"),
         Emit::real(|m: &ControllerFmu| m.controller.trajectory().duration()),
-        &TRAJECTORY,
+        &Dep::all(&TRAJECTORY),
     );
     d.emitted(
         Var::real("arrival_time", CalculatedParameter, Fixed)
@@ -247,9 +243,10 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
                 *t = trajectory.arrival_time(k.min(last));
             }
         }),
-        &TRAJECTORY,
+        &Dep::all(&TRAJECTORY),
     );
-    let control = [&CONTROL[..], &ROBOT_MODEL, &TRAJECTORY].concat();
+    let trajectory = Dep::all(&TRAJECTORY);
+    let control = Dep::all(&[&CONTROL[..], &ROBOT_MODEL, &TRAJECTORY].concat());
     d.emitted(
         Var::real("torque", Output, Continuous)
             .unit("N.m")
@@ -275,7 +272,7 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
             "Desired pose x_d",
         ),
         Emit::reals(|m: &ControllerFmu| m.last_output.desired.position.as_slice()),
-        &TRAJECTORY,
+        &Dep::all(&TRAJECTORY),
     );
     d.emitted(
         dof(
@@ -286,7 +283,7 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
             "Desired pose rate",
         ),
         Emit::reals(|m: &ControllerFmu| m.last_output.desired.velocity.as_slice()),
-        &TRAJECTORY,
+        &Dep::all(&TRAJECTORY),
     );
     // e and s are per DOF: each element depends on its own DOF's measurements.
     d.emitted(
@@ -298,7 +295,7 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
             "Tracking error e = x - x_d",
         ),
         Emit::reals(|m: &ControllerFmu| m.last_output.tracking_error.as_slice()),
-        &[&[Dep::Same("pose")][..], &TRAJECTORY].concat(),
+        &[&[Dep::Same("pose")][..], &trajectory].concat(),
     );
     d.emitted(
         dof(
@@ -316,7 +313,7 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
                 Dep::All("beta"),
                 Dep::All("gamma"),
             ][..],
-            &TRAJECTORY,
+            &trajectory,
         ]
         .concat(),
     );

@@ -8,8 +8,8 @@
 
 use cogiro::preset::{RobotParameters, CABLES};
 use fmi2_export::{
-    Access, BaseUnit, Causality, Declaration, DefaultExperiment, Dep, ModelInfo, UnitDefinition,
-    Var, Variability, VariableTable, Vars,
+    Access, BaseUnit, Causality, Declaration, DefaultExperiment, ModelInfo, UnitDefinition, Var,
+    Variability, VariableTable, Vars,
 };
 use nalgebra::Vector3;
 
@@ -159,15 +159,9 @@ pub fn chi(
     Vars::from_elements(name, elements, n)
 }
 
-/// What the robot model parameters of [`declare_robot_model`] are called:
-/// the dependencies of everything computed from the robot model.
-pub const ROBOT_MODEL: [Dep; 5] = [
-    Dep::All("base_point"),
-    Dep::All("platform_point"),
-    Dep::All("r"),
-    Dep::All("g"),
-    Dep::All("friction_speed"),
-];
+/// The names of the robot model parameters of [`declare_robot_model`]: what
+/// everything computed from the robot model depends on.
+pub const ROBOT_MODEL: [&str; 5] = ["base_point", "platform_point", "r", "g", "friction_speed"];
 
 /// Declares what plant and controller both know of the robot, as fixed
 /// parameters into the [`RobotParameters`] that `robot` reaches in `P`:
@@ -178,35 +172,41 @@ pub fn declare_robot_model<P: Clone + 'static, I: Clone, M>(
 ) {
     use Causality::Parameter;
     use Variability::Fixed;
-    fn flat(points: &[Vector3<f64>; CABLES]) -> Vec<f64> {
-        points.iter().flat_map(|p| p.iter().copied()).collect()
-    }
-    fn unflat(points: &mut [Vector3<f64>; CABLES], values: &[f64]) {
-        for (p, v) in points.iter_mut().zip(values.chunks_exact(3)) {
-            *p = Vector3::new(v[0], v[1], v[2]);
-        }
-    }
-    // `get` takes the model by shared reference: reach it through a clone.
-    let read = move |p: &P| robot(&mut p.clone()).clone();
-    d.parameter(
-        Var::real("base_point", Parameter, Fixed)
-            .unit("m")
-            .description("Cable exit point A_i on the frame, base frame (Table 1)")
-            .matrix(CABLES, 3),
-        Access::converted(
-            move |p| flat(&read(p).geometry.base_points),
-            move |p, v| unflat(&mut robot(p).geometry.base_points, v),
-        ),
+    // The points, row i = point i: the interface's matrix in the geometry's arrays.
+    type Points = [Vector3<f64>; CABLES];
+    let points = |d: &mut Declaration<P, I, M>,
+                  name: &str,
+                  description: &str,
+                  of: fn(&mut RobotParameters) -> &mut Points| {
+        let var = Var::real(name, Parameter, Fixed).unit("m");
+        d.parameter(
+            var.description(description).matrix(CABLES, 3),
+            Access::converted(
+                move |p: &P| {
+                    of(robot(&mut p.clone()))
+                        .iter()
+                        .flat_map(|x| x.iter().copied())
+                        .collect()
+                },
+                move |p: &mut P, v: &[f64]| {
+                    for (x, row) in of(robot(p)).iter_mut().zip(v.chunks_exact(3)) {
+                        *x = Vector3::new(row[0], row[1], row[2]);
+                    }
+                },
+            ),
+        );
+    };
+    points(
+        d,
+        "base_point",
+        "Cable exit point A_i on the frame, base frame (Table 1)",
+        |r| &mut r.geometry.base_points,
     );
-    d.parameter(
-        Var::real("platform_point", Parameter, Fixed)
-            .unit("m")
-            .description("Cable attach point B_i on the platform, platform frame (Table 1)")
-            .matrix(CABLES, 3),
-        Access::converted(
-            move |p| flat(&read(p).geometry.platform_points),
-            move |p, v| unflat(&mut robot(p).geometry.platform_points, v),
-        ),
+    points(
+        d,
+        "platform_point",
+        "Cable attach point B_i on the platform, platform frame (Table 1)",
+        |r| &mut r.geometry.platform_points,
     );
     d.parameter(
         Var::real("r", Parameter, Fixed)
@@ -221,7 +221,7 @@ pub fn declare_robot_model<P: Clone + 'static, I: Clone, M>(
             .unit("m/s2")
             .description("Gravity acceleration, acting along -z"),
         Access::converted(
-            move |p| vec![-read(p).gravity.z],
+            move |p: &P| vec![-robot(&mut p.clone()).gravity.z],
             move |p, v| robot(p).gravity = Vector3::new(0.0, 0.0, -v[0]),
         ),
     );

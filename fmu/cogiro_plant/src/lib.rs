@@ -112,19 +112,19 @@ pub fn start_torques() -> CableVector {
 /// and slack count) depend on besides the robot model: the inputs and the
 /// plant's own parameters, the payload's included (whether it is on the
 /// platform at the start time depends on its schedule).
-const DYNAMICS: [Dep; 12] = [
-    Dep::All("chi_p"),
-    Dep::All("payload_chi_p"),
-    Dep::All("payload_enabled"),
-    Dep::All("payload_attach_time"),
-    Dep::All("payload_release_time"),
-    Dep::All("Ia"),
-    Dep::All("Fv"),
-    Dep::All("Fc"),
-    Dep::All("pose_start"),
-    Dep::All("velocity_start"),
-    Dep::All("torque"),
-    Dep::All("wrench_disturbance"),
+const DYNAMICS: [&str; 12] = [
+    "chi_p",
+    "payload_chi_p",
+    "payload_enabled",
+    "payload_attach_time",
+    "payload_release_time",
+    "Ia",
+    "Fv",
+    "Fc",
+    "pose_start",
+    "velocity_start",
+    "torque",
+    "wrench_disturbance",
 ];
 
 /// The plant's variables, each declared once, in value-reference order:
@@ -252,7 +252,7 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
         Dep::Row("platform_point"),
     ];
     let speeds = cable(&lengths, &[Dep::All("velocity_start")]);
-    let dynamics = cable(&DYNAMICS, &ROBOT_MODEL);
+    let dynamics = Dep::all(&[&DYNAMICS[..], &ROBOT_MODEL].concat());
     d.emitted(
         dof(
             "pose",

@@ -215,6 +215,13 @@ pub enum Dep {
     Row(&'static str),
 }
 
+impl Dep {
+    /// Every element of each of `names`.
+    pub fn all(names: &[&'static str]) -> Vec<Dep> {
+        names.iter().map(|&n| Dep::All(n)).collect()
+    }
+}
+
 /// Which of the emitted variables [`Interface::write`] writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Written {

@@ -59,7 +59,10 @@ pub use variables::{
     default_initial, Causality, Initial, Start, Var, VarType, Variability, Variable, VariableTable,
     VrRange,
 };
-pub use xml::{check_units, model_description, model_description_xml, validate_model};
+pub use xml::{
+    check_committed_model_description, check_units, model_description, model_description_xml,
+    validate_model,
+};
 
 /// Format of the serialized FMU state (see the `fmustate` module docs / README).
 pub const FMU_STATE_MAGIC: &[u8; 8] = fmustate::MAGIC;

@@ -146,57 +146,51 @@ impl<M: CoSimModel> Probe<M> {
     }
 }
 
-/// In initialization mode at `start_time`, from the start values: for each
-/// initial unknown, the knowns of initialization (inputs and variables with
-/// `initial="exact"`, constants excepted) that change it.
-pub fn initial_dependencies<M: CoSimModel>(start_time: f64) -> Result<Observed, String> {
+/// A probe in initialization mode at `start_time` (`initialized`: then out
+/// of it, at the first communication point), and the model's variables.
+fn probe<M: CoSimModel>(
+    start_time: f64,
+    initialized: bool,
+) -> Result<(Probe<M>, Vec<Variable>), String> {
     let mut probe = Probe::<M>::new()?;
     Probe::<M>::ok(probe.instance.setup_experiment(start_time, None), "setup")?;
     Probe::<M>::ok(
         probe.instance.enter_initialization_mode(),
         "enter initialization",
     )?;
-    let table = M::variables();
-    let vars = table.variables();
-    let knowns: Vec<Variable> = vars
-        .iter()
-        .filter(|v| v.is_initial_known() && v.variability != crate::Variability::Constant)
-        .cloned()
-        .collect();
-    let unknowns: Vec<Variable> = vars
-        .iter()
-        .filter(|v| v.is_initial_unknown())
-        .cloned()
-        .collect();
-    probe.observe(&knowns, &unknowns)
+    if initialized {
+        Probe::<M>::ok(
+            probe.instance.exit_initialization_mode(),
+            "exit initialization",
+        )?;
+    }
+    Ok((probe, M::variables().variables().to_vec()))
+}
+
+fn select(vars: &[Variable], keep: impl Fn(&Variable) -> bool) -> Vec<Variable> {
+    vars.iter().filter(|v| keep(v)).cloned().collect()
+}
+
+/// In initialization mode at `start_time`, from the start values: for each
+/// initial unknown, the knowns of initialization (inputs and variables with
+/// `initial="exact"`, constants excepted) that change it.
+pub fn initial_dependencies<M: CoSimModel>(start_time: f64) -> Result<Observed, String> {
+    let (mut probe, vars) = probe::<M>(start_time, false)?;
+    let knowns = select(&vars, |v| {
+        v.is_initial_known() && v.variability != crate::Variability::Constant
+    });
+    probe.observe(&knowns, &select(&vars, Variable::is_initial_unknown))
 }
 
 /// At the first communication point after initialization at `start_time`,
 /// from the start values: for each output, the inputs that change it.
 pub fn output_dependencies<M: CoSimModel>(start_time: f64) -> Result<Observed, String> {
-    let mut probe = Probe::<M>::new()?;
-    Probe::<M>::ok(probe.instance.setup_experiment(start_time, None), "setup")?;
-    Probe::<M>::ok(
-        probe.instance.enter_initialization_mode(),
-        "enter initialization",
-    )?;
-    Probe::<M>::ok(
-        probe.instance.exit_initialization_mode(),
-        "exit initialization",
-    )?;
-    let table = M::variables();
-    let vars = table.variables();
-    let inputs: Vec<Variable> = vars
-        .iter()
-        .filter(|v| v.causality == Causality::Input)
-        .cloned()
-        .collect();
-    let outputs: Vec<Variable> = vars
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .cloned()
-        .collect();
-    probe.observe(&inputs, &outputs)
+    let (mut probe, vars) = probe::<M>(start_time, true)?;
+    let inputs = select(&vars, |v| v.causality == Causality::Input);
+    probe.observe(
+        &inputs,
+        &select(&vars, |v| v.causality == Causality::Output),
+    )
 }
 
 /// Compares `observed` with what the table declares (`declared` picks the

@@ -437,3 +437,26 @@ pub fn model_description(info: &ModelInfo, table: &VariableTable) -> String {
 pub fn model_description_xml<M: CoSimModel>() -> String {
     model_description(&M::info(), &M::variables())
 }
+
+/// The drift check of a committed modelDescription.xml: `Ok` when the file
+/// at `path` is what model `M` generates; with `update`, (re)writes it first.
+/// The error says how to regenerate (`regenerate`: the command).
+pub fn check_committed_model_description<M: CoSimModel>(
+    path: &std::path::Path,
+    update: bool,
+    regenerate: &str,
+) -> Result<(), String> {
+    let generated = model_description_xml::<M>();
+    if update {
+        std::fs::write(path, &generated).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    let on_disk = std::fs::read_to_string(path).unwrap_or_default();
+    if on_disk == generated {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} is out of date: run {regenerate}",
+            path.display()
+        ))
+    }
+}
