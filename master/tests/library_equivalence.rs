@@ -19,7 +19,7 @@ use cogiro::ode::Tolerance;
 use cogiro::preset::{
     cogiro_paper_gains, controller_config, plant_config, solver_from_code, ControllerGains,
 };
-use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
+use cogiro_cosim::cogiro::scenario::{self, Case, GainPreset, Scenario};
 use cogiro_cosim::{Preset, System, VarRef};
 use nalgebra::Vector6;
 

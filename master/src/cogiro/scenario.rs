@@ -9,12 +9,12 @@
 //!
 //! The gain preset is applied to the controller by variable name, the stop time
 //! defaults to the controller's `trajectory_duration` + 2 s. The summary is
-//! computed online from the [`summary::INPUTS`](crate::summary::INPUTS), read
+//! computed online from the [`summary::INPUTS`](super::summary::INPUTS), read
 //! at every communication point; the [`RECORDED`] variables are recorded at
 //! every `record_every`-th point (the CSV rows).
 //!
 //! ```no_run
-//! use cogiro_cosim::scenario::{self, Case, GainPreset, Scenario};
+//! use cogiro_cosim::cogiro::scenario::{self, Case, GainPreset, Scenario};
 //! let result = scenario::run(&Scenario::new(Case::B, GainPreset::Tuned))?;
 //! println!("{}", result.summary);
 //! result.save("results")?;
@@ -25,12 +25,10 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::connections::{cogiro_connections, VarRef};
-use crate::error::{Error, Result};
-use crate::preset::Preset;
-use crate::recorder::Recorder;
-use crate::summary::{Point, RowLayout, RunInfo, Summary, SummaryBuilder, INPUTS};
-use crate::system::{FmuOptions, StepInfo, System};
+use super::summary::{Point, RowLayout, RunInfo, Summary, SummaryBuilder, INPUTS};
+use crate::engine::{
+    Coupling, Error, FmuOptions, Preset, Recorder, Result, StepInfo, System, VarRef,
+};
 
 /// The variables recorded (arrays expanded), in this order after `time`: what
 /// the summary and the paper's figures need, and the plant integrator's work.
@@ -185,6 +183,8 @@ pub struct Scenario {
     /// the file; [`RunResult::recorder`] stays empty and [`RunResult::csv`]
     /// names the file.
     pub stream_csv: Option<PathBuf>,
+    /// The coupling scheme (default Gauss-Seidel).
+    pub coupling: Coupling,
 }
 
 impl Scenario {
@@ -202,12 +202,14 @@ impl Scenario {
             sets: Vec::new(),
             record_every: 10,
             stream_csv: None,
+            coupling: Coupling::default(),
         }
     }
 
-    /// `<case>-<preset>`, the stem of the result files.
+    /// `<case>-<preset>`, the stem of the result files; `<case>-<preset>-jacobi`
+    /// with the Jacobi coupling.
     pub fn stem(&self) -> String {
-        format!("{}-{}", self.case.name(), self.preset.label())
+        stem(self.case.name(), &self.preset.label(), self.coupling)
     }
 }
 
@@ -235,7 +237,7 @@ impl RunResult {
     pub fn save(&self, dir: impl AsRef<Path>) -> Result<Vec<PathBuf>> {
         let dir = dir.as_ref();
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-        let stem = format!("{}-{}", self.info.case, self.info.preset);
+        let stem = stem(&self.info.case, &self.info.preset, self.info.coupling);
         let mut written = Vec::new();
         if self.csv.is_none() {
             let csv = dir.join(format!("{stem}.csv"));
@@ -248,6 +250,13 @@ impl RunResult {
         std::fs::write(&json, self.summary.to_json() + "\n").map_err(|e| Error::io(&json, e))?;
         written.extend([txt, json]);
         Ok(written)
+    }
+}
+
+fn stem(case: &str, preset: &str, coupling: Coupling) -> String {
+    match coupling {
+        Coupling::GaussSeidel => format!("{case}-{preset}"),
+        other => format!("{case}-{preset}-{other}"),
     }
 }
 
@@ -269,7 +278,8 @@ pub fn build(s: &Scenario) -> Result<System> {
     let mut sys = System::new();
     sys.add_fmu_with("plant", &s.plant_fmu, opts)?;
     sys.add_fmu_with("controller", &s.controller_fmu, opts)?;
-    sys.add_connections(&cogiro_connections())?;
+    sys.add_connections(&super::connections())?;
+    sys.set_coupling(s.coupling)?;
     sys.set_start("plant", "payload_enabled", s.case.payload())?;
     sys.apply_preset("controller", &Preset::load(s.preset.path())?)?;
     for (target, value) in &s.sets {
@@ -305,6 +315,7 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
         case: s.case.name().to_owned(),
         preset: s.preset.label(),
         step: s.step,
+        coupling: s.coupling,
         start: 0.0,
         stop,
         t_min: sys.get("controller", "t_min")?.as_f64(),

@@ -31,8 +31,7 @@ use std::fmt;
 
 use serde::Serialize;
 
-use crate::error::{Error, Result};
-use crate::recorder::Recorder;
+use crate::engine::{Coupling, Error, Recorder, Result};
 
 /// Error threshold of the recovery time \[m\].
 pub const RECOVERY_THRESHOLD: f64 = 1e-3;
@@ -50,6 +49,9 @@ pub struct RunInfo {
     pub preset: String,
     /// Communication step \[s\].
     pub step: f64,
+    /// The coupling scheme of the run.
+    #[serde(skip)]
+    pub coupling: Coupling,
     /// Start and stop time \[s\].
     pub start: f64,
     pub stop: f64,
@@ -88,6 +90,10 @@ pub struct LoadChange {
 pub struct Summary {
     pub case: String,
     pub preset: String,
+    /// `jacobi` for a Jacobi run; absent (Gauss-Seidel, the default) from
+    /// the JSON and the text.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub coupling: Option<String>,
     pub step: f64,
     pub start: f64,
     pub stop: f64,
@@ -435,6 +441,7 @@ impl SummaryBuilder {
         Summary {
             case: info.case.clone(),
             preset: info.preset.clone(),
+            coupling: (info.coupling != Coupling::GaussSeidel).then(|| info.coupling.to_string()),
             step: info.step,
             start: info.start,
             stop: end,
@@ -523,9 +530,13 @@ impl Summary {
 
 impl fmt::Display for Summary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let coupling = match &self.coupling {
+            Some(c) => format!(", {c} coupling"),
+            None => String::new(),
+        };
         writeln!(
             f,
-            "{} with the {} preset: t = {} .. {} s at h = {} s ({} points)",
+            "{} with the {} preset{coupling}: t = {} .. {} s at h = {} s ({} points)",
             self.case, self.preset, self.start, self.stop, self.step, self.points
         )?;
         if self.wall_time_s > 0.0 {

@@ -121,7 +121,7 @@ pub enum Error {
         error: Box<Error>,
         time: f64,
         /// The rows kept in memory (empty when they were streamed).
-        recorded: Box<crate::recorder::Recorder>,
+        recorded: Box<super::recorder::Recorder>,
         /// The CSV file the rows were streamed to, and how many, if they were.
         csv: Option<(PathBuf, usize)>,
     },

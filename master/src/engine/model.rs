@@ -7,8 +7,8 @@ use fmi::fmi2::schema::{
     Causality as SchemaCausality, Fmi2ModelDescription, Initial, ScalarVariableElement, Variability,
 };
 
-use crate::schedule::Feedthrough;
-use crate::value::VarKind;
+use super::schedule::Feedthrough;
+use super::value::VarKind;
 
 /// Causality of a variable (FMI 2.0).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
