@@ -182,15 +182,11 @@ fn fixed_step_solver_follows_the_error_controlled_one() {
 #[test]
 fn error_controlled_rk3_follows_dormand_prince_and_a_stiffer_friction() {
     // The plant FMU's default: Kutta 3(2) at tolerance 1e-6 / 1e-6.
-    let loose = Tolerance {
-        relative: 1e-6,
-        absolute: 1e-6,
-    };
     let steps = 4000;
     let reference = first_segment(Solver::DormandPrince, steps);
     let mut plant = plant_config();
-    plant.solver = Solver::Kutta32;
-    plant.tolerance = loose;
+    plant.solver = cogiro::preset::DEFAULT_SOLVER;
+    plant.tolerance = cogiro::preset::DEFAULT_TOLERANCE;
     let kutta32 = first_segment_of(plant.clone(), steps);
     let worst = largest_difference(&reference, &kutta32);
     println!("Kutta 3(2): largest pose difference {worst:e}");
