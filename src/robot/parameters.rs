@@ -59,14 +59,13 @@ pub fn validate_shared_parameters(model: &RobotParameters) -> Result<(), Invalid
             }
         }
     }
-    for k in 0..3 {
-        if !model.gravity[k].is_finite() {
-            return Err(InvalidParameter::new(
-                format!("gravity[{}]", k + 1),
-                model.gravity[k],
-                "must be finite",
-            ));
-        }
+    // The FMUs declare gravity as `g` along -z (the other components are 0).
+    if !model.gravity.iter().all(|g| g.is_finite()) {
+        return Err(InvalidParameter::new(
+            "g",
+            -model.gravity.z,
+            "must be finite",
+        ));
     }
     if !(model.friction_speed.is_finite() && model.friction_speed > 0.0) {
         return Err(InvalidParameter::new(
@@ -159,8 +158,11 @@ mod tests {
             ("friction_speed".into(), -0.05)
         );
         let mut bad = robot.clone();
-        bad.gravity[1] = f64::NAN;
-        assert!(validate_shared_parameters(&bad).is_err());
+        bad.gravity[2] = f64::INFINITY;
+        assert_eq!(
+            refused(validate_shared_parameters(&bad)),
+            ("g".into(), f64::NEG_INFINITY)
+        );
 
         let mut p = robot.platform;
         p.0[3] = f64::NAN;

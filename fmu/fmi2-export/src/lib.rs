@@ -14,6 +14,8 @@
 mod cpu;
 // The decision's pure parts are unused where it is compiled out (a binary
 // built for AVX2, or off x86-64 Linux); they are still compiled and tested.
+#[deny(unsafe_code)]
+mod declare;
 #[cfg_attr(
     not(all(
         target_os = "linux",
@@ -34,6 +36,8 @@ mod log;
 #[deny(unsafe_code)]
 mod model;
 #[deny(unsafe_code)]
+pub mod probe;
+#[deny(unsafe_code)]
 pub mod state;
 #[deny(unsafe_code)]
 pub mod types;
@@ -44,6 +48,7 @@ mod variables;
 #[deny(unsafe_code)]
 mod xml;
 
+pub use declare::{Access, Declaration, Dep, Emit, Interface, Vars, Written};
 pub use log::Category;
 pub use model::{
     BaseUnit, CoSimModel, DefaultExperiment, DisplayUnit, Logger, ModelError, ModelInfo,
@@ -54,7 +59,10 @@ pub use variables::{
     default_initial, Causality, Initial, Start, Var, VarType, Variability, Variable, VariableTable,
     VrRange,
 };
-pub use xml::{check_units, model_description, model_description_xml, validate_model};
+pub use xml::{
+    check_committed_model_description, check_units, model_description, model_description_xml,
+    validate_model,
+};
 
 /// Format of the serialized FMU state (see the `fmustate` module docs / README).
 pub const FMU_STATE_MAGIC: &[u8; 8] = fmustate::MAGIC;
