@@ -11,8 +11,9 @@ use cogiro::dynamics::{
     forward_dynamics, regressor, ForwardModel, Inputs, PlatformState, WinchFactors,
 };
 use cogiro::kinematics::CableState;
+use cogiro::ode::Solver;
 use cogiro::ode::Tolerance;
-use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, Solver};
+use cogiro::plant::{PayloadSchedule, Plant, PlantConfig};
 use cogiro::preset::{
     cogiro_robot, cogiro_trajectory, controller_config, DEFAULT_MAX_STEP, DEFAULT_SOLVER,
     DEFAULT_TOLERANCE,

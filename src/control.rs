@@ -29,10 +29,6 @@ use crate::robot::{
 use crate::tension::{distribute_from_jacobian, TensionStatus};
 use crate::trajectory::{Trajectory, TrajectoryError, TrajectorySample};
 
-/// Moved to [`crate::robot::holding_torques`] (the plant's start torques
-/// need it too); this path is kept for the plant FMU's import.
-pub use crate::robot::holding_torques;
-
 /// Everything the controller is configured with.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ControllerConfig {

@@ -14,8 +14,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::ControllerConfig;
 use crate::dynamics::parameter_vector;
+use crate::ode::Solver;
 use crate::ode::Tolerance;
-use crate::plant::{PayloadSchedule, PlantConfig, Solver};
+use crate::plant::{PayloadSchedule, PlantConfig};
 use crate::trajectory::Trajectory;
 
 /// Number of cables (and winches) of CoGiRo.
@@ -52,19 +53,8 @@ pub struct InertialParameters(pub SVector<f64, PLATFORM_PARAMETERS>);
 impl InertialParameters {
     /// Builds chi_p from the columns in the order Table 2 prints them
     /// (XX YY ZZ XY XZ YZ MX MY MZ M), which differs from eq. (13).
-    #[allow(clippy::too_many_arguments)]
-    pub fn from_table2(
-        xx: f64,
-        yy: f64,
-        zz: f64,
-        xy: f64,
-        xz: f64,
-        yz: f64,
-        mx: f64,
-        my: f64,
-        mz: f64,
-        m: f64,
-    ) -> Self {
+    pub fn from_table2(row: [f64; 10]) -> Self {
+        let [xx, yy, zz, xy, xz, yz, mx, my, mz, m] = row;
         Self(SVector::from([xx, xy, xz, yy, yz, zz, mx, my, mz, m]))
     }
 
@@ -184,14 +174,14 @@ pub fn cogiro_geometry() -> Geometry {
 
 /// Table 2, first row: the platform without payload (chi_PNL).
 pub fn cogiro_platform() -> InertialParameters {
-    InertialParameters::from_table2(62.0, 60.0, 22.0, -0.32, -0.02, 4.50, 0.0, -7.50, 0.0, 79.0)
+    InertialParameters::from_table2([62.0, 60.0, 22.0, -0.32, -0.02, 4.50, 0.0, -7.50, 0.0, 79.0])
 }
 
 /// Table 2, second row: the platform with its payload (chi_PL).
 pub fn cogiro_platform_with_payload() -> InertialParameters {
-    InertialParameters::from_table2(
+    InertialParameters::from_table2([
         132.0, 135.0, 45.0, 0.0, -3.0, -2.0, -28.0, -7.50, 0.0, 200.0,
-    )
+    ])
 }
 
 /// Table 3, the same for each of the 8 winches.

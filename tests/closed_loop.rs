@@ -4,8 +4,9 @@
 use cogiro::closed_loop::ClosedLoop;
 use cogiro::control::ControllerConfig;
 use cogiro::dynamics::parameter_vector;
+use cogiro::ode::Solver;
 use cogiro::ode::Tolerance;
-use cogiro::plant::{PayloadSchedule, PlantConfig, Solver};
+use cogiro::plant::{PayloadSchedule, PlantConfig};
 use cogiro::preset::{
     cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ParameterVector, TrajectorySpec,
 };

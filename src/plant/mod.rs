@@ -24,13 +24,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{DynamicsError, WinchFactors};
 use crate::kinematics::PreparedGeometry;
-use crate::ode::Statistics;
+use crate::ode::{Solver, Statistics};
 use crate::preset::InertialParameters;
-use crate::robot::InvalidParameter;
+use crate::robot::{InvalidParameter, MIN_ORIENTATION_MARGIN};
 use memo::{DerivativeMemo, Kinematics, Memo};
 
-pub use crate::ode::Solver;
-pub use crate::robot::MIN_ORIENTATION_MARGIN;
 pub use config::{kutta3_step_limit, PayloadSchedule, PlantConfig, MIN_MAX_STEP};
 pub use outputs::{FeedthroughOutputs, KinematicOutputs, PlantOutputs};
 

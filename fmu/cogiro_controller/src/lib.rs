@@ -10,8 +10,8 @@ use std::sync::OnceLock;
 
 use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
 use cogiro::kinematics::orientation_margin;
-use cogiro::plant::MIN_ORIENTATION_MARGIN;
 use cogiro::preset::{cogiro_trajectory, controller_config, CABLES, PARAMETERS};
+use cogiro::robot::MIN_ORIENTATION_MARGIN;
 use cogiro::tension::TensionStatus;
 use cogiro::trajectory::Trajectory;
 use cogiro_fmu_common::{

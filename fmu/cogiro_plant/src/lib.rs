@@ -7,12 +7,12 @@
 
 use std::sync::OnceLock;
 
-use cogiro::control::holding_torques;
 use cogiro::plant::{FeedthroughOutputs, Plant, PlantConfig, PlantError, MIN_MAX_STEP};
 use cogiro::preset::{
     cogiro_trajectory, plant_config, solver_code, solver_from_code, CableVector, CABLES,
     DEFAULT_MAX_STEP,
 };
+use cogiro::robot::holding_torques;
 use cogiro::trajectory::Trajectory;
 use cogiro_fmu_common::{chi, declare_robot_model, dof, model_info, PoseQuantity, ROBOT_MODEL};
 use fmi2_export::{

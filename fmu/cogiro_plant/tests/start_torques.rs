@@ -14,10 +14,11 @@
 //! d_min = min c_i / r_i^2, and the position drifts by at most T |x_dot|
 //! over T (the rate rises monotonically to the steady one).
 
-use cogiro::control::holding_torques;
 use cogiro::kinematics::CableState;
-use cogiro::plant::{Plant, Solver};
+use cogiro::ode::Solver;
+use cogiro::plant::Plant;
 use cogiro::preset::{plant_config, CableVector, DEFAULT_MAX_STEP};
+use cogiro::robot::holding_torques;
 use cogiro_plant::{start_torques, PlantFmu, START_TORQUE_RESOLUTION as EPS};
 use fmi2_export::{CoSimModel, Start};
 use nalgebra::Vector6;
