@@ -4,8 +4,8 @@
 //! saturated wrenches, several poses), of `distribute_with_basis`, and of
 //! `Trajectory::sample`.
 //!
-//! This file holds the project's only `unsafe`: the `GlobalAlloc` impl, which
-//! forwards to the system allocator unchanged.
+//! This file holds the core's only `unsafe` (a test, not the library): the
+//! `GlobalAlloc` impl, which forwards to the system allocator unchanged.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
