@@ -534,6 +534,65 @@ pub struct LoopVrs {
     pub ctrl_velocity: Vec<u32>,
     pub ctrl_torque: Vec<u32>,
     pub ctrl_chi_hat: Vec<u32>,
+    /// Every output of the plant, then of the controller, by type.
+    pub outputs: [Outputs; 2],
+}
+
+/// The output variables of one FMU, by type, in modelDescription order.
+#[derive(Clone, Debug, Default)]
+pub struct Outputs {
+    pub real: Vec<u32>,
+    pub integer: Vec<u32>,
+    pub boolean: Vec<u32>,
+}
+
+impl Outputs {
+    /// Every output of `fmu` (String outputs, which the CoGiRo FMUs have
+    /// none of, are refused: they would not be compared).
+    pub fn of(fmu: &Fmu) -> Outputs {
+        let mut o = Outputs::default();
+        for v in fmu.vars.iter().filter(|v| v.is_output()) {
+            match v.kind {
+                Kind::Real => o.real.push(v.vr),
+                Kind::Integer => o.integer.push(v.vr),
+                Kind::Boolean => o.boolean.push(v.vr),
+                Kind::String => panic!("{}: String output {} not compared", fmu.id, v.name),
+            }
+        }
+        o
+    }
+
+    /// How many there are.
+    pub fn len(&self) -> usize {
+        self.real.len() + self.integer.len() + self.boolean.len()
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Their current values as bit patterns: Reals' `to_bits`, Integers
+    /// and Booleans as their values.
+    pub fn read(&self, inst: &mut InstanceCS) -> Vec<u64> {
+        let mut real = vec![0.0; self.real.len()];
+        let mut integer = vec![0; self.integer.len()];
+        let mut boolean = vec![0; self.boolean.len()];
+        ok(inst.get_real(&self.real, &mut real), "outputs (Real)");
+        ok(
+            inst.get_integer(&self.integer, &mut integer),
+            "outputs (Integer)",
+        );
+        ok(
+            inst.get_boolean(&self.boolean, &mut boolean),
+            "outputs (Boolean)",
+        );
+        real.iter()
+            .map(|v| v.to_bits())
+            .chain(integer.iter().map(|&v| v as u32 as u64))
+            .chain(boolean.iter().map(|&v| v as u32 as u64))
+            .collect()
+    }
 }
 
 impl LoopVrs {
@@ -547,6 +606,7 @@ impl LoopVrs {
             ctrl_velocity: ctrl.array("velocity", 6),
             ctrl_torque: ctrl.array("torque", 8),
             ctrl_chi_hat: ctrl.array("chi_hat", 34),
+            outputs: [Outputs::of(plant), Outputs::of(ctrl)],
         }
     }
 }
@@ -586,11 +646,16 @@ pub struct ClosedLoop {
     pub time: f64,
 }
 
-/// What one communication step of a closed loop records (bit patterns compared).
+/// What one communication point of a closed loop records (bit patterns
+/// compared): the exchanged pose and torque, and every output of both FMUs
+/// read after the exchange (so that the feedthrough outputs are those of the
+/// new inputs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sample {
     pub pose: Vec<f64>,
     pub torque: Vec<f64>,
+    /// [`Outputs::read`] of the plant, then of the controller.
+    pub outputs: Vec<u64>,
 }
 
 impl ClosedLoop {
@@ -638,7 +703,13 @@ impl ClosedLoop {
             self.plant.set_real(&v.plant_torque, &torque),
             "plant torque",
         );
-        Sample { pose, torque }
+        let mut outputs = v.outputs[0].read(&mut self.plant);
+        outputs.extend(v.outputs[1].read(&mut self.ctrl));
+        Sample {
+            pose,
+            torque,
+            outputs,
+        }
     }
 
     /// One communication step of `h`.
@@ -673,11 +744,18 @@ pub fn closed_loop(
     ClosedLoop::new(plant, ctrl, plant_starts, ctrl_starts, "loop").run(h, n)
 }
 
-/// Bitwise equality of two traces (NaN-safe, -0.0 != 0.0).
+/// Bitwise equality of two traces, every output of both FMUs at every
+/// point (NaN-safe, -0.0 != 0.0).
 pub fn same_bits(a: &[Sample], b: &[Sample]) -> bool {
     let bits = |s: &[Sample]| -> Vec<u64> {
         s.iter()
-            .flat_map(|x| x.pose.iter().chain(x.torque.iter()).map(|v| v.to_bits()))
+            .flat_map(|x| {
+                x.pose
+                    .iter()
+                    .chain(x.torque.iter())
+                    .map(|v| v.to_bits())
+                    .chain(x.outputs.iter().copied())
+            })
             .collect()
     };
     a.len() == b.len() && bits(a) == bits(b)

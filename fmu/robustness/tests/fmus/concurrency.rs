@@ -1,4 +1,5 @@
-//! Issue #6, concurrency and determinism.
+//! Issue #6, concurrency and determinism: traces compared with `same_bits`,
+//! every output of both FMUs at every communication point.
 
 use fmu_robustness::*;
 
