@@ -175,20 +175,17 @@ fn compare(
             }
         }
     }
-    let refs: Vec<VarRef> = outputs
-        .iter()
-        .map(|(i, n)| VarRef::new(*i, n))
-        .collect();
+    let refs: Vec<VarRef> = outputs.iter().map(|(i, n)| VarRef::new(*i, n)).collect();
     sys.monitor(&refs).unwrap();
     sys.set_record_interval(usize::MAX);
-    let readings: Vec<Reading> = outputs
-        .iter()
-        .map(|(i, n)| library_reading(i, n))
-        .collect();
+    let readings: Vec<Reading> = outputs.iter().map(|(i, n)| library_reading(i, n)).collect();
 
     sys.setup_experiment(0.0, None).unwrap();
     sys.initialize().unwrap();
-    let duration = sys.get("controller", "trajectory_duration").unwrap().as_f64();
+    let duration = sys
+        .get("controller", "trajectory_duration")
+        .unwrap()
+        .as_f64();
     let stop = stop.unwrap_or(duration + 2.0);
 
     let mut plant = plant_config();
@@ -219,8 +216,13 @@ fn compare(
         if sample.time != t {
             // Only the stop time is not k h to the last bit.
             assert_eq!(t, stop, "the library's clock is {} at t = {t}", sample.time);
-            let control = cl.controller.compute(t, &cl.plant.pose(), &cl.plant.velocity());
-            let plant = cl.plant.outputs(&control.torque, &Vector6::zeros()).unwrap();
+            let control = cl
+                .controller
+                .compute(t, &cl.plant.pose(), &cl.plant.velocity());
+            let plant = cl
+                .plant
+                .outputs(&control.torque, &Vector6::zeros())
+                .unwrap();
             sample = Sample {
                 time: t,
                 control,
