@@ -44,6 +44,34 @@ pub fn under_ci() -> bool {
     std::env::var("CI").is_ok_and(|v| !matches!(v.trim(), "" | "0" | "false"))
 }
 
+/// The marker a skipped test prints, which `scripts/test.sh` counts.
+pub const SKIP_MARKER: &str = "SKIPPED: ";
+
+/// Says that the running test skips (all or part of) its checks, on a line
+/// `SKIPPED: <test>: <reason>` written to stderr past the test harness's
+/// capture, so that `cargo test` shows it whether the test passes or not.
+/// The test is the thread's name, which the harness sets to the test's.
+pub fn mark_skipped(reason: &str) {
+    use std::io::Write;
+    let thread = std::thread::current();
+    let test = thread.name().unwrap_or("<unnamed test>");
+    // One write, so that the line is not split by another thread's output.
+    let line = format!("{SKIP_MARKER}{test}: {reason}\n");
+    let _ = std::io::stderr().write_all(line.as_bytes());
+}
+
+/// A prerequisite of the running test is missing (`what`, with how to
+/// install it): a failure under CI ([`under_ci`]), where nothing may skip
+/// for want of a tool; elsewhere [`mark_skipped`]. The caller then returns.
+#[track_caller]
+pub fn missing_prerequisite(what: &str) {
+    assert!(
+        !under_ci(),
+        "{what}; under CI a missing prerequisite fails the test (scripts/setup.sh installs it)"
+    );
+    mark_skipped(what);
+}
+
 /// The newest file an FMU is built from and its time: the `src/` folders
 /// (and `build.rs`) of its crate `fmu/<id>` and of every crate it depends on
 /// by path (followed through their `Cargo.toml` files: `[dependencies]`

@@ -6,8 +6,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Compile `fixtures/toy_fmu.c` for `which` ("plant" or "controller") and zip it
-/// as `<dir>/toy_<which>.fmu`. `None` (with a message) when no C compiler
-/// works, a failure under CI.
+/// as `<dir>/toy_<which>.fmu`. `None` when no C compiler works, marked
+/// skipped (`SKIPPED: <test>: ...`, counted by scripts/test.sh); a failure
+/// under CI.
 pub fn build_toy(dir: &Path, which: &str) -> Option<PathBuf> {
     let fixtures = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures");
     let ident = format!("toy_{which}");
@@ -32,12 +33,10 @@ pub fn build_toy(dir: &Path, which: &str) -> Option<PathBuf> {
         Err(e) => Some(format!("no C compiler (cc) to build the toy FMUs: {e}")),
     };
     if let Some(why) = failure {
-        // Under CI a missing prerequisite fails: install gcc (scripts/setup.sh).
-        assert!(
-            !fmu_packager::under_ci(),
-            "{why} (install a C compiler: apt-get install gcc)"
-        );
-        eprintln!("SKIP: {why}");
+        // Under CI a missing prerequisite fails the test.
+        fmu_packager::missing_prerequisite(&format!(
+            "{why} (install a C compiler: apt-get install build-essential)"
+        ));
         return None;
     }
     let xml = std::fs::read(fixtures.join(format!("{ident}.xml"))).unwrap();

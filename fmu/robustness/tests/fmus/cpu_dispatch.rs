@@ -16,19 +16,26 @@ use fmu_robustness::*;
 
 use crate::common::{controller, plant};
 
-/// Why these tests cannot expect the x86-64-v3 build to run here, if so.
-fn skip_reason() -> Option<&'static str> {
+/// Whether the x86-64-v3 build cannot be expected to run here; if so, the
+/// test is marked skipped (`SKIPPED: <test>: <reason>`). A CPU without
+/// x86-64-v3 is the one reason allowed under CI; the dispatch turned off by
+/// the environment is a missing prerequisite there (a failure).
+fn skipped() -> bool {
     use std::arch::is_x86_feature_detected as has;
     let v2 = has!("sse3") && has!("ssse3") && has!("sse4.1") && has!("sse4.2") && has!("popcnt");
     let v3 = has!("avx") && has!("avx2") && has!("bmi1") && has!("bmi2") && has!("f16c");
     let v3 = v3 && has!("fma") && has!("lzcnt") && has!("movbe") && has!("xsave");
     if !(v2 && v3 && has!("cmpxchg16b")) {
-        return Some("this CPU is not x86-64-v3: the portable build runs");
+        fmu_packager::mark_skipped("this CPU is not x86-64-v3: the portable build runs");
+        return true;
     }
     if std::env::var_os("FMI2_EXPORT_CPU_DISPATCH").is_some_and(|v| v == "0") {
-        return Some("FMI2_EXPORT_CPU_DISPATCH=0 in this environment");
+        fmu_packager::missing_prerequisite(
+            "FMI2_EXPORT_CPU_DISPATCH=0 in this environment turns the dispatch off (unset it)",
+        );
+        return true;
     }
-    None
+    false
 }
 
 /// The unpacked portable binary and its x86-64-v3 sibling.
@@ -57,8 +64,7 @@ fn running_message(fmu: &Fmu) -> String {
 
 #[test]
 fn both_fmus_run_their_x86_64_v3_build_on_this_cpu() {
-    if let Some(reason) = skip_reason() {
-        eprintln!("SKIP: {reason}");
+    if skipped() {
         return;
     }
     for fmu in Fmu::all() {
@@ -78,8 +84,7 @@ fn both_fmus_run_their_x86_64_v3_build_on_this_cpu() {
 
 #[test]
 fn without_a_loadable_sibling_the_portable_build_runs() {
-    if let Some(reason) = skip_reason() {
-        eprintln!("SKIP: {reason}");
+    if skipped() {
         return;
     }
     let portable = |fmu: &Fmu| {
@@ -106,13 +111,10 @@ fn without_a_loadable_sibling_the_portable_build_runs() {
     assert!(message.starts_with(&cannot_load), "{message}");
 
     // A shared library that is not an FMU: it loads, but lacks the symbols.
-    let Some(libm) = loaded_libm() else {
-        eprintln!("SKIP (the missing-symbols case): libm is not in /proc/self/maps");
-        return;
-    };
+    let library = loaded_c_library();
     let fmu = controller();
     let (_, sibling) = binaries(&fmu);
-    std::fs::copy(&libm, &sibling).unwrap();
+    std::fs::copy(&library, &sibling).unwrap();
     assert_eq!(
         running_message(&fmu),
         format!(
@@ -123,11 +125,18 @@ fn without_a_loadable_sibling_the_portable_build_runs() {
     );
 }
 
-/// The C math library this process has loaded (the FMUs link it).
-fn loaded_libm() -> Option<PathBuf> {
-    let maps = std::fs::read_to_string("/proc/self/maps").ok()?;
-    maps.lines()
+/// A shared library that is not an FMU: the C math library this process
+/// has loaded (the FMUs link it), else the C library (every Rust program on
+/// Linux links it).
+fn loaded_c_library() -> PathBuf {
+    let maps = std::fs::read_to_string("/proc/self/maps").expect("/proc/self/maps");
+    let mapped: Vec<&str> = maps
+        .lines()
         .filter_map(|line| line.split_whitespace().nth(5))
-        .find(|path| path.contains("/libm.so"))
+        .collect();
+    ["/libm.so", "/libc.so"]
+        .iter()
+        .find_map(|name| mapped.iter().find(|path| path.contains(name)))
         .map(PathBuf::from)
+        .expect("neither libm nor libc is in /proc/self/maps")
 }

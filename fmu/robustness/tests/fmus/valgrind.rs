@@ -1,6 +1,7 @@
 //! Issue #6, memory: `scripts/valgrind.sh` on the example driver that
-//! `cargo test` builds (no nested cargo); skipped, with the reason, when
-//! valgrind is not installed (scripts/setup.sh installs it).
+//! `cargo test` builds (no nested cargo); without valgrind a failure under
+//! CI, elsewhere marked `SKIPPED` with the reason (scripts/setup.sh installs
+//! it).
 
 use std::process::Command;
 
@@ -9,7 +10,10 @@ use fmu_robustness::workspace_root;
 #[test]
 fn closed_loop_under_valgrind_has_no_errors_and_no_definite_leak() {
     if Command::new("valgrind").arg("--version").output().is_err() {
-        eprintln!("SKIP: valgrind is not installed (scripts/setup.sh installs it)");
+        // A failure under CI.
+        fmu_packager::missing_prerequisite(
+            "valgrind is not installed (apt-get install valgrind; scripts/setup.sh installs it)",
+        );
         return;
     }
     let exe = std::env::current_exe().unwrap();
