@@ -11,31 +11,54 @@ import cosim_fmpy
 from cosim_fmpy import RECORDED, SUMMARY_INPUTS, ClosedLoop, read_csv, run_closed_loop
 
 
-def _compare(py, rs):
+def _differences(py, rs):
+    """Compare two runs value by value, as bit patterns (NaN = NaN, -0.0 != 0.0):
+    the same columns, rows and times, and the number of other values that differ,
+    the largest |difference| and the columns where they are."""
     assert py.columns == rs.columns
     assert py.data.shape == rs.data.shape
     assert np.array_equal(py.time, rs.time)
-    diff = np.abs(py.data - rs.data)
-    pose_cols = [i for i, c in enumerate(py.columns) if c.startswith("plant.pose[")]
-    return float(np.max(diff[:, pose_cols])), float(np.max(diff))
+    differ = py.data.view(np.uint64) != rs.data.view(np.uint64)
+    largest = float(np.max(np.abs(py.data - rs.data), initial=0.0, where=differ))
+    where = [c for c, d in zip(py.columns, differ.any(axis=0)) if d]
+    return int(differ.sum()), largest, where
+
+
+def _assert_bit_identical(what, py, rs):
+    """Every recorded output (all outputs of both FMUs) at every point, equal to the bit."""
+    n, largest, where = _differences(py, rs)
+    values = py.data.size - len(py.time)
+    print(f"\n{what}: {len(py.time)} points x {len(py.columns) - 1} outputs, "
+          f"{n} of {values} values differ from the Rust master's")
+    assert len(py.columns) - 1 == 138  # every output of both FMUs (README's interface)
+    assert n == 0, f"{what}: {n} values differ (up to {largest:.3e}) in {where[:10]}"
 
 
 def test_case_b_tuned_10s_matches_rust(fmus, tmp_path):
     rs = read_csv(run_rust(tmp_path / "rust.csv", "b", "tuned", 10.0))
     py = run_closed_loop(*fmus, case="b", preset="tuned", step=1e-3, stop=10.0)
-    pose, anything = _compare(py, rs)
-    print(f"\nCase B tuned, 10 s: max |pose_py - pose_rust| = {pose:.3e} m, "
-          f"max over all {len(py.columns) - 1} outputs = {anything:.3e}")
-    assert pose <= 1e-9
+    assert len(py.time) == 10_001
+    _assert_bit_identical("Case B tuned, 10 s", py, rs)
 
 
 @pytest.mark.parametrize("case,preset", [("a", "tuned"), ("a", "paper"), ("b", "paper")])
 def test_cases_and_presets_match_rust(fmus, tmp_path, case, preset):
     rs = read_csv(run_rust(tmp_path / "rust.csv", case, preset, 1.0))
     py = run_closed_loop(*fmus, case=case, preset=preset, stop=1.0)
-    pose, anything = _compare(py, rs)
-    print(f"\nCase {case.upper()} {preset}, 1 s: max pose diff {pose:.3e} m, all {anything:.3e}")
-    assert pose <= 1e-9
+    assert len(py.time) == 1_001
+    _assert_bit_identical(f"Case {case.upper()} {preset}, 1 s", py, rs)
+
+
+def test_a_changed_value_is_told_apart(fmus, tmp_path):
+    """The comparison sees a change in the last bit of one value of one column."""
+    rs = read_csv(run_rust(tmp_path / "rust.csv", "a", "tuned", 0.05))
+    py = run_closed_loop(*fmus, case="a", preset="tuned", stop=0.05)
+    assert _differences(py, rs)[0] == 0
+    j = py.columns.index("controller.chi_hat[20]")
+    py.data[17, j] = np.nextafter(py.data[17, j], np.inf)
+    n, largest, where = _differences(py, rs)
+    assert (n, where) == (1, ["controller.chi_hat[20]"])
+    assert 0 < largest <= np.spacing(py.data[17, j])
 
 
 def test_case_a_has_no_payload(fmus):
@@ -151,6 +174,4 @@ def test_jacobi_matches_rust_bit_for_bit(fmus, tmp_path):
     rs = read_csv(run_rust(tmp_path / "rust.csv", "b", "tuned", 10.0, coupling="jacobi"))
     py = run_closed_loop(*fmus, case="b", preset="tuned", step=1e-3, stop=10.0,
                          coupling="jacobi")
-    pose, anything = _compare(py, rs)
-    print(f"\nCase B tuned, Jacobi, 10 s: max |py - rust| = {anything:.3e} over every output")
-    assert anything == 0.0
+    _assert_bit_identical("Case B tuned, Jacobi, 10 s", py, rs)
