@@ -26,7 +26,8 @@
 #
 # Usage: scripts/cross.sh [--no-test]
 # Under CI (CI=true) a tool that is missing after the install fails the run;
-# elsewhere the script says what to install and stops with status 0.
+# elsewhere the script says what to install, prints a `SKIPPED:` line (which
+# scripts/test.sh counts) and stops with status 0.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
@@ -65,7 +66,8 @@ fi
 if [ ${#need[@]} -gt 0 ]; then
   echo "cross: missing Debian packages: ${need[*]} (apt-get install ${need[*]})" >&2
   if [ "${CI:-}" = true ]; then exit 1; fi
-  echo "cross: skipped (not under CI)" >&2
+  # The marker scripts/test.sh counts.
+  echo "SKIPPED: scripts/cross.sh: missing Debian packages ${need[*]} (apt-get install ${need[*]})"
   exit 0
 fi
 
@@ -155,4 +157,6 @@ if [ -x .venv/bin/fmpy ]; then
 elif [ "${CI:-}" = true ]; then
   echo "cross: .venv/bin/fmpy missing (run scripts/setup.sh)" >&2
   exit 1
+else
+  echo "SKIPPED: scripts/cross.sh: fmpy validate: .venv/bin/fmpy missing (run scripts/setup.sh)"
 fi

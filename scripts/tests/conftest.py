@@ -1,4 +1,5 @@
 """Shared fixtures: the FMUs (built by scripts/setup.sh) and the Rust master."""
+import os
 import shutil
 import subprocess
 import sys
@@ -50,3 +51,22 @@ def short_case_b(fmus, tmp_path_factory):
     p = tmp_path_factory.mktemp("short") / "case-b-tuned.csv"
     res.save_csv(p)
     return p
+
+
+def _under_ci():
+    """CI=true (as .ci/run and the fresh-clone check set it), the same test as
+    fmu_packager::under_ci: anything but empty, 0 or false."""
+    return os.environ.get("CI", "").strip() not in ("", "0", "false")
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """Under CI nothing skips: a skipped test (a missing prerequisite) is a
+    failure, with its reason. Elsewhere it stays a skip, which ``pytest -rs``
+    (scripts/test.sh) lists with the reason."""
+    outcome = yield
+    report = outcome.get_result()
+    if report.skipped and _under_ci() and not hasattr(report, "wasxfail"):
+        reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
+        report.outcome = "failed"
+        report.longrepr = f"skipped under CI, which allows no skip: {reason}"

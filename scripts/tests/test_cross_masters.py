@@ -12,12 +12,12 @@ needs Debian's ``libtbb12`` (scripts/setup.sh installs both). Under CI=true a
 missing one fails the test.
 """
 import importlib
-import os
 
 import numpy as np
 import pytest
 
 import make_ssp
+from conftest import _under_ci
 from cosim_fmpy import _Vars, load_preset, run_closed_loop
 
 STOP = 20.0  # s of Case B
@@ -34,7 +34,7 @@ def _require(module, install):
         return importlib.import_module(module)
     except (ImportError, OSError) as e:  # ecospy's library raises OSError without libtbb12
         message = f"{module} cannot be loaded ({e}): install {install} (scripts/setup.sh)"
-        if os.environ.get("CI") == "true":
+        if _under_ci():
             pytest.fail(message)
         pytest.skip(message)
 
