@@ -60,14 +60,14 @@ pub fn mark_skipped(reason: &str) {
     let _ = std::io::stderr().write_all(line.as_bytes());
 }
 
-/// A prerequisite of the running test is missing (`what`, with how to
-/// install it): a failure under CI ([`under_ci`]), where nothing may skip
+/// A prerequisite of the running test is missing (`what`, which says how to
+/// install it or what to change): a failure under CI ([`under_ci`]), where nothing may skip
 /// for want of a tool; elsewhere [`mark_skipped`]. The caller then returns.
 #[track_caller]
 pub fn missing_prerequisite(what: &str) {
     assert!(
         !under_ci(),
-        "{what}; under CI a missing prerequisite fails the test (scripts/setup.sh installs it)"
+        "{what} (under CI a missing prerequisite fails the test)"
     );
     mark_skipped(what);
 }

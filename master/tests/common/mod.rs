@@ -35,7 +35,7 @@ pub fn build_toy(dir: &Path, which: &str) -> Option<PathBuf> {
     if let Some(why) = failure {
         // Under CI a missing prerequisite fails the test.
         fmu_packager::missing_prerequisite(&format!(
-            "{why} (install a C compiler: apt-get install build-essential)"
+            "{why} (install a C compiler: apt-get install build-essential, as scripts/setup.sh does)"
         ));
         return None;
     }
