@@ -21,8 +21,10 @@
 #    under wine from build/fmus-all (win64) and under qemu-aarch64 from
 #    build/fmus-aarch64 (linux64); each trajectory is compared with the
 #    native one, and the native one with the Rust master's
-#    (tests/cross/compare.awk: "bit for bit", else the largest differences;
-#    it fails beyond 1e-9 m in the pose). Then `fmpy validate` on the FMUs.
+#    (tests/cross/compare.awk: "bit for bit", else the largest differences).
+#    The C master must equal the Rust master and the ARM run the native one
+#    bit for bit in every column; the Windows run under wine may differ by
+#    1e-9 in the pose (wine's msvcrt libm, not glibc's). Then `fmpy validate` on the FMUs.
 #
 # Usage: scripts/cross.sh [--no-test]
 # Under CI (CI=true) a tool that is missing after the install fails the run;
@@ -141,12 +143,11 @@ cargo run -q --release -p cogiro-cosim --bin cosim -- run -q --no-fmu-logging \
   --step $step --stop $stop --record plant.pose --record plant.velocity \
   --record controller.torque --csv "$work/rust-master.csv" >/dev/null
 compare() {
-  awk -F, -v name="$1" -v reference="$2" -v tolerance=1e-9 -f tests/cross/compare.awk "$3" "$4"
+  awk -F, -v name="$1" -v reference="$2" -v tolerance="$3" -f tests/cross/compare.awk "$4" "$5"
 }
-compare "linux64 C master" "Rust master" "$work/rust-master.csv" "$work/linux64.csv"
-for platform in win64 aarch64; do
-  compare "$platform" "native linux64 run" "$work/linux64.csv" "$work/$platform.csv"
-done
+compare "linux64 C master" "Rust master" 0 "$work/rust-master.csv" "$work/linux64.csv"
+compare aarch64 "native linux64 run" 0 "$work/linux64.csv" "$work/aarch64.csv"
+compare win64 "native linux64 run" 1e-9 "$work/linux64.csv" "$work/win64.csv"
 
 echo "cross: tested after ${SECONDS} s"
 if [ -x .venv/bin/fmpy ]; then

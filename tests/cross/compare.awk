@@ -8,7 +8,8 @@
 # so equal numbers are the same double (+0 and -0 aside): "bit for bit".
 # Otherwise it prints the largest differences in the pose (columns 2-7: m and
 # rad), the velocity and the torque; exits 1 when the rows or headers differ
-# or a pose differs by more than `tolerance`.
+# or a pose differs by more than `tolerance`; with tolerance=0, when any
+# value of any column differs (the comparisons documented as bit for bit).
 function fail(message) {
     print "cross: " name ": " message > "/dev/stderr"
     failed = 1
@@ -44,5 +45,6 @@ END {
     }
     printf "cross: %s: %d values differ from the %s: largest |difference| pose %.3g, " \
         "velocity %.3g, torque %.3g\n", name, values, reference, pose, velocity, torque
+    if (tolerance == 0) fail("expected bit for bit")
     if (pose > tolerance) fail("pose differs by more than " tolerance)
 }
