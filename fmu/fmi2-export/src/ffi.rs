@@ -108,9 +108,11 @@ macro_rules! guard {
     };
 }
 
-/// Resolve `c` and run `f` on the instance inside [`guard!`]. A NULL
-/// component cannot be logged (no logger): it returns `fmi2Error`. A panic
-/// puts the instance into the error state and logs the panic message.
+/// Resolve `c` and run `f` on the instance inside [`guard!`], then let the
+/// returned status move the state machine (`Instance::settle`: fmi2Error
+/// to the error state, fmi2Fatal to the fatal one). A NULL component
+/// cannot be logged (no logger): it returns `fmi2Error`. A panic puts the
+/// instance into the error state and logs the panic message.
 unsafe fn with<M: CoSimModel>(
     c: fmi2Component,
     function: &str,
@@ -127,10 +129,15 @@ unsafe fn with<M: CoSimModel>(
             let instance = unsafe { &mut *p };
             guard!(|_m| ERROR, instance.panicked(function, &msg))
         },
-        // SAFETY: `p` is non-null and, by the importer's contract, points to
-        // an `Instance<M>` created by `instantiate::<M>` and not yet freed;
-        // no other reference to it exists during this call.
-        f(unsafe { &mut *p })
+        {
+            // SAFETY: `p` is non-null and, by the importer's contract, points
+            // to an `Instance<M>` created by `instantiate::<M>` and not yet
+            // freed; no other reference to it exists during this call.
+            let instance = unsafe { &mut *p };
+            let status = f(&mut *instance);
+            // The one place where a status moves the state machine.
+            instance.settle(status)
+        }
     )
 }
 

@@ -176,11 +176,34 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
-    /// Log an error and return `fmi2Error` (the state is not changed: the
-    /// caller passed a bad argument, the instance itself is still consistent).
+    /// Log an error and return `fmi2Error`: an illegal call, a bad argument
+    /// (NULL pointer, unknown value reference, wrong type, a variable not
+    /// settable in this state, a wrong communication point) or a model that
+    /// cannot compute. Nothing is written; [`Instance::settle`] then puts
+    /// the instance in the error state.
     pub fn fail(&self, message: &str) -> fmi2Status {
         self.log.error(message);
         ERROR
+    }
+
+    /// Log (category `logStatusDiscard`) and return `fmi2Discard`: a set
+    /// whose value is outside its validity range (FMI 2.0 section 2.1.3,
+    /// fmi2Discard for fmi2SetXXX: "fmi2SetXXX functions could check whether
+    /// the input arguments are in their validity range. If not, these
+    /// functions could return with fmi2Discard"). Nothing is written and the
+    /// state is kept: the master may set a valid value.
+    fn discard(&self, message: &str) -> fmi2Status {
+        self.log.emit(Category::Discard, message);
+        DISCARD
+    }
+
+    /// The state machine's answer to the status a call returns
+    /// ([`ModelState::after`]): after `fmi2Error` the instance is in the
+    /// error state, after `fmi2Fatal` in the fatal one. Every instance
+    /// function of the FFI passes its status through here.
+    pub fn settle(&mut self, status: fmi2Status) -> fmi2Status {
+        self.core.state = self.core.state.after(status);
+        status
     }
 
     /// The model refused: log, enter the error (or fatal) state.
@@ -199,7 +222,7 @@ impl<M: CoSimModel> Instance<M> {
 
     /// A panic was caught in a call on this instance.
     pub fn panicked(&mut self, function: &str, message: &str) -> fmi2Status {
-        self.core.state = ModelState::Error;
+        self.core.state = self.core.state.after(ERROR);
         self.log
             .error(&format!("{function}: internal error (panic): {message}"));
         ERROR
@@ -262,7 +285,10 @@ impl<M: CoSimModel> Instance<M> {
             ));
         }
         if let Some(stop) = stop {
-            if stop.is_nan() || stop < start {
+            if stop.is_nan() {
+                return self.fail("fmi2SetupExperiment: stopTime NaN is not a number");
+            }
+            if stop < start {
                 return self.fail(&format!(
                     "fmi2SetupExperiment: stopTime {stop} is before startTime {start}"
                 ));
@@ -563,8 +589,8 @@ impl<M: CoSimModel> Instance<M> {
                         v.variability.as_str(),
                     ))
                 } else {
-                    self.fail(&format!(
-                        "{}: {}: value {x} is not finite",
+                    self.discard(&format!(
+                        "{}: {}: value {x} refused: not a finite number",
                         call.name(),
                         describe(v)
                     ))
@@ -623,7 +649,7 @@ impl<M: CoSimModel> Instance<M> {
                     if e.fatal {
                         return self.model_failed(call, &e);
                     }
-                    return self.fail(&format!(
+                    return self.discard(&format!(
                         "{}: tunable parameter refused: {}",
                         call.name(),
                         e.message

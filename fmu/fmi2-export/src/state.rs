@@ -1,9 +1,12 @@
-//! The FMI 2.0 co-simulation state machine: the states and, for every
-//! function, the mask of states in which it may be called. The masks are
-//! those of modelica/Reference-FMUs (`fmi2Functions.c`) restricted to the
-//! co-simulation states, plus `Fatal`, in which nothing is legal.
+//! The FMI 2.0 co-simulation state machine: the states, for every
+//! function the mask of states in which it may be called, and the state a
+//! call's status leaves the instance in. The masks are those of the FMI 2.0
+//! co-simulation state table (section 4.2.4) and modelica/Reference-FMUs
+//! (`fmi2Functions.c`), plus `Fatal`, in which nothing is legal.
 
 use serde::{Deserialize, Serialize};
+
+use crate::types::fmi2Status;
 
 /// The states of an instance (stepInProgress is never entered: `fmi2DoStep`
 /// is synchronous and never returns `fmi2Pending`).
@@ -35,6 +38,20 @@ impl ModelState {
 
     pub const fn bit(self) -> u16 {
         1 << (self as u16)
+    }
+
+    /// The state after a call that left the instance in `self` and returned
+    /// `status` (FMI 2.0 section 2.1.3): after `fmi2Error` "the simulation
+    /// cannot be continued with this FMU instance" (only the calls of the
+    /// `error` column remain: fmi2Reset, fmi2SetFMUstate, the getters for
+    /// debugging, fmi2FreeInstance), after `fmi2Fatal` nothing can; every
+    /// other status keeps the state the call chose. Fatal is never left.
+    pub const fn after(self, status: fmi2Status) -> ModelState {
+        match (self, status) {
+            (ModelState::Fatal, _) | (_, fmi2Status::fmi2Fatal) => ModelState::Fatal,
+            (_, fmi2Status::fmi2Error) => ModelState::Error,
+            (state, _) => state,
+        }
     }
 }
 

@@ -160,15 +160,45 @@ fn oscillator_free_response_matches_analytic_solution() {
 
 #[test]
 fn do_step_checks_time_and_step_size() {
+    // Each refused argument is an fmi2Error, after which "the simulation
+    // cannot be continued with this FMU instance" (FMI 2.0 section 2.1.3):
+    // the instance is in the error state, where fmi2DoStep is illegal.
+    for (t, h, message) in [
+        (
+            0.0,
+            0.1,
+            "currentCommunicationPoint 0 is not the time of the FMU 1",
+        ),
+        (
+            1.0,
+            0.0,
+            "communicationStepSize 0 must be positive and finite",
+        ),
+        (
+            1.0,
+            -0.1,
+            "communicationStepSize -0.1 must be positive and finite",
+        ),
+        (
+            1.0,
+            f64::NAN,
+            "communicationStepSize NaN must be positive and finite",
+        ),
+        (
+            1.0,
+            f64::INFINITY,
+            "communicationStepSize inf must be positive and finite",
+        ),
+    ] {
+        let f = Fmu::<Oscillator>::ready(1.0);
+        assert_eq!(f.do_step(t, h), fmi2Error);
+        assert!(f.logged(message), "{:?}", f.messages());
+        assert_eq!(f.state(), ModelState::Error);
+        assert_eq!(f.do_step(1.0, 0.1), fmi2Error, "no step after fmi2Error");
+        assert!(f.logged("fmi2DoStep: illegal call sequence (instance is in state Error)"));
+    }
+    // Accumulated rounding passes.
     let f = Fmu::<Oscillator>::ready(1.0);
-    assert_eq!(f.do_step(0.0, 0.1), fmi2Error);
-    assert!(f.logged("currentCommunicationPoint 0 is not the time of the FMU 1"));
-    assert_eq!(f.do_step(1.0, 0.0), fmi2Error);
-    assert_eq!(f.do_step(1.0, -0.1), fmi2Error);
-    assert_eq!(f.do_step(1.0, f64::NAN), fmi2Error);
-    assert_eq!(f.do_step(1.0, f64::INFINITY), fmi2Error);
-    assert!(f.logged("communicationStepSize"));
-    // Refused arguments do not break the instance; accumulated rounding passes.
     let mut t = 1.0;
     for _ in 0..10 {
         assert_eq!(f.do_step(t, 0.1), fmi2OK);
@@ -203,16 +233,24 @@ fn set_rules_follow_causality_variability_and_state() {
     // u and gain are consecutive Reals: one array for the layer.
     assert_eq!(r.gain, r.u + 1);
     assert_eq!(f.set_real(&[r.u, r.gain], &[1.0, 3.0]), fmi2OK);
+    // Each refusal is an fmi2Error (error state); an FMU state saved before
+    // brings the instance back (FMI 2.0 section 2.1.3).
+    let (_, mut saved) = f.get_state();
     assert_eq!(f.set_real(&[r.twice], &[1.0]), fmi2Error);
     assert!(f.logged("variable 'twice' (vr 7)"), "{:?}", f.messages());
+    assert_eq!(f.state(), ModelState::Error);
+    assert_eq!(f.set_state(saved), fmi2OK);
+    assert_eq!(f.state(), ModelState::Instantiated);
     assert_eq!(f.set_real(&[r.y], &[1.0]), fmi2Error);
     assert!(f.logged("variable 'y'"));
+    assert_eq!(f.set_state(saved), fmi2OK);
     assert_eq!(f.setup(0.0), fmi2OK);
     assert_eq!(f.enter_init(), fmi2OK);
     assert_eq!(f.set_real(&[r.gain], &[2.0]), fmi2OK);
     assert_eq!(f.exit_init(), fmi2OK);
     assert_eq!(f.get_real(&[r.u, r.gain]), (fmi2OK, vec![1.0, 2.0]));
     // stepComplete: inputs and tunable parameters only.
+    assert_eq!(f.get_fmu_state_into(&mut saved), fmi2OK);
     f.log.clear();
     assert_eq!(
         f.set_real(&[r.gain], &[1.0]),
@@ -222,15 +260,20 @@ fn set_rules_follow_causality_variability_and_state() {
     assert!(
         f.logged("variable 'gain' (vr 1) (causality parameter, variability fixed) cannot be set")
     );
+    assert_eq!(f.set_state(saved), fmi2OK);
     assert_eq!(f.set_real(&[r.y], &[1.0]), fmi2Error, "output");
+    assert_eq!(f.set_state(saved), fmi2OK);
     assert_eq!(f.set_integer(&[r.mode], &[0]), fmi2OK, "tunable");
     assert_eq!(f.set_boolean(&[r.flag], &[1]), fmi2OK, "tunable boolean");
     assert_eq!(f.get_boolean(&[r.flag]), (fmi2OK, vec![1]));
     assert_eq!(f.set_real(&[r.u], &[2.5]), fmi2OK);
     assert_eq!(f.real(r.y), 5.0, "lazy recalculation after an input set");
-    // A call with one bad element changes nothing.
+    assert_eq!(f.get_fmu_state_into(&mut saved), fmi2OK);
+    // A call with one bad element changes nothing (read in the error
+    // state, where gets are legal for debugging).
     assert_eq!(f.set_real(&[r.u, r.y], &[7.0, 0.0]), fmi2Error);
     assert_eq!(f.real(r.u), 2.5);
+    assert_eq!(f.set_state(saved), fmi2OK);
     // Also when the elements are one array and only the last is refused.
     f.log.clear();
     assert_eq!(f.set_real(&[r.u, r.gain], &[7.0, 1.0]), fmi2Error);
@@ -238,71 +281,134 @@ fn set_rules_follow_causality_variability_and_state() {
         f.logged("variable 'gain' (vr 1) (causality parameter, variability fixed) cannot be set")
     );
     assert_eq!(f.real(r.u), 2.5);
-    assert_eq!(f.set_real(&[r.u, r.gain], &[7.0, f64::INFINITY]), fmi2Error);
+    assert_eq!(f.set_state(saved), fmi2OK);
+    // A non-finite value is outside the validity range of a Real: fmi2Discard
+    // (FMI 2.0 section 2.1.3), nothing written, the state kept.
+    assert_eq!(f.set_real(&[r.u, r.u], &[7.0, f64::INFINITY]), fmi2Discard);
     assert_eq!(f.real(r.u), 2.5);
-    // Non-finite inputs are refused.
-    assert_eq!(f.set_real(&[r.u], &[f64::NAN]), fmi2Error);
-    assert!(f.logged("is not finite"));
+    assert_eq!(f.set_real(&[r.u], &[f64::NAN]), fmi2Discard);
+    assert!(f.logged("fmi2SetReal: variable 'u' (vr 0): value NaN refused: not a finite number"));
+    assert_eq!(f.state(), ModelState::StepComplete);
+    assert_eq!(f.real(r.u), 2.5);
+    assert_eq!(f.do_step(0.0, 0.1), fmi2OK, "the instance steps on");
+    assert_eq!(f.free_state(&mut saved), fmi2OK);
+}
+
+#[test]
+fn a_refused_value_is_logged_as_discard_only_with_logging_on() {
+    // fmi2Discard messages are for debug mode only (FMI 2.0 section 2.1.3).
+    let r = faulty::vrs();
+    for on in [false, true] {
+        let f = Fmu::<Faulty>::new(on);
+        f.log.clear();
+        assert_eq!(f.set_real(&[r.u], &[f64::NAN]), fmi2Discard);
+        let rec = f.log.records();
+        assert_eq!(rec.len(), usize::from(on), "{rec:?}");
+        if on {
+            assert_eq!(
+                (rec[0].status, rec[0].category.as_str()),
+                (2, "logStatusDiscard")
+            );
+        }
+        assert_eq!(f.state(), ModelState::Instantiated);
+    }
 }
 
 #[test]
 fn unknown_vr_wrong_type_and_strings() {
     let r = faulty::vrs();
+    // Each refusal on a fresh stepComplete instance: fmi2Error, the message,
+    // the error state.
+    type Call = fn(&Fmu<Faulty>, &faulty::Vrs) -> fmi2Status;
+    let cases: [(Call, &str); 9] = [
+        (
+            |f, _| f.get_real(&[999]).0,
+            "fmi2GetReal: unknown value reference 999",
+        ),
+        (
+            |f, _| f.set_real(&[999], &[0.0]),
+            "fmi2SetReal: unknown value reference 999",
+        ),
+        (
+            |f, r| f.get_integer(&[r.u]).0,
+            "fmi2GetInteger: variable 'u' (vr 0) is Real, not Integer",
+        ),
+        (|f, r| f.get_real(&[r.count]).0, "is Integer, not Real"),
+        (|f, r| f.get_boolean(&[r.mode]).0, "is Integer, not Boolean"),
+        (
+            |f, r| f.set_integer(&[r.flag], &[1]),
+            "is Boolean, not Integer",
+        ),
+        (
+            |f, r| f.get_string(&[r.u]),
+            "fmi2GetString: variable 'u' (vr 0) is Real, not String",
+        ),
+        (
+            |f, _| f.get_string(&[42]),
+            "fmi2GetString: unknown value reference 42",
+        ),
+        (
+            |f, _| f.set_string(&[42]),
+            "fmi2SetString: unknown value reference 42",
+        ),
+    ];
+    for (call, message) in cases {
+        let f = faulty_ready();
+        assert_eq!(call(&f, r), fmi2Error, "{message}");
+        assert!(f.logged(message), "{message}: {:?}", f.messages());
+        assert_eq!(f.state(), ModelState::Error, "{message}");
+    }
     let f = faulty_ready();
-    assert_eq!(f.get_real(&[999]).0, fmi2Error);
-    assert!(f.logged("fmi2GetReal: unknown value reference 999"));
-    assert_eq!(f.set_real(&[999], &[0.0]), fmi2Error);
-    assert_eq!(f.get_integer(&[r.u]).0, fmi2Error);
-    assert!(f.logged("fmi2GetInteger: variable 'u' (vr 0) is Real, not Integer"));
-    assert_eq!(f.get_real(&[r.count]).0, fmi2Error);
-    assert_eq!(f.get_boolean(&[r.mode]).0, fmi2Error);
-    assert_eq!(f.set_integer(&[r.flag], &[1]), fmi2Error);
-    assert_eq!(f.get_string(&[r.u]), fmi2Error);
-    assert!(f.logged("fmi2GetString: variable 'u' (vr 0) is Real, not String"));
-    assert_eq!(f.get_string(&[42]), fmi2Error);
-    assert_eq!(f.set_string(&[42]), fmi2Error);
     assert_eq!(f.get_string(&[]), fmi2OK);
     assert_eq!(f.get_integer(&[r.count, r.mode]), (fmi2OK, vec![0, 0]));
+    assert_eq!(f.state(), ModelState::StepComplete);
 }
 
 #[test]
 fn null_arrays_are_refused() {
-    let f = faulty_ready();
-    let mut x = 0.0;
-    // SAFETY: the NULL arrays are what is being tested; the others are valid.
-    unsafe {
-        assert_eq!(
-            ffi::get_real::<Faulty>(f.c, ptr::null(), 1, &mut x),
-            fmi2Error
-        );
-        assert!(f.logged("fmi2GetReal: argument vr[] is NULL"));
-        assert_eq!(
-            ffi::get_real::<Faulty>(f.c, [0u32].as_ptr(), 1, ptr::null_mut()),
-            fmi2Error
-        );
-        assert!(f.logged("fmi2GetReal: argument value[] is NULL"));
-        assert_eq!(
-            ffi::set_real::<Faulty>(f.c, ptr::null(), 0, ptr::null()),
-            fmi2OK,
-            "nvr = 0"
-        );
-        assert_eq!(
-            ffi::get_fmu_state::<Faulty>(f.c, ptr::null_mut()),
-            fmi2Error
-        );
-        assert_eq!(
-            ffi::set_fmu_state::<Faulty>(f.c, ptr::null_mut()),
-            fmi2Error
-        );
-        assert_eq!(
-            ffi::get_real_status::<Faulty>(f.c, fmi2LastSuccessfulTime, ptr::null_mut()),
-            fmi2Error
-        );
-        assert_eq!(
-            ffi::set_debug_logging::<Faulty>(f.c, 1, 2, ptr::null()),
-            fmi2Error
-        );
+    // SAFETY (every call): the NULL arrays are what is being tested; the
+    // other arguments are valid.
+    type Call = unsafe fn(fmi2Component) -> fmi2Status;
+    let cases: [(Call, &str); 6] = [
+        (
+            |c| unsafe { ffi::get_real::<Faulty>(c, ptr::null(), 1, &mut 0.0) },
+            "fmi2GetReal: argument vr[] is NULL",
+        ),
+        (
+            |c| unsafe { ffi::get_real::<Faulty>(c, [0u32].as_ptr(), 1, ptr::null_mut()) },
+            "fmi2GetReal: argument value[] is NULL",
+        ),
+        (
+            |c| unsafe { ffi::get_fmu_state::<Faulty>(c, ptr::null_mut()) },
+            "fmi2GetFMUstate: argument FMUstate is NULL",
+        ),
+        (
+            |c| unsafe { ffi::set_fmu_state::<Faulty>(c, ptr::null_mut()) },
+            "fmi2SetFMUstate: argument FMUstate is NULL",
+        ),
+        (
+            |c| unsafe {
+                ffi::get_real_status::<Faulty>(c, fmi2LastSuccessfulTime, ptr::null_mut())
+            },
+            "fmi2GetRealStatus: argument value is NULL",
+        ),
+        (
+            |c| unsafe { ffi::set_debug_logging::<Faulty>(c, 1, 2, ptr::null()) },
+            "fmi2SetDebugLogging: argument categories[] is NULL",
+        ),
+    ];
+    for (call, message) in cases {
+        let f = faulty_ready();
+        // SAFETY: see above; `f.c` is a live instance.
+        assert_eq!(unsafe { call(f.c) }, fmi2Error, "{message}");
+        assert!(f.logged(message), "{message}: {:?}", f.messages());
+        assert_eq!(f.state(), ModelState::Error, "{message}");
     }
+    let f = faulty_ready();
+    // SAFETY: nvr = 0: the arrays are not read.
+    let st = unsafe { ffi::set_real::<Faulty>(f.c, ptr::null(), 0, ptr::null()) };
+    assert_eq!(st, fmi2OK, "nvr = 0");
+    assert_eq!(f.state(), ModelState::StepComplete);
 }
 
 // ------------------------------------------------------------------ failures
@@ -314,7 +420,9 @@ fn nan_output_is_refused() {
     assert_eq!(f.set_integer(&[r.mode], &[5]), fmi2OK);
     assert_eq!(f.get_real(&[r.y]).0, fmi2Error);
     assert!(f.logged("fmi2GetReal: variable 'y' (vr 5) is NaN, not a finite number"));
-    // Not even the finite values before the NaN reach the buffer.
+    assert_eq!(f.state(), ModelState::Error);
+    // The gets that follow, legal in the error state (for debugging):
+    // not even the finite values before the NaN reach the buffer.
     assert_eq!(
         f.get_real(&[r.z, r.y]),
         (fmi2Error, vec![-12345.0; 2]),
@@ -414,10 +522,13 @@ fn error_and_fatal_from_the_model() {
 
 #[test]
 fn refused_tunable_is_rolled_back() {
+    // A tunable value the model refuses is outside its validity range:
+    // fmi2Discard (FMI 2.0 section 2.1.3), the old value kept, the state too.
     let r = faulty::vrs();
     let f = faulty_ready();
-    assert_eq!(f.set_integer(&[r.mode], &[-1]), fmi2Error);
-    assert!(f.logged("tunable parameter refused: mode = -1: must be >= 0"));
+    assert_eq!(f.set_integer(&[r.mode], &[-1]), fmi2Discard);
+    assert!(f.logged("fmi2SetInteger: tunable parameter refused: mode = -1: must be >= 0"));
+    assert_eq!(f.state(), ModelState::StepComplete);
     assert_eq!(f.get_integer(&[r.mode]), (fmi2OK, vec![0]));
     assert_eq!(f.do_step(0.0, 0.1), fmi2OK, "the instance is still usable");
 }
@@ -428,12 +539,24 @@ fn failed_initialization_enters_error_and_reset_recovers() {
     let f = Fmu::<Faulty>::new(true);
     assert_eq!(f.setup(0.0), fmi2OK);
     assert_eq!(f.enter_init(), fmi2OK);
+    // The value is stored (the model checks its parameters together, at
+    // initialization); a get in initialization mode, which initializes a
+    // provisional model, reports the refusal: fmi2Error, the error state.
     assert_eq!(f.set_real(&[r.gain], &[-1.0]), fmi2OK);
-    // A get in initialization mode reports the problem but does not break the instance.
     assert_eq!(f.get_real(&[r.y]).0, fmi2Error);
     assert!(f.logged("cannot compute values in initialization mode: gain = -1: must be >= 0"));
+    assert_eq!(f.state(), ModelState::Error);
+    assert_eq!(f.exit_init(), fmi2Error);
+    assert!(f.logged("fmi2ExitInitializationMode: illegal call sequence"));
+    assert_eq!(f.reset(), fmi2OK);
+    assert_eq!(f.state(), ModelState::Instantiated);
+    // Without the get, fmi2ExitInitializationMode refuses it.
+    assert_eq!(f.setup(0.0), fmi2OK);
+    assert_eq!(f.enter_init(), fmi2OK);
+    assert_eq!(f.set_real(&[r.gain], &[-1.0]), fmi2OK);
     assert_eq!(f.exit_init(), fmi2Error);
     assert!(f.logged("fmi2ExitInitializationMode: gain = -1: must be >= 0"));
+    assert_eq!(f.state(), ModelState::Error);
     assert_eq!(f.do_step(0.0, 0.1), fmi2Error);
     assert!(f.logged("illegal call sequence (instance is in state Error)"));
     assert_eq!(f.reset(), fmi2OK);
@@ -442,6 +565,7 @@ fn failed_initialization_enters_error_and_reset_recovers() {
         fmi2Error,
         "instantiated: get illegal"
     );
+    assert_eq!(f.reset(), fmi2OK);
     assert_eq!(f.setup(0.0), fmi2OK);
     assert_eq!(f.enter_init(), fmi2OK);
     assert_eq!(f.real(r.gain), 2.0, "reset restored the start value");
@@ -481,6 +605,9 @@ fn fmu_state_round_trip_is_bit_exact() {
         )
     };
     assert_eq!(st, fmi2Error);
+    // An fmi2Error: the error state, left by restoring the saved state.
+    assert_eq!(f.state(), ModelState::Error);
+    assert_eq!(f.set_state(s), fmi2OK);
 
     for _ in 0..20 {
         assert_eq!(f.do_step(t, 0.013), fmi2OK);
@@ -612,6 +739,7 @@ fn logging_filter_and_format_safety() {
     f.log.clear();
     assert_eq!(f.do_step(0.2, 0.1), fmi2OK);
     assert!(f.log.records().is_empty());
+    let (_, mut saved) = f.get_state();
     assert_eq!(f.set_real(&[r.y], &[0.0]), fmi2Error);
     assert!(
         f.log.records().is_empty(),
@@ -622,8 +750,10 @@ fn logging_filter_and_format_safety() {
         fmi2Warning
     );
     assert!(f.logged("unknown log category 'noSuchCategory'"));
+    assert_eq!(f.set_state(saved), fmi2OK);
     assert_eq!(f.set_real(&[r.y], &[0.0]), fmi2Error);
     assert!(f.logged("variable 'y'"));
+    assert_eq!(f.free_state(&mut saved), fmi2OK);
 }
 
 #[test]

@@ -213,6 +213,13 @@ fn every_function_in_every_state() {
                     "{name} in state {st} must log 'illegal call sequence': {:?}",
                     f.messages()
                 );
+                // fmi2Error: the error state (FMI 2.0 section 2.1.3); fatal is final.
+                let after = if st == 'X' {
+                    ModelState::Fatal
+                } else {
+                    ModelState::Error
+                };
+                assert_eq!(f.state(), after, "{name} in state {st}");
             }
         }
     }

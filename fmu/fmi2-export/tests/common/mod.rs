@@ -11,6 +11,7 @@ use std::marker::PhantomData;
 use std::ptr;
 
 use fmi2_export::ffi;
+pub use fmi2_export::state::ModelState;
 use fmi2_export::types::*;
 use fmi2_export::CoSimModel;
 use fmi2_test_logger::{fmi2_test_logger, Capture};
@@ -174,6 +175,10 @@ impl<M: CoSimModel> Fmu<M> {
         let st = unsafe { ffi::get_fmu_state::<M>(self.c, &mut s) };
         (st, s)
     }
+    /// `fmi2GetFMUstate` into a state this instance handed out (overwritten in place).
+    pub fn get_fmu_state_into(&self, s: &mut fmi2FMUstate) -> fmi2Status {
+        unsafe { ffi::get_fmu_state::<M>(self.c, s) }
+    }
     pub fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
         unsafe { ffi::set_fmu_state::<M>(self.c, s) }
     }
@@ -216,6 +221,25 @@ impl<M: CoSimModel> Fmu<M> {
         assert_eq!(st, fmi2OK, "{:?}", self.messages());
         assert_eq!(self.free_state(&mut s), fmi2OK);
         bytes
+    }
+    /// The state-machine state, read without changing it: from the
+    /// serialized FMU state (README, "Serialized format": after the 24 + n
+    /// header bytes, the postcard payload begins with the core's first
+    /// field, the state, as its variant index in declaration order). In the
+    /// fatal state fmi2GetFMUstate itself is refused.
+    pub fn state(&self) -> ModelState {
+        let (st, mut s) = self.get_state();
+        if st != fmi2OK {
+            assert!(
+                self.logged("fmi2GetFMUstate: illegal call sequence (instance is in state Fatal)")
+            );
+            return ModelState::Fatal;
+        }
+        let (st, bytes) = self.serialize(s);
+        assert_eq!(st, fmi2OK, "{:?}", self.messages());
+        assert_eq!(self.free_state(&mut s), fmi2OK);
+        let guid_len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+        ModelState::ALL[bytes[24 + guid_len] as usize]
     }
     pub fn real_status(&self, kind: fmi2StatusKind) -> (fmi2Status, f64) {
         let mut x = f64::NAN;
