@@ -75,8 +75,9 @@ fn energy_state(robot: &RobotParameters, pose: &Vector6<f64>, rates: &Vector6<f6
     let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), pose[5]);
     let rotation: Matrix3<f64> = (rx * ry * rz).into_inner();
     // The three Euler rates about their own axes: x, x-rotated y, xy-rotated z.
-    let omega =
-        Vector3::x() * rates[3] + rx * Vector3::y() * rates[4] + (rx * ry) * Vector3::z() * rates[5];
+    let omega = Vector3::x() * rates[3]
+        + rx * Vector3::y() * rates[4]
+        + (rx * ry) * Vector3::z() * rates[5];
     let c = &robot.platform.0;
     let inertia = Matrix3::new(c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5]);
     let first_moment = rotation * Vector3::new(c[6], c[7], c[8]);
@@ -200,11 +201,20 @@ fn motor_work_equals_kinetic_plus_potential_energy_plus_friction_dissipation() {
     // The run is not trivially balanced: the winches turn well beyond the
     // friction sign's width, the platform moves, and friction takes a fair
     // share of the motor work.
-    assert!(fastest_winch > 20.0 * robot.friction_speed, "{fastest_winch}");
+    assert!(
+        fastest_winch > 20.0 * robot.friction_speed,
+        "{fastest_winch}"
+    );
     assert!(furthest > 5e-3, "{furthest}");
-    assert!(dissipated > 0.05 * gross_work, "{dissipated} of {gross_work}");
+    assert!(
+        dissipated > 0.05 * gross_work,
+        "{dissipated} of {gross_work}"
+    );
     // Quadrature and integration error only (see the module's comment).
-    assert!(relative < 1e-6, "energy residual {relative:e} of the gross motor work");
+    assert!(
+        relative < 1e-6,
+        "energy residual {relative:e} of the gross motor work"
+    );
     // The plant never creates energy: its losses are the friction's and not negative.
     assert!(
         least_window_loss > -1e-9 * gross_work,

@@ -13,8 +13,11 @@ use common::oscillator::{self, Oscillator};
 use common::*;
 use fmi2_export::types::*;
 
+/// A call on an oscillator instance.
+type Call = fn(&Fmu<Oscillator>) -> fmi2Status;
+
 /// Every way of getting fmi2Error from a stepComplete oscillator.
-fn error_calls() -> Vec<(&'static str, fn(&Fmu<Oscillator>) -> fmi2Status)> {
+fn error_calls() -> Vec<(&'static str, Call)> {
     vec![
         ("illegal call", |f| f.enter_init()),
         ("wrong communication point", |f| f.do_step(5.0, 0.1)),
