@@ -58,7 +58,7 @@ pub enum ControlError {
     EstimateDiverged,
 }
 
-fn invalid(name: impl Into<String>, value: f64, reason: &'static str) -> ControlError {
+fn invalid(name: impl Into<String>, value: f64, reason: impl Into<String>) -> ControlError {
     InvalidParameter::new(name, value, reason).into()
 }
 
@@ -215,7 +215,11 @@ impl AdaptiveNtsm {
             return Err(invalid("t_min", limits.min, "must be finite and >= 0"));
         }
         if !(limits.max.is_finite() && limits.max > limits.min) {
-            return Err(invalid("t_max", limits.max, "must be finite and > t_min"));
+            return Err(invalid(
+                "t_max",
+                limits.max,
+                format!("must be finite and > t_min = {}", limits.min),
+            ));
         }
         validate_shared_parameters(&config.model)?;
         validate_trajectory(&config.trajectory, &config.model)?;
@@ -465,18 +469,30 @@ pub fn validate_trajectory(
                 return Err(invalid(name(j), pose[j], "must be finite"));
             }
         }
-        if orientation_margin(pose) < MIN_TRAJECTORY_ORIENTATION_MARGIN {
+        let margin = orientation_margin(pose);
+        if margin < MIN_TRAJECTORY_ORIENTATION_MARGIN {
             return Err(invalid(
                 name(4),
                 pose[4],
-                "too close to the Euler-angle singularity |theta| = 90 deg",
+                format!(
+                    "too close to the Euler-angle singularity |theta| = 90 deg: |cos theta| = {margin} < {MIN_TRAJECTORY_ORIENTATION_MARGIN}"
+                ),
             ));
         }
         if let Some(j) = outside_workspace(&model.geometry, pose) {
+            // The frame along the coordinate at fault, as FrameBounds has it.
+            let exits = model.geometry.base_points.iter().map(|a| a[j]);
+            let lower = exits.clone().fold(f64::INFINITY, f64::min);
+            let upper = exits.fold(f64::NEG_INFINITY, f64::max);
+            let lower = if j == 2 { lower.min(0.0) } else { lower };
+            let axis = ["x", "y", "z"][j];
             return Err(invalid(
                 name(j),
                 pose[j],
-                "outside the workspace: a cable attach point leaves the frame (x, y within the exit points, 0 <= z <= their height)",
+                format!(
+                    "outside the workspace: a cable attach point leaves the frame, {axis} in [{lower}, {upper}] m \
+                     (x, y within the exit points, z from the floor to the highest exit point)"
+                ),
             ));
         }
     }

@@ -81,9 +81,9 @@ impl PlantConfig {
                         name: format!("{name}[{}]", i + 1),
                         value: v,
                         reason: if positive {
-                            "must be > 0"
+                            "must be > 0".into()
                         } else {
-                            "must be >= 0"
+                            "must be >= 0".into()
                         },
                     }
                     .into());
@@ -99,7 +99,7 @@ impl PlantConfig {
                 return Err(InvalidParameter {
                     name: name.into(),
                     value: v,
-                    reason: "must be in (0, 1)",
+                    reason: "must be in (0, 1)".into(),
                 }
                 .into());
             }
@@ -111,15 +111,28 @@ impl PlantConfig {
                 return Err(InvalidParameter {
                     name: "max_step".into(),
                     value: max_step,
-                    reason: "must be finite and >= 1e-6 s",
+                    reason: "must be finite and >= 1e-6 s".into(),
                 }
                 .into());
             }
             let limit = kutta3_step_limit(robot);
             if max_step > limit {
+                // The winch that sets the limit, named with its values.
+                let w = &robot.winches;
+                let winch = (0..w.ratio.len())
+                    .find(|&i| {
+                        2.5 * w.inertia[i] / (w.coulomb[i] / robot.friction_speed + w.viscous[i])
+                            == limit
+                    })
+                    .unwrap_or(0);
                 return Err(PlantError::UnstableStep {
                     value: max_step,
                     limit,
+                    winch: winch + 1,
+                    inertia: w.inertia[winch],
+                    coulomb: w.coulomb[winch],
+                    viscous: w.viscous[winch],
+                    friction_speed: robot.friction_speed,
                 });
             }
         }
@@ -132,7 +145,7 @@ impl PlantConfig {
                 return Err(InvalidParameter {
                     name: name.into(),
                     value: v,
-                    reason: "must not be NaN",
+                    reason: "must not be NaN".into(),
                 }
                 .into());
             }
@@ -146,7 +159,7 @@ impl PlantConfig {
                     return Err(InvalidParameter {
                         name: format!("{name}[{}]", i + 1),
                         value: v,
-                        reason: "must be finite",
+                        reason: "must be finite".into(),
                     }
                     .into());
                 }

@@ -57,12 +57,22 @@ pub enum PlantError {
     #[error("integration failed: {0}")]
     Integration(String),
     /// The fixed-step solver's substep is outside its stability limit.
-    #[error("max_step = {value} s is above the stability limit {limit:.3e} s of the fixed-step solver (2.5 x the fastest winch time constant I_a / (F_c / friction_speed + F_v)): lower max_step or use the error-controlled solver")]
+    #[error("max_step = {value} s is above the stability limit {limit:.3e} s of the fixed-step solver (2.5 x the fastest winch time constant I_a / (F_c / friction_speed + F_v), of winch {winch}: Ia[{winch}] = {inertia}, Fc[{winch}] = {coulomb}, Fv[{winch}] = {viscous}, friction_speed = {friction_speed}): lower max_step or use the error-controlled solver")]
     UnstableStep {
         /// The substep asked for \[s\].
         value: f64,
         /// The limit \[s\].
         limit: f64,
+        /// The winch that sets it (1-based).
+        winch: usize,
+        /// Its I_a \[kg m^2\].
+        inertia: f64,
+        /// Its F_c \[N m\].
+        coulomb: f64,
+        /// Its F_v \[N m s/rad\].
+        viscous: f64,
+        /// The width of the smooth Coulomb sign \[rad/s\].
+        friction_speed: f64,
     },
     /// An input is not finite.
     #[error("input {name} = {value} is not finite")]

@@ -12,17 +12,17 @@ pub struct InvalidParameter {
     pub name: String,
     /// Offending value.
     pub value: f64,
-    /// What is expected.
-    pub reason: &'static str,
+    /// What is expected, with every other value the check involves.
+    pub reason: String,
 }
 
 impl InvalidParameter {
     /// `name` = `value` is refused because it does not satisfy `reason`.
-    pub fn new(name: impl Into<String>, value: f64, reason: &'static str) -> Self {
+    pub fn new(name: impl Into<String>, value: f64, reason: impl Into<String>) -> Self {
         Self {
             name: name.into(),
             value,
-            reason,
+            reason: reason.into(),
         }
     }
 }
@@ -97,6 +97,7 @@ pub fn validate_inertial(name: &str, p: &InertialParameters) -> Result<(), Inval
             "the mass M must be > 0",
         ));
     }
+    let chi = &p.0;
     // The inertia about the centre of mass, I_p + M [S]x [S]x, must be positive definite.
     let s = p.first_moment() / p.mass();
     let sx = s.cross_matrix();
@@ -106,7 +107,12 @@ pub fn validate_inertial(name: &str, p: &InertialParameters) -> Result<(), Inval
         return Err(InvalidParameter::new(
             format!("{name}[1..6]"),
             min_eig,
-            "the inertia tensor about the centre of mass is not positive definite (smallest eigenvalue shown)",
+            format!(
+                "the inertia tensor about the centre of mass, I_p + M [S]x [S]x with S = [MX MY MZ] / M, \
+                 is not positive definite (its smallest eigenvalue shown) for XX = {}, XY = {}, XZ = {}, \
+                 YY = {}, YZ = {}, ZZ = {}, MX = {}, MY = {}, MZ = {}, M = {}",
+                chi[0], chi[1], chi[2], chi[3], chi[4], chi[5], chi[6], chi[7], chi[8], chi[9]
+            ),
         ));
     }
     Ok(())
@@ -179,8 +185,20 @@ mod tests {
         // XX - M (S_y^2 + S_z^2) = -MY^2 / M, is negative.
         let mut p = robot.platform;
         p.0[0] = 0.0;
-        let (name, value) = refused(validate_inertial("chi_p", &p));
-        assert_eq!(name, "chi_p[1..6]");
-        assert!(value <= 0.0, "{value}");
+        let e = validate_inertial("chi_p", &p).expect_err("must be refused");
+        assert_eq!(e.name, "chi_p[1..6]");
+        assert!(e.value <= 0.0, "{}", e.value);
+        // The message names every entry the check involves.
+        let c = p.0;
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "chi_p[1..6] = {} is invalid: the inertia tensor about the centre of mass, \
+                 I_p + M [S]x [S]x with S = [MX MY MZ] / M, is not positive definite (its smallest \
+                 eigenvalue shown) for XX = 0, XY = {}, XZ = {}, YY = {}, YZ = {}, ZZ = {}, \
+                 MX = {}, MY = {}, MZ = {}, M = {}",
+                e.value, c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9]
+            )
+        );
     }
 }

@@ -443,14 +443,17 @@ fn update_into(
 ) -> Result<(), Refusal> {
     let Measurement { pose, velocity } = inputs;
     if !pose.iter().chain(velocity.iter()).all(|v| v.is_finite()) {
-        return Err(Refusal::Implausible(
-            "pose or velocity input is not finite".to_owned(),
-        ));
+        return Err(Refusal::Implausible(format!(
+            "an input is not finite: pose = {:?}, velocity = {:?}",
+            pose.as_slice(),
+            velocity.as_slice()
+        )));
     }
-    if orientation_margin(pose) < MIN_ORIENTATION_MARGIN {
+    let margin = orientation_margin(pose);
+    if margin < MIN_ORIENTATION_MARGIN {
         // Check before the maths breaks (the Euler-rate map is singular).
         return Err(Refusal::Singular(format!(
-            "input pose[5] = {} rad is too close to the Euler-angle singularity (|cos theta| < {MIN_ORIENTATION_MARGIN})",
+            "input pose[5] = {} rad is too close to the Euler-angle singularity (|cos theta| = {margin} < {MIN_ORIENTATION_MARGIN})",
             pose[4]
         )));
     }
