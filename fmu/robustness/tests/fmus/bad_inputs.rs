@@ -15,8 +15,10 @@ fn output_bits(fmu: &Fmu, i: &RawInstance) -> Vec<u64> {
     i.reals(&vrs).iter().map(|v| v.to_bits()).collect()
 }
 
-/// Non-finite inputs are refused by fmi2SetReal (message names the
-/// variable); the outputs keep their values and stepping goes on.
+/// Non-finite inputs are refused by fmi2SetReal with fmi2Discard (outside
+/// the validity range of a Real, FMI 2.0 section 2.1.3; the message names
+/// the variable): the state is kept, the outputs keep their values and
+/// stepping goes on.
 #[test]
 fn non_finite_inputs_are_refused_and_outputs_stay_valid() {
     for fmu in Fmu::all() {
@@ -29,7 +31,7 @@ fn non_finite_inputs_are_refused_and_outputs_stay_valid() {
             for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                 assert_eq!(
                     i.set_reals(&[v.vr], &[bad]),
-                    Status::Error,
+                    Status::Discard,
                     "{} = {bad}",
                     v.name
                 );

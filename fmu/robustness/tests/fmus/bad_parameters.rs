@@ -1,14 +1,14 @@
-//! Issue #6, bad parameters: refused with fmi2Error at the latest at
-//! fmi2ExitInitializationMode, with a log message naming the variable and
-//! the value; nothing half-applied.
+//! Issue #6, bad parameters: refused with a log message naming the variable
+//! and the value, nothing half-applied. A value outside its validity range on
+//! its own (a non-finite Real) is refused by fmi2SetReal with fmi2Discard
+//! (FMI 2.0 section 2.1.3): nothing written, the instance stays in
+//! initialization mode and initializes with the value it had. The rest is
+//! refused by fmi2ExitInitializationMode with fmi2Error (the models check
+//! their parameters together): the error state, left by fmi2Reset.
 
 use fmu_robustness::*;
 
 use crate::common::*;
-
-/// A composite check (the inertia tensor) shows its smallest eigenvalue,
-/// not the entry set: the message must name the variable but not the value.
-const NO_VALUE: &str = "<no value>";
 
 /// (variable, value, extra words the message must contain).
 type Case = (&'static str, f64, &'static [&'static str]);
@@ -16,10 +16,19 @@ type Case = (&'static str, f64, &'static [&'static str]);
 pub const PLANT_CASES: &[Case] = &[
     ("chi_p[10]", -1.0, &["mass"]),
     ("chi_p[10]", 0.0, &["mass"]),
-    ("chi_p[1]", -10.0, &["positive definite", NO_VALUE]),
-    ("chi_p[2]", 1.0e4, &["positive definite", NO_VALUE]),
+    // A composite check names every entry it involves.
+    ("chi_p[1]", -10.0, &["positive definite", "XX = -10, XY = "]),
+    (
+        "chi_p[2]",
+        1.0e4,
+        &["positive definite", "XY = 10000, XZ = "],
+    ),
     ("payload_chi_p[10]", 0.0, &["mass"]),
-    ("payload_chi_p[6]", -3.0, &["positive definite", NO_VALUE]),
+    (
+        "payload_chi_p[6]",
+        -3.0,
+        &["positive definite", "ZZ = -3, MX = "],
+    ),
     ("Ia[1]", 0.0, &[]),
     ("Ia[3]", -1.0, &[]),
     ("Fv[2]", -0.5, &[]),
@@ -32,8 +41,8 @@ pub const PLANT_CASES: &[Case] = &[
     ("max_step", 0.0, &[]),
     ("max_step", -1e-3, &[]),
     ("friction_speed", 0.0, &[]),
-    ("pose_start[5]", 1.55, &["singular"]),
-    ("pose_start[5]", -1.56, &["singular"]),
+    ("pose_start[5]", 1.55, &["singular", "|cos theta| < 0.05"]),
+    ("pose_start[5]", -1.56, &["singular", "|cos theta| < 0.05"]),
     // Non-finite values (refused by fmi2SetReal already).
     ("chi_p[10]", f64::NAN, &[]),
     ("base_point[1,1]", f64::INFINITY, &[]),
@@ -56,16 +65,20 @@ pub const CONTROLLER_CASES: &[Case] = &[
     ("K2[6]", -1.0, &[]),
     ("Lambda[1]", -1.0, &[]),
     ("t_min", -1.0, &[]),
-    ("t_max", 0.0, &["t_min"]),
-    ("t_max", -5.0, &["t_min"]),
+    ("t_max", 0.0, &["must be finite and > t_min = 0"]),
+    ("t_max", -5.0, &["must be finite and > t_min = 0"]),
     ("r[2]", 0.0, &[]),
     ("r[8]", -0.05, &[]),
     ("friction_speed", -1.0, &[]),
     ("max_velocity[1]", 0.0, &[]),
     ("max_acceleration[3]", -1.0, &[]),
-    ("trajectory_pose[2,1]", 100.0, &["workspace"]),
-    ("trajectory_pose[3,3]", -50.0, &["workspace"]),
-    ("trajectory_pose[2,5]", 1.5, &["singular"]),
+    ("trajectory_pose[2,1]", 100.0, &["workspace", "x in ["]),
+    ("trajectory_pose[3,3]", -50.0, &["workspace", "z in [0, "]),
+    (
+        "trajectory_pose[2,5]",
+        1.5,
+        &["singular", "|cos theta| = ", " < 0.1"],
+    ),
     // Non-finite values.
     ("gamma", f64::NAN, &[]),
     ("chi_hat_start[1]", f64::INFINITY, &[]),
@@ -100,40 +113,49 @@ fn check(fmu: &Fmu, cases: &[Case]) -> Vec<String> {
         assert_eq!(i.enter_init(), Status::Ok);
         let vr = fmu.vr(name);
         let set = i.set_reals(&[vr], &[value]);
-        let (stage, status) = if set == Status::Error {
-            ("fmi2SetReal", set)
+        let (stage, status, refused) = if value.is_finite() {
+            ("fmi2ExitInitializationMode", i.exit_init(), Status::Error)
         } else {
-            ("fmi2ExitInitializationMode", i.exit_init())
+            ("fmi2SetReal", set, Status::Discard)
         };
         let msgs = i.messages().join(" | ");
-        if status != Status::Error {
+        if set != Status::Ok && value.is_finite() {
             failures.push(format!(
-                "{}: {name} = {value} was accepted ({stage} -> {status:?}); log: {msgs}",
+                "{}: {name} = {value}: fmi2SetReal -> {set:?} (the models check finite values at initialization); log: {msgs}",
+                fmu.id
+            ));
+            continue;
+        }
+        if status != refused {
+            failures.push(format!(
+                "{}: {name} = {value}: {stage} -> {status:?}, not {refused:?}; log: {msgs}",
                 fmu.id
             ));
             continue;
         }
         let mut needles = vec![name.split('[').next().unwrap().to_owned()];
-        if !words.contains(&NO_VALUE) {
-            needles.push(format!("{value}"));
-        }
-        needles.extend(
-            words
-                .iter()
-                .filter(|w| **w != NO_VALUE)
-                .map(|w| w.to_string()),
-        );
+        needles.push(format!("{value}"));
+        needles.extend(words.iter().map(|w| w.to_string()));
         if let Some(missing) = needles.iter().find(|n| !msgs.contains(n.as_str())) {
             failures.push(format!(
                 "{}: {name} = {value} refused at {stage}, but the log does not name '{missing}': {msgs}",
                 fmu.id
             ));
         }
-        // Nothing half-applied: after a reset, a good initialization gives
-        // exactly the outputs of a fresh instance.
-        assert_eq!(i.reset(), Status::Ok);
-        assert_eq!(i.setup(0.0), Status::Ok);
-        assert_eq!(i.enter_init(), Status::Ok);
+        // Nothing half-applied: a good initialization gives exactly the
+        // outputs of a fresh instance, after a Discard at once (the state
+        // was kept), after an Error once fmi2Reset left the error state.
+        if status == Status::Error {
+            assert!(
+                i.set_reals(&[vr], &[1.0]) == Status::Error
+                    && i.logged("fmi2SetReal: illegal call sequence (instance is in state Error)"),
+                "{name}: the error state refuses a set: {:?}",
+                i.messages()
+            );
+            assert_eq!(i.reset(), Status::Ok);
+            assert_eq!(i.setup(0.0), Status::Ok);
+            assert_eq!(i.enter_init(), Status::Ok);
+        }
         assert!(i.exit_init().is_success(), "{name}: {:?}", i.messages());
         let after = i.reals(&outputs);
         if after
@@ -175,8 +197,9 @@ fn bad_controller_parameters_are_refused_with_a_message() {
 }
 
 /// Tunable gains set during the simulation: a bad value (alone or with good
-/// ones in the same call) is refused, the old values stay, and the run goes
-/// on exactly as if the call had not been made.
+/// ones in the same call) is refused with fmi2Discard (outside its validity
+/// range, FMI 2.0 section 2.1.3), the old values stay, and the run goes on
+/// exactly as if the call had not been made.
 #[test]
 fn bad_tunable_gains_in_step_complete_are_refused_and_not_half_applied() {
     let fmu = controller();
@@ -200,7 +223,7 @@ fn bad_tunable_gains_in_step_complete_are_refused_and_not_half_applied() {
                     (vec![fmu.vr("Lambda[10]")], vec![-5.0]),
                 ] {
                     let s = i.set_reals(&vrs, &vals);
-                    assert_eq!(s, Status::Error, "tunable {vrs:?} = {vals:?} accepted");
+                    assert_eq!(s, Status::Discard, "tunable {vrs:?} = {vals:?}");
                 }
                 assert_eq!(
                     i.reals(&[beta, gamma, rho]),
@@ -221,6 +244,25 @@ fn bad_tunable_gains_in_step_complete_are_refused_and_not_half_applied() {
     assert_eq!(run(false), run(true), "refused sets changed the run");
 }
 
+/// A value that is only wrong with another one: the message names both
+/// (the brief of issue 17: `t_max = 5000 is invalid: must be > t_min = 6000`).
+#[test]
+fn a_refusal_names_every_value_involved() {
+    let fmu = controller();
+    let b = fmu.binding();
+    let i = RawInstance::new(&fmu, &b);
+    assert_eq!(i.setup(0.0), Status::Ok);
+    assert_eq!(i.enter_init(), Status::Ok);
+    assert_eq!(fmu.start("t_max"), 5000.0, "Table 3's t_max");
+    assert_eq!(i.set_reals(&[fmu.vr("t_min")], &[6000.0]), Status::Ok);
+    assert_eq!(i.exit_init(), Status::Error);
+    assert!(
+        i.logged("fmi2ExitInitializationMode: t_max = 5000 is invalid: must be finite and > t_min = 6000"),
+        "{:?}",
+        i.messages()
+    );
+}
+
 #[test]
 fn bad_solver_choices_are_refused_with_a_message() {
     let fmu = Fmu::plant();
@@ -230,8 +272,17 @@ fn bad_solver_choices_are_refused_with_a_message() {
     let cases: &[(i32, f64, &[&str])] = &[
         (0, 1e-3, &["solver", "0"]),
         (4, 1e-3, &["solver", "4"]),
-        // Above RK3's stability limit for Table 3's winches (1.3 ms).
-        (2, 5e-3, &["max_step", "0.005", "stability limit"]),
+        // Above RK3's stability limit for Table 3's winches (1.3 ms), named
+        // with the values it comes from (all eight winches alike: the first).
+        (
+            2,
+            5e-3,
+            &[
+                "max_step = 0.005 s",
+                "stability limit",
+                "of winch 1: Ia[1] = 0.0311, Fc[1] = 3, Fv[1] = 0.02, friction_speed = ",
+            ],
+        ),
         (2, 1e-9, &["max_step", "1e-6"]),
     ];
     for &(choice, step, words) in cases {

@@ -3,7 +3,9 @@
 //! shared libraries) with random arguments (NULL pointers, unknown value
 //! references, zero-length arrays, wrong types, bad values, every state),
 //! checked against a model of the FMI 2.0 co-simulation state machine
-//! written from the standard (§2.1.5 state table, §4.2.4 set rules).
+//! written from the standard (§4.2.4 state table and set rules; §2.1.3:
+//! every fmi2Error leaves the instance in the error state, a value outside
+//! its validity range is an fmi2Discard of fmi2SetXXX that keeps the state).
 //!
 //! `FMU_CALL_SEQUENCES` (default 1024 per FMU) and `FMU_CALL_SEQUENCE_LEN`
 //! (default 30) set the number and the maximal length of the sequences.
@@ -188,7 +190,7 @@ fn op() -> impl Strategy<Value = Op> {
         4 => Just(Op::Enter),
         4 => Just(Op::Exit),
         1 => Just(Op::Terminate),
-        1 => Just(Op::Reset),
+        3 => Just(Op::Reset),
         1 => (0u8..4).prop_map(Op::DebugLogging),
         8 => (ty.clone(), sel.clone()).prop_map(|(t, s)| Op::Get(t, s)),
         8 => (ty, sel, val).prop_map(|(t, s, v)| Op::Set(t, s, v)),
@@ -196,7 +198,7 @@ fn op() -> impl Strategy<Value = Op> {
         1 => Just(Op::AbsurdInput),
         8 => (0u8..3, 0u8..6).prop_map(|(t, h)| Op::DoStep(t, h)),
         2 => (0usize..3).prop_map(Op::GetState),
-        2 => (0usize..3).prop_map(Op::SetState),
+        3 => (0usize..3).prop_map(Op::SetState),
         1 => (0usize..3).prop_map(Op::FreeState),
         1 => (0usize..3).prop_map(Op::SerDe),
         1 => (0u8..6).prop_map(Op::CorruptDeser),
@@ -337,10 +339,15 @@ impl Harness<'_> {
         let b = i.b;
         let c = i.c;
         let what = format!("{op:?} in {:?}", m.st);
+        // Check a status; an fmi2Error puts the model in the error state.
         macro_rules! expect {
-            ($got:expr, $exp:expr) => {
-                check_status($got, $exp, &what)?
-            };
+            ($got:expr, $exp:expr) => {{
+                let exp = $exp;
+                check_status($got, exp, &what)?;
+                if exp == Exp::Error {
+                    self.model.st = Error;
+                }
+            }};
         }
         let err_unless = |f: F| {
             if legal(f, m.st) {
@@ -656,7 +663,8 @@ impl Harness<'_> {
                         _ => b.fmi2SetupExperiment(null, 0, 0.0, 0.0, 0, 0.0),
                     }
                 });
-                expect!(s, Exp::Error);
+                // No instance: no state changes.
+                check_status(s, Exp::Error, &what)?;
                 // SAFETY: NULL is a no-op for fmi2FreeInstance.
                 unsafe { b.fmi2FreeInstance(null) };
             }
@@ -758,6 +766,9 @@ impl Harness<'_> {
             }
         });
         check_status(s, exp, what)?;
+        if exp == Exp::Error {
+            self.model.st = Error;
+        }
         if !real[0].is_finite() {
             return Err(TestCaseError::fail(format!(
                 "{what}: fmi2GetReal wrote {}",
@@ -804,9 +815,11 @@ impl Harness<'_> {
             Exp::Error
         } else {
             match (sel, &var) {
-                (Sel::Cat(..), Some(v)) if settable(v) && (ty != Ty::Real || real.is_finite()) => {
-                    Exp::Success
+                // A non-finite Real is outside the validity range: fmi2Discard.
+                (Sel::Cat(..), Some(v)) if settable(v) && ty == Ty::Real && !real.is_finite() => {
+                    Exp::Discard
                 }
+                (Sel::Cat(..), Some(v)) if settable(v) => Exp::Success,
                 _ => Exp::Error,
             }
         };
@@ -853,7 +866,11 @@ impl Harness<'_> {
                 ),
             }
         });
-        check_status(s, exp, what)
+        check_status(s, exp, what)?;
+        if exp == Exp::Error {
+            self.model.st = Error;
+        }
+        Ok(())
     }
 }
 
@@ -905,7 +922,8 @@ fn random_call_sequences_controller() {
 }
 
 /// Issue #3: every illegal call, in every reachable state, returns
-/// fmi2Error without a crash and without changing the state.
+/// fmi2Error without a crash and leaves the instance in the error state
+/// (FMI 2.0 §2.1.3); an FMU state saved before brings it back.
 #[test]
 fn illegal_calls_in_every_state_return_error() {
     let fmu = plant();
@@ -962,18 +980,22 @@ fn illegal_calls_in_every_state_return_error() {
                 h.apply(op).unwrap();
             }
             assert_eq!(h.model.st, state);
+            h.apply(Op::GetState(0)).unwrap();
             h.apply(call).unwrap_or_else(|e| panic!("{e}"));
-            assert_eq!(h.model.st, state, "{call:?} changed the state");
+            assert_eq!(h.model.st, Error, "{call:?} in {state:?}");
             assert!(
                 h.inst.logged("illegal call sequence") || matches!(call, Op::NotProvided(_)),
                 "{call:?} in {state:?}: {:?}",
                 h.inst.messages()
             );
-            // The state is unchanged: a legal call of that state still works
-            // (FMU state round trip is legal everywhere).
-            h.apply(Op::GetState(0)).unwrap();
+            // In the error state the calls of its column work: the FMU state
+            // saved before brings the instance back to `state`, where the
+            // call is refused again (a get, legal in error, would not be).
             h.apply(Op::SerDe(0)).unwrap();
             h.apply(Op::SetState(0)).unwrap();
+            assert_eq!(h.model.st, state);
+            h.apply(call).unwrap_or_else(|e| panic!("again: {e}"));
+            h.apply(Op::Reset).unwrap();
             tried += 1;
         }
     }
