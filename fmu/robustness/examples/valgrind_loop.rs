@@ -1,26 +1,37 @@
-//! Driver of `scripts/valgrind.sh`: a short closed loop (default 0.3 s at
-//! 10 ms) through both FMU shared libraries, loaded by the fmi importer,
-//! plus the other code paths a master uses: parameters, FMU state get /
-//! serialize / deserialize / set / free, a refused call (logging), reset,
-//! terminate, free.
+//! Driver of `scripts/valgrind.sh`: the code paths a master uses, through
+//! both FMU shared libraries (build/fmus or $COGIRO_FMU_DIR):
 //!
-//! Usage: valgrind_loop \[seconds\]   (FMUs from build/fmus or $COGIRO_FMU_DIR)
+//! 1. a closed loop of `seconds` (default 2 s) at 1 ms through both FMUs
+//!    (the fmi importer's safe API), with a tuned gain, an FMU state saved,
+//!    serialized and deserialized in the middle, and a stretch re-run from
+//!    the restored state that must give the same bits;
+//! 2. FMU state cycles on each FMU through the raw C functions: get (new and
+//!    in place), serialized size, serialize, deserialize, set, free (also
+//!    NULL), with steps in between;
+//! 3. instantiate / initialize / step / reset / free cycles on each FMU,
+//!    freed in every state a master leaves an instance in (instantiated,
+//!    initialization mode, stepComplete, stepFailed, terminated, error),
+//!    with refused calls (fmi2Discard and fmi2Error, the logging paths).
+//!
+//! Usage: valgrind_loop \[seconds\]
 
 use fmi::fmi2::instance::Common;
+use fmi::traits::FmiStatus;
 use fmu_robustness::*;
 
-fn main() {
-    let seconds: f64 = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0.3);
-    let h = 0.01;
-    let n = (seconds / h).round() as usize;
+/// Step of the closed loop \[s\].
+const H: f64 = 1e-3;
+/// FMU state cycles per FMU.
+const STATE_CYCLES: usize = 20;
+/// Instantiate / reset / free cycles per FMU.
+const LIFE_CYCLES: usize = 6;
+
+fn closed_loop(seconds: f64) -> (usize, Sample) {
     let (p, c) = (Fmu::plant(), Fmu::controller());
+    let n = (seconds / H).round() as usize;
     let gain = vec![(c.vr("K1[1]"), c.start("K1[1]") * 1.1)];
     let mut lp = ClosedLoop::new(&p, &c, &Vec::new(), &gain, "valgrind");
-    let first = lp.run(h, n / 2);
-    // FMU state round trip in the middle.
+    let first = lp.run(H, n / 2);
     let sp = lp.plant.get_fmu_state().expect("get plant state");
     let sc = lp.ctrl.get_fmu_state().expect("get controller state");
     let bp = lp.plant.serialize_fmu_state(&sp).expect("serialize plant");
@@ -37,25 +48,114 @@ fn main() {
         .deserialize_fmu_state(&bc)
         .expect("deserialize controller");
     let t = lp.time;
-    let second = lp.run(h, n - n / 2);
-    let _ = lp.plant.set_fmu_state(&dp);
-    let _ = lp.ctrl.set_fmu_state(&dc);
+    let second = lp.run(H, n - n / 2);
+    // Re-run a stretch from the restored state: the same bits.
+    let stretch = (n - n / 2).min(100);
+    assert!(lp.plant.set_fmu_state(&dp).ok().is_ok(), "set plant state");
+    assert!(
+        lp.ctrl.set_fmu_state(&dc).ok().is_ok(),
+        "set controller state"
+    );
     lp.time = t;
-    let again = lp.run(h, n - n / 2);
-    assert!(same_bits(&second, &again), "restored run differs");
-    // Refused calls (the logging path): NaN input, illegal call.
-    assert!(lp
-        .plant
-        .set_real(&lp.vrs.plant_torque[..1], &[f64::NAN])
-        .is_err());
-    assert!(lp.ctrl.enter_initialization_mode().is_err());
+    let again = lp.run(H, stretch);
+    assert!(
+        same_bits(&second[..stretch], &again[..stretch]),
+        "the restored run differs"
+    );
     lp.plant.terminate().expect("terminate plant");
     lp.ctrl.terminate().expect("terminate controller");
-    lp.plant.reset().expect("reset plant");
-    lp.ctrl.reset().expect("reset controller");
-    let last = again.last().or(first.last()).expect("samples");
+    let last = second.last().or(first.last()).expect("samples").clone();
+    (n, last)
+}
+
+fn state_cycles(fmu: &Fmu) {
+    let b = fmu.binding();
+    let i = RawInstance::ready(fmu, &b);
+    let (s, mut kept) = i.get_state();
+    assert_eq!(s, Status::Ok);
+    let mut t = 0.0;
+    for _ in 0..STATE_CYCLES {
+        assert!(i.do_step(t, H).is_success(), "{:?}", i.messages());
+        t += H;
+        // A given state is overwritten in place.
+        let mut again = kept;
+        // SAFETY: `again` is a live state of this instance.
+        let s = unsafe { b.fmi2GetFMUstate(i.c, &mut again) };
+        assert_eq!((Status::from_raw(s), again), (Status::Ok, kept));
+        let bytes = i.serialize(kept).expect("serialize");
+        let (s, mut copy) = i.deserialize(&bytes);
+        assert_eq!(s, Status::Ok);
+        assert!(i.do_step(t, H).is_success());
+        assert_eq!(i.set_state(copy), Status::Ok);
+        assert_eq!(i.serialize(copy).expect("serialize the copy"), bytes);
+        assert_eq!(i.free_state(&mut copy), Status::Ok);
+        assert!(copy.is_null());
+        let (s, mut fresh) = i.get_state();
+        assert_eq!(s, Status::Ok);
+        assert_eq!(i.free_state(&mut fresh), Status::Ok);
+    }
+    let mut null = std::ptr::null_mut();
+    assert_eq!(i.free_state(&mut null), Status::Ok, "freeing NULL");
+    assert_eq!(i.free_state(&mut kept), Status::Ok);
+}
+
+fn life_cycles(fmu: &Fmu) {
+    let b = fmu.binding();
+    let first_input = fmu.vars.iter().find(|v| v.is_input()).expect("an input").vr;
+    for k in 0..LIFE_CYCLES {
+        let i = RawInstance::new(fmu, &b);
+        match k {
+            0 => {} // freed right after fmi2Instantiate
+            1 => {
+                assert_eq!(i.setup(0.0), Status::Ok);
+                assert_eq!(i.enter_init(), Status::Ok);
+            }
+            _ => {
+                assert_eq!(i.setup(0.0), Status::Ok);
+                assert_eq!(i.enter_init(), Status::Ok);
+                assert!(i.exit_init().is_success(), "{:?}", i.messages());
+                assert!(i.do_step(0.0, H).is_success());
+                // A refused value: fmi2Discard, the instance goes on.
+                assert_eq!(i.set_reals(&[first_input], &[f64::NAN]), Status::Discard);
+                assert!(i.do_step(H, H).is_success());
+                // An illegal call: fmi2Error, the error state; reset recovers.
+                assert_eq!(i.enter_init(), Status::Error);
+                assert_eq!(i.reset(), Status::Ok);
+                assert_eq!(i.setup(0.0), Status::Ok);
+                assert_eq!(i.enter_init(), Status::Ok);
+                assert!(i.exit_init().is_success());
+                assert!(i.do_step(0.0, H).is_success());
+                match k {
+                    2 => {} // freed in stepComplete
+                    3 => assert_eq!(i.terminate(), Status::Ok),
+                    4 => assert_eq!(i.do_step(5.0, H), Status::Error), // freed in error
+                    _ => {
+                        // Absurd inputs: the plant discards (stepFailed); the
+                        // controller keeps stepping.
+                        let v = if fmu.id == PLANT { 1e9 } else { 1e3 };
+                        assert_eq!(i.set_reals(&[first_input], &[v]), Status::Ok);
+                        let _ = i.do_step(H, H);
+                    }
+                }
+            }
+        }
+        drop(i); // fmi2FreeInstance
+    }
+}
+
+fn main() {
+    let seconds: f64 = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(2.0);
+    let (n, last) = closed_loop(seconds);
+    for fmu in [Fmu::plant(), Fmu::controller()] {
+        state_cycles(&fmu);
+        life_cycles(&fmu);
+    }
     println!(
-        "valgrind_loop: {} steps of {h} s, final z = {:.6} m, torque[1] = {:.3} N.m",
-        n, last.pose[2], last.torque[0]
+        "valgrind_loop: {n} closed-loop steps of {H} s, final z = {:.6} m, torque[1] = {:.3} N.m; \
+         {STATE_CYCLES} FMU state cycles and {LIFE_CYCLES} instantiate/free cycles per FMU",
+        last.pose[2], last.torque[0]
     );
 }
