@@ -40,6 +40,9 @@ enum Cmd {
     /// The paper's Case B: payload attached at x3, released at x6, estimates 20 % off.
     #[command(name = "case-b")]
     CaseB(ScenarioArgs),
+    /// Run the documents' headline cases and write their results blocks
+    /// (README.md, docs/*.md, master/README.md); --check only compares.
+    Docs(DocsArgs),
     /// List the variables of an FMU.
     Info {
         /// The .fmu file.
@@ -143,6 +146,27 @@ struct ScenarioArgs {
     quiet: bool,
 }
 
+#[derive(clap::Args)]
+struct DocsArgs {
+    /// Change nothing: print the blocks that differ from a fresh run and
+    /// fail if any does.
+    #[arg(long)]
+    check: bool,
+    /// Change nothing: print every block as a fresh run gives it.
+    #[arg(long, conflicts_with = "check")]
+    print: bool,
+    /// The workspace whose documents are rewritten (default: the current
+    /// folder if it holds docs/model.md, else the one cosim was built in).
+    #[arg(long)]
+    root: Option<PathBuf>,
+    /// Plant FMU.
+    #[arg(long, default_value = "build/fmus/cogiro_plant.fmu")]
+    plant: PathBuf,
+    /// Controller FMU.
+    #[arg(long, default_value = "build/fmus/cogiro_controller.fmu")]
+    controller: PathBuf,
+}
+
 fn parse_coupling(s: &str) -> Result<Coupling, String> {
     s.parse().map_err(|e: Error| e.to_string())
 }
@@ -192,6 +216,7 @@ pub fn main() -> ExitCode {
         Cmd::Run(args) => run(&args),
         Cmd::CaseA(args) => scenario(Case::A, &args),
         Cmd::CaseB(args) => scenario(Case::B, &args),
+        Cmd::Docs(args) => docs(&args),
         Cmd::Info { fmu } => info(&fmu),
     };
     match res {
@@ -333,6 +358,49 @@ fn keep_partial(streamed: Option<(PathBuf, usize)>, path: &std::path::Path, time
         },
         None => eprintln!("the run stopped at t = {time} s before it recorded a row"),
     }
+}
+
+fn docs(a: &DocsArgs) -> Result<(), Error> {
+    let root = a.root.clone().unwrap_or_else(|| {
+        if std::path::Path::new("docs/model.md").exists() {
+            PathBuf::from(".")
+        } else {
+            scenario::workspace_root()
+        }
+    });
+    let fmus = super::docs::Fmus {
+        plant: scenario::workspace_path(&a.plant.to_string_lossy()),
+        controller: scenario::workspace_path(&a.controller.to_string_lossy()),
+    };
+    let wall = Instant::now();
+    if a.print {
+        for (name, text) in super::docs::measure(&fmus)? {
+            println!("<!-- results:{name} -->{text}<!-- /results:{name} -->");
+        }
+        eprintln!("measured in {:.1} s", wall.elapsed().as_secs_f64());
+        return Ok(());
+    }
+    let changed = super::docs::update(&root, &fmus, a.check)?;
+    for d in &changed {
+        print!("{d}");
+    }
+    let what = if a.check {
+        "differ from"
+    } else {
+        "rewritten after"
+    };
+    eprintln!(
+        "{} results block(s) in {} document(s) {what} the fresh runs ({:.1} s)",
+        changed.iter().map(|d| d.changes.len()).sum::<usize>(),
+        changed.len(),
+        wall.elapsed().as_secs_f64()
+    );
+    if a.check && !changed.is_empty() {
+        return Err(Error::InvalidArgument(
+            "the documents' results are stale: run `cosim docs` (cargo run --release -p cogiro-cosim --bin cosim -- docs)".into(),
+        ));
+    }
+    Ok(())
 }
 
 fn split_pair<'a>(arg: &'a str, what: &str) -> Result<(&'a str, &'a str), Error> {

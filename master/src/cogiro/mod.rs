@@ -3,6 +3,7 @@
 //! scenarios (Case A, Case B), their summaries, and the `cosim` command line.
 
 pub mod cli;
+pub mod docs;
 pub mod scenario;
 pub mod summary;
 

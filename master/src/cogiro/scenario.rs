@@ -302,7 +302,24 @@ pub fn run(s: &Scenario) -> Result<RunResult> {
 /// An error during the run comes as [`Error::Stopped`], which carries the
 /// rows recorded until then (every `record_every`-th point).
 pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<RunResult> {
+    run_traced(s, &[], |p, _, _| progress(p))
+}
+
+/// [`run_with`] that also reads the `trace` variables (arrays expanded) at
+/// every communication point, initialization included, and gives them to
+/// `observer` with the step information and the time \[s\]: what a caller
+/// needs of every point without recording whole rows.
+pub fn run_traced(
+    s: &Scenario,
+    trace: &[VarRef],
+    mut observer: impl FnMut(&StepInfo, f64, &[f64]),
+) -> Result<RunResult> {
     let mut sys = build(s)?;
+    if !trace.is_empty() {
+        let mut monitored = var_refs(&INPUTS);
+        monitored.extend_from_slice(trace);
+        sys.monitor(&monitored)?;
+    }
     if let Some(path) = &s.stream_csv {
         sys.stream_rows(path, false);
     }
@@ -330,14 +347,15 @@ pub fn run_with(s: &Scenario, mut progress: impl FnMut(&StepInfo)) -> Result<Run
     let mut summary = SummaryBuilder::new(&info);
     let mut rows_seen = 0;
     let ran = sys.run(stop, s.step, |sys, p| {
-        let inputs = sys.monitored().try_into().expect("the 16 summary inputs");
+        let (inputs, traced) = sys.monitored().split_at(INPUTS.len());
+        let inputs = inputs.try_into().expect("the 16 summary inputs");
         summary.push(&Point::from_inputs(sys.time(), inputs));
         if sys.rows_recorded() > rows_seen {
             rows_seen = sys.rows_recorded();
             let row = sys.last_row().expect("a recorded row");
             summary.count_non_finite(layout.others(row));
         }
-        progress(&p);
+        observer(&p, sys.time(), traced);
         Ok(())
     });
     if let Err(error) = ran {
