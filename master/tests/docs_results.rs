@@ -16,7 +16,10 @@ use cogiro_cosim::cogiro::docs::{self, Fmus, StiffnessAtX0, DOCUMENTS};
 #[test]
 fn committed_results_are_those_of_a_fresh_run() {
     let (plant, controller) = common::require_cogiro_fmus();
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .canonicalize()
+        .expect("the workspace root");
     let blocks = docs::measure(&Fmus { plant, controller }).expect("the runs of cosim docs");
     let stale = docs::update_with(&root, &blocks, true).expect("the documents' blocks");
     let report: String = stale.iter().map(|d| d.to_string()).collect();
@@ -162,6 +165,11 @@ fn worked_numbers_at_x0_match_a_hand_derivation() {
     close(x0.reflected_inertia, reflected, "I_a / r^2");
     close(x0.mass, mass, "M");
     close(x0.inertia[(2, 2)], mass + sum_uz2 * reflected, "A_eq,zz");
+    close(
+        x0.printed_translation[2],
+        mass - sum_uz2 * reflected,
+        "printed A_eq,zz",
+    );
     close(
         x0.damping[(2, 2)],
         sum_uz2 * (coulomb / eps + viscous) / (ratio * ratio),

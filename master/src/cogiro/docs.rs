@@ -35,6 +35,7 @@ pub const DOCUMENTS: &[&str] = &[
     "docs/model.md",
     "docs/tuning.md",
     "master/README.md",
+    "README-python.md",
 ];
 
 /// Solver comparisons stop counting this early: after it the closed loop is
@@ -305,6 +306,10 @@ pub struct StiffnessAtX0 {
     pub time_constants_sharp: [f64; 6],
     /// The fixed-step solver's largest `max_step` (`kutta3_step_limit`) \[s\].
     pub kutta3_limit: f64,
+    /// The translational diagonal of the paper's printed
+    /// A_eq = A - J^T R^-1 I_a R^-1 J (docs/model.md section 10) \[kg\]:
+    /// negative, not an inertia.
+    pub printed_translation: [f64; 3],
 }
 
 impl StiffnessAtX0 {
@@ -336,6 +341,11 @@ impl StiffnessAtX0 {
             time_constants: time_constants(&inertia, &damping),
             time_constants_sharp: time_constants(&inertia, &sharp),
             kutta3_limit: cogiro::plant::kutta3_step_limit(&robot),
+            printed_translation: {
+                let a = cogiro::dynamics::platform_mass_matrix(&robot.platform, &cables);
+                // A_eq = A + W, the printed one A - W = 2 A - A_eq.
+                std::array::from_fn(|i| 2.0 * a[(i, i)] - inertia[(i, i)])
+            },
         }
     }
 }
@@ -735,6 +745,7 @@ pub fn render(m: &Measurement, x0: &StiffnessAtX0) -> BTreeMap<&'static str, Str
             max_20 = d.iter().fold(max_20, |a, x| a.max(x.abs()));
         }
     }
+    b.insert("jacobi-first-20s", format!("{} m", sig(max_20, 2)));
     b.insert(
         "jacobi-difference",
         format!(
@@ -786,6 +797,14 @@ pub fn render(m: &Measurement, x0: &StiffnessAtX0) -> BTreeMap<&'static str, Str
             sig(sharp[0] * 1e3, 2),
             sig(sharp[5] * 1e3, 2),
         ),
+    );
+    b.insert("printed-a-eq", {
+        let (lo, hi) = range(&x0.printed_translation);
+        format!("{lo:.0} to {hi:.0} kg")
+    });
+    b.insert(
+        "paper-case-a-max",
+        format!("{:.0} mm", m.case_a_paper.summary.max_position_error_mm),
     );
     b.insert(
         "kutta3-limit",
