@@ -1,6 +1,6 @@
 //! `cosim`: the command line. `run` and `info` take any FMUs (with CoGiRo
 //! defaults for `--plant`/`--controller`), `case-a`/`case-b` run the
-//! paper's scenarios.
+//! paper's scenarios, `docs` writes the documents' results (`super::docs`).
 // The doc comments of the argument structs are the `--help` text, written for
 // a terminal (`[s]`, `<case>`), not for rustdoc.
 #![allow(rustdoc::broken_intra_doc_links, rustdoc::invalid_html_tags)]
@@ -41,7 +41,8 @@ enum Cmd {
     #[command(name = "case-b")]
     CaseB(ScenarioArgs),
     /// Run the documents' headline cases and write their results blocks
-    /// (README.md, docs/*.md, master/README.md); --check only compares.
+    /// (README.md, README-python.md, docs/*.md, master/README.md); --check
+    /// only compares.
     Docs(DocsArgs),
     /// List the variables of an FMU.
     Info {

@@ -194,7 +194,7 @@ pub struct Measurement {
 }
 
 impl Measurement {
-    /// Runs them all (about 16 runs of the whole task, a few seconds).
+    /// Runs them all: 16 runs of the whole task, in this process.
     pub fn run(fmus: &Fmus) -> Result<Measurement> {
         use Case::{A, B};
         use GainPreset::{Paper, Tuned};
