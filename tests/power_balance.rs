@@ -1,8 +1,8 @@
 //! Power balance of the whole plant, winches included.
 //!
 //! The plant alone (no payload, no disturbance wrench) is driven by the
-//! holding torques of x0 plus a smooth sinusoid of 2 N m per winch, so that
-//! the platform and the winches move, and integrated in 0.1 ms steps by
+//! holding torques of x0 plus a smooth sinusoid of 5 N m per winch (above
+//! the Coulomb torque F_c = 3 N m), so that the platform and the winches move, and integrated in 0.1 ms steps by
 //! Dormand-Prince at a tolerance of 1e-10. Over the run the work of the
 //! motors must equal the change of kinetic energy (platform and winches)
 //! plus potential energy plus the friction dissipation, and the dissipation
@@ -31,15 +31,13 @@
 //! The dissipation integral is the only quadrature: Simpson's rule over each
 //! interval of constant torque (two plant steps of 0.1 ms), where the
 //! integrand is smooth; its error, with winch time constants of about 1 ms,
-//! and the integration error at 1e-10 bound the residual. Measured residual
-//! (max over the run of |W - dT - dV - D|): 6.8e-9 of the gross motor work
-//! (sum of |work| over the intervals); the bound asserted is 1e-6.
+//! and the integration error at 1e-10 bound the residual, asserted below
+//! 1e-6 of the gross motor work (sum of |work| over the intervals).
 //!
-//! Checked to fail: with the Coulomb friction sign flipped in the core
-//! (`WinchMotion::winch_torque`, friction then helps motion) the residual was
-//! 0.43 of the gross motor work and the inferred dissipation went negative
-//! (-0.52 J over a 10 ms window); with the viscous sign flipped, 2.9e-3 and
-//! -1.2e-3 J.
+//! Checked to fail: with the Coulomb or the viscous friction sign flipped in
+//! `WinchMotion::winch_torque` (friction then drives the motion), the residual
+//! exceeds the bound by orders of magnitude; with the Coulomb sign flipped the
+//! 10 ms losses also go negative.
 
 use cogiro::ode::{Solver, Tolerance};
 use cogiro::plant::{PayloadSchedule, Plant, PlantConfig};
@@ -75,8 +73,9 @@ fn energy_state(robot: &RobotParameters, pose: &Vector6<f64>, rates: &Vector6<f6
     let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), pose[5]);
     let rotation: Matrix3<f64> = (rx * ry * rz).into_inner();
     // The three Euler rates about their own axes: x, x-rotated y, xy-rotated z.
-    let omega =
-        Vector3::x() * rates[3] + rx * Vector3::y() * rates[4] + (rx * ry) * Vector3::z() * rates[5];
+    let omega = Vector3::x() * rates[3]
+        + rx * Vector3::y() * rates[4]
+        + (rx * ry) * Vector3::z() * rates[5];
     let c = &robot.platform.0;
     let inertia = Matrix3::new(c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5]);
     let first_moment = rotation * Vector3::new(c[6], c[7], c[8]);
@@ -140,7 +139,7 @@ fn motor_work_equals_kinetic_plus_potential_energy_plus_friction_dissipation() {
         holding
             + CableVector::from_fn(|i, _| {
                 let f = 0.7 + 0.23 * i as f64;
-                2.0 * (std::f64::consts::TAU * f * t + 0.9 * i as f64).sin()
+                5.0 * (std::f64::consts::TAU * f * t + 0.9 * i as f64).sin()
             })
     };
     let start = energy_state(&robot, &plant.pose(), &plant.velocity());
@@ -200,11 +199,20 @@ fn motor_work_equals_kinetic_plus_potential_energy_plus_friction_dissipation() {
     // The run is not trivially balanced: the winches turn well beyond the
     // friction sign's width, the platform moves, and friction takes a fair
     // share of the motor work.
-    assert!(fastest_winch > 20.0 * robot.friction_speed, "{fastest_winch}");
+    assert!(
+        fastest_winch > 20.0 * robot.friction_speed,
+        "{fastest_winch}"
+    );
     assert!(furthest > 5e-3, "{furthest}");
-    assert!(dissipated > 0.05 * gross_work, "{dissipated} of {gross_work}");
+    assert!(
+        dissipated > 0.05 * gross_work,
+        "{dissipated} of {gross_work}"
+    );
     // Quadrature and integration error only (see the module's comment).
-    assert!(relative < 1e-6, "energy residual {relative:e} of the gross motor work");
+    assert!(
+        relative < 1e-6,
+        "energy residual {relative:e} of the gross motor work"
+    );
     // The plant never creates energy: its losses are the friction's and not negative.
     assert!(
         least_window_loss > -1e-9 * gross_work,
