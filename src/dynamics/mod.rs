@@ -45,7 +45,7 @@ pub use platform::{
     platform_regressor_with,
 };
 pub use regressor::{parameter_vector, regressor, split_parameter_vector};
-pub use winch::{smooth_sign, WinchFactors, WinchMotion};
+pub use winch::{WinchFactors, WinchMotion};
 
 /// The 6 x 10 platform regressor Phi_p of eq. (14).
 pub type PlatformRegressor = SMatrix<f64, 6, PLATFORM_PARAMETERS>;

@@ -7,15 +7,6 @@ use nalgebra::Vector6;
 use crate::kinematics::CableState;
 use crate::preset::{CableVector, RobotParameters, WinchParameters};
 
-/// Smooth Coulomb sign tanh(q_dot / friction_speed), see docs/model.md.
-/// The branch-free tanh of [`crate::elementary`], so that the eight winches'
-/// signs are computed together in vector registers.
-#[inline(always)]
-pub fn smooth_sign(speed: f64, friction_speed: f64) -> f64 {
-    // As `WinchMotion::new` computes it: times the inverse.
-    crate::elementary::tanh(speed * (1.0 / friction_speed))
-}
-
 /// The winch constants the dynamics divide by, inverted once: 1 / r, the
 /// reflected inertias I_a / r^2 and 1 / friction_speed. A plant's winches
 /// are fixed, so it derives these once instead of dividing by them at every
@@ -71,7 +62,9 @@ impl WinchMotion {
     ) -> Self {
         let speed = cable_speed.component_mul(&factors.inverse_ratio);
         let acceleration = cable_acceleration.component_mul(&factors.inverse_ratio);
-        // `smooth_sign` of each winch, all lanes at once.
+        // The smooth Coulomb sign tanh(q_dot / friction_speed) (docs/model.md)
+        // of each winch, by the branch-free tanh of `crate::elementary`: all
+        // lanes at once in vector registers.
         let friction_sign =
             crate::elementary::tanh_vector(&(speed * factors.inverse_friction_speed));
         Self {
