@@ -358,13 +358,28 @@ fn centroid_of_real_polygon_matches_monte_carlo() {
         poly.area()
     );
     assert!(v.len() >= 4);
-    let (lo, hi) = v
-        .iter()
-        .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
-    // Rejection sampling of {lambda : limits hold} in the vertices' bounding box
-    // (pure bound checks: independent of the clipping code).
+    // The region sampled comes from the problem, not from the polygon: N has
+    // orthonormal columns, so a feasible lambda is N^T (t - t_p) with every
+    // t_i in [t_min, t_max], and each coordinate lies in the interval sum of
+    // N_ik [t_min - t_p,i, t_max - t_p,i]. That box holds every feasible
+    // lambda whatever the clipping code computes.
+    assert!((n.transpose() * n - Matrix2::identity()).amax() < 1e-12);
+    let bound = |k: usize, pick: fn(f64, f64) -> f64| {
+        (0..CABLES)
+            .map(|i| {
+                let (a, b) = (n[(i, k)] * (limits.min - tp[i]), n[(i, k)] * (limits.max - tp[i]));
+                pick(a, b)
+            })
+            .sum::<f64>()
+    };
+    let lo = Vector2::new(bound(0, f64::min), bound(1, f64::min));
+    let hi = Vector2::new(bound(0, f64::max), bound(1, f64::max));
+    // The polygon lies inside it (the converse of what is sampled).
+    assert!(v.iter().all(|p| p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y));
+    // Rejection sampling of {lambda : limits hold} in that box (pure bound
+    // checks: independent of the clipping code).
     let mut rng = Rng(5);
-    let (mut sum, mut hits, total) = (Vector2::zeros(), 0usize, 400_000);
+    let (mut sum, mut hits, total) = (Vector2::zeros(), 0usize, 2_000_000);
     for _ in 0..total {
         let l = Vector2::new(rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y));
         let t = tp + n * l;
@@ -373,9 +388,12 @@ fn centroid_of_real_polygon_matches_monte_carlo() {
             hits += 1;
         }
     }
+    println!("{hits} of {total} samples in the polygon");
+    assert!(hits > 10_000, "too few samples in the polygon: {hits}");
     let mc = sum / hits as f64;
     let mc_area = (hi - lo).x * (hi - lo).y * hits as f64 / total as f64;
-    let size = (hi - lo).norm();
+    // The tolerances scale with the size of the sampled set, sqrt(area).
+    let size = mc_area.sqrt();
     println!(
         "centroid {:?} vs Monte Carlo {:?} (size {size})",
         sol.lambda.as_slice(),
