@@ -471,7 +471,10 @@ mod tests {
 
     #[test]
     fn cable_state_is_the_vector3_formulas_to_the_bit() {
-        // The per-cable Vector3 code that the by-coordinate loops replaced.
+        // The per-cable Vector3 code that the by-coordinate loops replaced,
+        // from the same helpers (`EulerTrig`, `angular_rates`): this pins the
+        // rewriting to the bit, not the physics. The independent checks are
+        // the finite differences of the cable lengths in tests/kinematics.rs.
         let g = cogiro_geometry();
         for (pose, velocity) in poses_and_rates() {
             let cables = CableState::new(&g, &pose);

@@ -153,6 +153,9 @@ proptest! {
 
     /// The regressor from the angular rates at hand is the whole-matrix one
     /// bit for bit (T's zeros and ones only ever added or multiplied exactly).
+    /// Same helpers on both sides (the rotation, T, `rate_bias`): this pins
+    /// the rewriting, not the physics; `platform_regressor_equals_newton_euler`
+    /// is the independent check.
     #[test]
     fn platform_regressor_with_rates_is_the_matrix_form_bit_for_bit(pose in workspace_pose(), v in six(1.0), a in six(2.0)) {
         let robot = cogiro_robot();
@@ -196,8 +199,10 @@ proptest! {
         let cables = CableState::new(&robot.geometry, &pose);
         let model = OperationalSpaceModel::new(&params, &robot.winches, &robot.gravity, robot.friction_speed, &cables, &Vector6::zeros());
         let a = model.inertia;
-        // Against A + J^T R^-1 I_a R^-1 J from scratch: the block formula of
-        // A(x) and the product with the diagonal of I_a / r^2.
+        // Against A + J^T R^-1 I_a R^-1 J rebuilt from the same rotation, T
+        // and J (the block formula of A(x) and the product with the diagonal
+        // of I_a / r^2): a check of the assembly; `equivalent_inertia_is_the_kinetic_energy`
+        // is the independent one.
         let w = &robot.winches;
         let d = nalgebra::SMatrix::<f64, 8, 8>::from_diagonal(&w.inertia.component_div(&w.ratio.component_mul(&w.ratio)));
         let expected = block_mass_matrix(&params, &cables) + cables.jacobian.transpose() * d * cables.jacobian;
@@ -225,6 +230,67 @@ proptest! {
         let platform_side = platform_force(&robot.platform, &cables, &v, &out.acceleration, &robot.gravity);
         let cable_side = -cables.jacobian.transpose() * out.tensions + cogiro::dynamics::generalised_force(&cables, &fd);
         prop_assert!((platform_side - cable_side).norm() < 1e-9 * platform_side.norm().max(1.0));
+    }
+}
+
+/// Kinetic energy of platform and winches at (x, x_dot), from positions
+/// only: the centre of mass p + R S and the rotation by central differences
+/// along x_dot (v_G, omega from R_dot R^T), 1/2 M |v_G|^2 + 1/2 omega^T I_G omega
+/// with I_G by the parallel-axis theorem, and the winches' 1/2 I_a (L_dot / r)^2
+/// with L_dot from the cable lengths |p + R b_i - a_i|. Nothing of the
+/// library's Euler-rate map, Jacobian or inertia matrices is used.
+fn kinetic_energy(
+    robot: &RobotParameters,
+    params: &InertialParameters,
+    pose: &Vector6<f64>,
+    velocity: &Vector6<f64>,
+) -> f64 {
+    let h = 1e-6;
+    let at = |s: f64| {
+        let x = pose + velocity * s;
+        (
+            rotation(&x.fixed_rows::<3>(3).into_owned()),
+            x.fixed_rows::<3>(0).into_owned(),
+        )
+    };
+    let ((r_plus, p_plus), (r_minus, p_minus), (r, _)) = (at(h), at(-h), at(0.0));
+    let mass = params.mass();
+    let s = params.first_moment() / mass;
+    let v_com = ((p_plus + r_plus * s) - (p_minus + r_minus * s)) / (2.0 * h);
+    let w = (r_plus - r_minus) / (2.0 * h) * r.transpose();
+    let omega = Vector3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)]);
+    let s_x = s.cross_matrix();
+    let inertia_com = r * (params.inertia() + s_x * s_x * mass) * r.transpose();
+    let g = &robot.geometry;
+    let length = |(r, p): &(Matrix3<f64>, Vector3<f64>), i: usize| {
+        (p + r * g.platform_points[i] - g.base_points[i]).norm()
+    };
+    let (plus, minus) = (at(h), at(-h));
+    let winches: f64 = (0..8)
+        .map(|i| {
+            let q_dot = (length(&plus, i) - length(&minus, i)) / (2.0 * h) / robot.winches.ratio[i];
+            0.5 * robot.winches.inertia[i] * q_dot * q_dot
+        })
+        .sum();
+    0.5 * mass * v_com.norm_squared() + 0.5 * omega.dot(&(inertia_com * omega)) + winches
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// A_eq is the matrix of the kinetic energy, 1/2 x_dot^T A_eq x_dot = T,
+    /// with T from finite differences of positions: the independent check of
+    /// A(x) and of the winches' J^T R^-1 I_a R^-1 J beside the block-formula
+    /// tests (which rebuild A_eq from the same rotation, T and J).
+    #[test]
+    fn equivalent_inertia_is_the_kinetic_energy(pose in workspace_pose(), v in six(1.0), loaded: bool) {
+        let robot = cogiro_robot();
+        let params = if loaded { robot.platform_with_payload } else { robot.platform };
+        let cables = CableState::new(&robot.geometry, &pose);
+        let model = OperationalSpaceModel::new(&params, &robot.winches, &robot.gravity, robot.friction_speed, &cables, &v);
+        let quadratic = 0.5 * v.dot(&(model.inertia * v));
+        let energy = kinetic_energy(&robot, &params, &pose, &v);
+        prop_assert!((quadratic - energy).abs() < 1e-7 * energy, "1/2 x_dot^T A_eq x_dot = {quadratic} vs T = {energy}");
     }
 }
 

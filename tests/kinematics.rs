@@ -94,7 +94,8 @@ proptest! {
     #[test]
     fn euler_rate_products_equal_the_matrix_products(pose in workspace_pose(), v in rates()) {
         // The written-out products skip T's zeros and ones only: same terms,
-        // same order, so equal to the bit.
+        // same order, so equal to the bit. Both sides are `EulerTrig`'s own
+        // T: the independent check is `angular_velocity_matches_finite_differences`.
         let trig = EulerTrig::new(&pose.fixed_rows::<3>(3).into_owned());
         let t = trig.rate_matrix();
         let (a, b) = (v.fixed_rows::<3>(0).into_owned(), v.fixed_rows::<3>(3).into_owned());
@@ -102,8 +103,29 @@ proptest! {
         prop_assert_eq!(trig.rate_transpose_times(&b), t.transpose() * b);
     }
 
+    /// omega = T phi_dot against R_dot R^T by central differences of the
+    /// rotation, and T^T by duality (T^T n . phi_dot = n . T phi_dot): the
+    /// independent check of `EulerTrig` beside the bit-for-bit one above.
     #[test]
-    fn jacobian_rows_are_unit_vector_and_mapped_lever_cross_unit(pose in workspace_pose()) {
+    fn angular_velocity_matches_finite_differences(pose in workspace_pose(), v in rates(), n in rates()) {
+        let h = 1e-6;
+        let ang = |s: f64| (pose + v * s).fixed_rows::<3>(3).into_owned();
+        let w = (rotation(&ang(h)) - rotation(&ang(-h))) / (2.0 * h) * rotation(&ang(0.0)).transpose();
+        let omega = Vector3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)]);
+        let trig = EulerTrig::new(&ang(0.0));
+        let phi_dot = v.fixed_rows::<3>(3).into_owned();
+        let analytic = trig.angular_velocity(&phi_dot);
+        prop_assert!((analytic - omega).norm() < 1e-8, "T phi_dot {analytic} vs {omega}");
+        let moment = n.fixed_rows::<3>(0).into_owned();
+        prop_assert!((trig.rate_transpose_times(&moment).dot(&phi_dot) - moment.dot(&omega)).abs() < 1e-8);
+    }
+
+    /// Rows of J rebuilt from the same helpers (`unit_vector`, the rotation,
+    /// T): a check of the assembly only. The independent checks are
+    /// `jacobian_matches_finite_differences` (J x_dot = L_dot) and, at x0,
+    /// the hand-built W of tests/tension.rs.
+    #[test]
+    fn jacobian_rows_are_unit_vector_and_mapped_lever_cross_unit_same_helpers(pose in workspace_pose()) {
         let g = cogiro_geometry();
         let cables = CableState::new(&g, &pose);
         let r = rotation(&pose.fixed_rows::<3>(3).into_owned());

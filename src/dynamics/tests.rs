@@ -59,6 +59,10 @@ fn straightforward_mass_matrix(params: &InertialParameters, cables: &CableState)
     a
 }
 
+// The two tests below rebuild A(x) and A_eq from the same rotation, T and J
+// as the code: they pin the rewriting (terms, order, triangle), not the
+// physics. The independent check is `equivalent_inertia_is_the_kinetic_energy`
+// in tests/dynamics.rs (finite differences of positions).
 #[test]
 fn equivalent_inertia_lower_is_the_lower_triangle_of_the_matrix_product() {
     let robot = cogiro_robot();
