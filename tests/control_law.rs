@@ -10,8 +10,8 @@ use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
 use cogiro::dynamics::{parameter_vector, regressor};
 use cogiro::kinematics::CableState;
 use cogiro::preset::{
-    cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ControllerGains,
-    ParameterVector, TrajectorySpec,
+    cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ControllerGains, ParameterVector,
+    TrajectorySpec,
 };
 use cogiro::tension::TensionStatus;
 use nalgebra::Vector6;
@@ -223,8 +223,8 @@ fn the_sliding_correction_opposes_the_error() {
     let e = Vector6::new(0.0, 0.0, 0.01, 0.0, 0.0, 0.0);
     let high = ctrl.compute(0.5, &(x0 + e), &Vector6::zeros());
     let cables = CableState::new(&robot.geometry, &(x0 + e));
-    let produced: Vector6<f64> = -cables.jacobian.transpose()
-        * high.torque.component_div(&robot.winches.ratio);
+    let produced: Vector6<f64> =
+        -cables.jacobian.transpose() * high.torque.component_div(&robot.winches.ratio);
     // The gravity load at the same pose, from the regressor at rest.
     let weight = regressor(&robot, &cables, &Vector6::zeros(), &Vector6::zeros()) * truth;
     let correction = produced - weight;

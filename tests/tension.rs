@@ -337,6 +337,36 @@ fn centroid_is_area_centroid_of_hand_made_polygon() {
 }
 
 #[test]
+fn a_thin_polygon_keeps_its_area_centroid_wherever_it_lies() {
+    // The right triangle (0,0) (1,0) (0,1e-6): area 5e-7, far above
+    // DEGENERATE_AREA (1e-9) times its squared diameter (about 1), so its
+    // centroid is the area centroid (1/3, 1e-6/3), not the midpoint of its
+    // farthest vertices (1/2, 5e-7). Translated by 1000 along x the test of
+    // degeneracy must not change (it depends on the size, not the place),
+    // and the centroid moves by the translation.
+    let triangle = |x0: f64| {
+        let mut poly =
+            FeasiblePolygon::from_box(Vector2::new(x0, 0.0), Vector2::new(x0 + 1.0, 1e-6));
+        poly.clip(&Vector2::new(1.0, 1e6), x0 + 1.0);
+        poly
+    };
+    for x0 in [0.0, 1000.0] {
+        let poly = triangle(x0);
+        assert!((poly.area() - 5e-7).abs() < 1e-12, "area {}", poly.area());
+        let c = poly.centroid().unwrap();
+        let expected = Vector2::new(x0 + 1.0 / 3.0, 1e-6 / 3.0);
+        assert!(
+            (c.x - expected.x).abs() < 1e-9,
+            "{c} vs {expected} at x0 = {x0}"
+        );
+        assert!(
+            (c.y - expected.y).abs() < 1e-12,
+            "{c} vs {expected} at x0 = {x0}"
+        );
+    }
+}
+
+#[test]
 fn centroid_of_real_polygon_matches_monte_carlo() {
     // A strongly asymmetric wrench so the polygon is irregular.
     let pose = Vector6::new(2.5, -1.5, 1.5, 0.1, -0.2, 0.25);
@@ -367,7 +397,10 @@ fn centroid_of_real_polygon_matches_monte_carlo() {
     let bound = |k: usize, pick: fn(f64, f64) -> f64| {
         (0..CABLES)
             .map(|i| {
-                let (a, b) = (n[(i, k)] * (limits.min - tp[i]), n[(i, k)] * (limits.max - tp[i]));
+                let (a, b) = (
+                    n[(i, k)] * (limits.min - tp[i]),
+                    n[(i, k)] * (limits.max - tp[i]),
+                );
                 pick(a, b)
             })
             .sum::<f64>()
@@ -375,7 +408,9 @@ fn centroid_of_real_polygon_matches_monte_carlo() {
     let lo = Vector2::new(bound(0, f64::min), bound(1, f64::min));
     let hi = Vector2::new(bound(0, f64::max), bound(1, f64::max));
     // The polygon lies inside it (the converse of what is sampled).
-    assert!(v.iter().all(|p| p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y));
+    assert!(v
+        .iter()
+        .all(|p| p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y));
     // Rejection sampling of {lambda : limits hold} in that box (pure bound
     // checks: independent of the clipping code).
     let mut rng = Rng(5);
