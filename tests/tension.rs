@@ -337,6 +337,36 @@ fn centroid_is_area_centroid_of_hand_made_polygon() {
 }
 
 #[test]
+fn a_thin_polygon_keeps_its_area_centroid_wherever_it_lies() {
+    // The right triangle (0,0) (1,0) (0,1e-6): area 5e-7, far above
+    // DEGENERATE_AREA (1e-9) times its squared diameter (about 1), so its
+    // centroid is the area centroid (1/3, 1e-6/3), not the midpoint of its
+    // farthest vertices (1/2, 5e-7). Translated by 1000 along x the test of
+    // degeneracy must not change (it depends on the size, not the place),
+    // and the centroid moves by the translation.
+    let triangle = |x0: f64| {
+        let mut poly =
+            FeasiblePolygon::from_box(Vector2::new(x0, 0.0), Vector2::new(x0 + 1.0, 1e-6));
+        poly.clip(&Vector2::new(1.0, 1e6), x0 + 1.0);
+        poly
+    };
+    for x0 in [0.0, 1000.0] {
+        let poly = triangle(x0);
+        assert!((poly.area() - 5e-7).abs() < 1e-12, "area {}", poly.area());
+        let c = poly.centroid().unwrap();
+        let expected = Vector2::new(x0 + 1.0 / 3.0, 1e-6 / 3.0);
+        assert!(
+            (c.x - expected.x).abs() < 1e-9,
+            "{c} vs {expected} at x0 = {x0}"
+        );
+        assert!(
+            (c.y - expected.y).abs() < 1e-12,
+            "{c} vs {expected} at x0 = {x0}"
+        );
+    }
+}
+
+#[test]
 fn centroid_of_real_polygon_matches_monte_carlo() {
     // A strongly asymmetric wrench so the polygon is irregular.
     let pose = Vector6::new(2.5, -1.5, 1.5, 0.1, -0.2, 0.25);
@@ -358,13 +388,33 @@ fn centroid_of_real_polygon_matches_monte_carlo() {
         poly.area()
     );
     assert!(v.len() >= 4);
-    let (lo, hi) = v
+    // The region sampled comes from the problem, not from the polygon: N has
+    // orthonormal columns, so a feasible lambda is N^T (t - t_p) with every
+    // t_i in [t_min, t_max], and each coordinate lies in the interval sum of
+    // N_ik [t_min - t_p,i, t_max - t_p,i]. That box holds every feasible
+    // lambda whatever the clipping code computes.
+    assert!((n.transpose() * n - Matrix2::identity()).amax() < 1e-12);
+    let bound = |k: usize, pick: fn(f64, f64) -> f64| {
+        (0..CABLES)
+            .map(|i| {
+                let (a, b) = (
+                    n[(i, k)] * (limits.min - tp[i]),
+                    n[(i, k)] * (limits.max - tp[i]),
+                );
+                pick(a, b)
+            })
+            .sum::<f64>()
+    };
+    let lo = Vector2::new(bound(0, f64::min), bound(1, f64::min));
+    let hi = Vector2::new(bound(0, f64::max), bound(1, f64::max));
+    // The polygon lies inside it (the converse of what is sampled).
+    assert!(v
         .iter()
-        .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
-    // Rejection sampling of {lambda : limits hold} in the vertices' bounding box
-    // (pure bound checks: independent of the clipping code).
+        .all(|p| p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y));
+    // Rejection sampling of {lambda : limits hold} in that box (pure bound
+    // checks: independent of the clipping code).
     let mut rng = Rng(5);
-    let (mut sum, mut hits, total) = (Vector2::zeros(), 0usize, 400_000);
+    let (mut sum, mut hits, total) = (Vector2::zeros(), 0usize, 2_000_000);
     for _ in 0..total {
         let l = Vector2::new(rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y));
         let t = tp + n * l;
@@ -373,9 +423,12 @@ fn centroid_of_real_polygon_matches_monte_carlo() {
             hits += 1;
         }
     }
+    println!("{hits} of {total} samples in the polygon");
+    assert!(hits > 10_000, "too few samples in the polygon: {hits}");
     let mc = sum / hits as f64;
     let mc_area = (hi - lo).x * (hi - lo).y * hits as f64 / total as f64;
-    let size = (hi - lo).norm();
+    // The tolerances scale with the size of the sampled set, sqrt(area).
+    let size = mc_area.sqrt();
     println!(
         "centroid {:?} vs Monte Carlo {:?} (size {size})",
         sol.lambda.as_slice(),
