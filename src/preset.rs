@@ -115,6 +115,73 @@ pub struct RobotParameters {
     /// Width of the smooth Coulomb friction sign, in winch speed \[rad/s\]:
     /// sign(q_dot) is replaced by tanh(q_dot / friction_speed). See docs/model.md.
     pub friction_speed: f64,
+    /// How the plant models the cables, and their elasticity.
+    pub cables: CableParameters,
+}
+
+/// How the plant models the cables (its `cable_model` parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum CableModel {
+    /// Rigid massless cables: the winch angles follow the pose, q = l / r
+    /// (the paper's model; `cable_model` = 0).
+    Rigid,
+    /// Axial Kelvin-Voigt springs: the winch angles are states of their own,
+    /// r q = L0 the unstretched length out of the drum (`cable_model` = 1).
+    Elastic,
+}
+
+/// The cables' model and their axial elasticity (read by
+/// [`CableModel::Elastic`] only), one entry per cable.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CableParameters {
+    /// The cable model.
+    pub model: CableModel,
+    /// Axial stiffness EA \[N\]: tension per unit strain.
+    pub stiffness: CableVector,
+    /// Kelvin-Voigt damping \[N s\]: tension per unit strain rate.
+    pub damping: CableVector,
+}
+
+/// Cross-section of the cables \[m^2\] in CASPR's CoGiRo model.
+pub const CABLE_SECTION: f64 = 8.2051e-6;
+
+/// Young's modulus \[Pa\] of the default cables: inside the 17 to 120 GPa
+/// of CASPR's CoGiRo model, towards its stiff end (docs/model.md, section 11).
+pub const CABLE_YOUNG_MODULUS: f64 = 100e9;
+
+/// Retardation time \[s\] of the default cables' Kelvin-Voigt damping,
+/// cable_damping / EA: a few percent of critical damping on the platform's
+/// cable modes (docs/model.md, section 11).
+pub const CABLE_RETARDATION_TIME: f64 = 2e-3;
+
+/// The default cables: rigid (the paper's model), with the elasticity of a
+/// CoGiRo-like rope ready for `cable_model` = 1.
+pub fn cogiro_cables() -> CableParameters {
+    let stiffness = CABLE_SECTION * CABLE_YOUNG_MODULUS;
+    CableParameters {
+        model: CableModel::Rigid,
+        stiffness: CableVector::repeat(stiffness),
+        damping: CableVector::repeat(stiffness * CABLE_RETARDATION_TIME),
+    }
+}
+
+/// The plant FMU's `cable_model` numbers: 0 = rigid, 1 = elastic; `None`
+/// for any other number.
+pub fn cable_model_from_code(code: i32) -> Option<CableModel> {
+    match code {
+        0 => Some(CableModel::Rigid),
+        1 => Some(CableModel::Elastic),
+        _ => None,
+    }
+}
+
+/// The number of `model` in the plant FMU's `cable_model` parameter (the
+/// inverse of [`cable_model_from_code`]).
+pub fn cable_model_code(model: CableModel) -> i32 {
+    match model {
+        CableModel::Rigid => 0,
+        CableModel::Elastic => 1,
+    }
 }
 
 /// Gains of the adaptive non-singular terminal sliding mode controller (Table 6).
@@ -210,6 +277,7 @@ pub fn cogiro_robot() -> RobotParameters {
         },
         gravity: Vector3::new(0.0, 0.0, -9.81),
         friction_speed: DEFAULT_FRICTION_SPEED,
+        cables: cogiro_cables(),
     }
 }
 
@@ -368,6 +436,17 @@ mod tests {
         assert_eq!(solver_from_code(0, 1e-3), None);
         assert_eq!(solver_from_code(4, 1e-3), None);
         assert_eq!(solver_code(DEFAULT_SOLVER), 3);
+    }
+
+    #[test]
+    fn cable_model_codes_are_inverse() {
+        for code in 0..=1 {
+            let model = cable_model_from_code(code).unwrap();
+            assert_eq!(cable_model_code(model), code);
+        }
+        assert_eq!(cable_model_from_code(-1), None);
+        assert_eq!(cable_model_from_code(2), None);
+        assert_eq!(cogiro_cables().model, CableModel::Rigid);
     }
 
     /// The schedule is the paper's: the platform is at rest at x3 when the

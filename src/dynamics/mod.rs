@@ -20,8 +20,10 @@
 //! The files: `platform` (the rigid body: Newton-Euler terms, Phi_p, A(x)),
 //! `winch` (winch factors and motion), `regressor` (Phi and chi),
 //! `operational_space` (the model of eq. (26) and A_eq), `spd` (the 6 x 6
-//! solve), `forward` (acceleration and tensions from torques).
+//! solve), `forward` (acceleration and tensions from torques), `elastic`
+//! (the same with elastic cables, the winch angles free).
 
+mod elastic;
 mod forward;
 mod operational_space;
 mod platform;
@@ -36,6 +38,7 @@ use nalgebra::SMatrix;
 
 use crate::preset::{PARAMETERS, PLATFORM_PARAMETERS};
 
+pub use elastic::{cable_forces, elastic_dynamics, CableForces, ElasticDynamics, WinchState};
 pub use forward::{
     forward_acceleration, forward_dynamics, ForwardDynamics, ForwardModel, Inputs, PlatformState,
 };

@@ -90,6 +90,29 @@ impl PlantConfig {
                 }
             }
         }
+        // Checked whichever the cable model, so that a bad value does not
+        // lie in wait for a later switch to elastic cables.
+        let c = &robot.cables;
+        for i in 0..c.stiffness.len() {
+            for (name, v, positive) in [
+                ("EA", c.stiffness[i], true),
+                ("cable_damping", c.damping[i], false),
+            ] {
+                let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
+                if !ok {
+                    return Err(InvalidParameter {
+                        name: format!("{name}[{}]", i + 1),
+                        value: v,
+                        reason: if positive {
+                            "must be finite and > 0"
+                        } else {
+                            "must be finite and >= 0"
+                        },
+                    }
+                    .into());
+                }
+            }
+        }
         let tol = &self.tolerance;
         for (name, v) in [
             ("tolerance", tol.relative),

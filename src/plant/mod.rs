@@ -1,17 +1,20 @@
 //! The CoGiRo plant: rigid cables, winches with inertia and friction, a
 //! payload that can be attached and released, integrated with error control.
 //!
-//! The state is \[x; x_dot\] (12). Over one step the motor torques and the
+//! The state is \[x; x_dot\] (12); with elastic cables (`cable_model` = 1)
+//! the winches add \[q; q_dot\] (16) of their own. Over one step the motor torques and the
 //! disturbance are held constant (zero-order hold, as an FMI master gives
 //! them). The integration stops exactly at the payload attach and release
 //! instants, where the platform's inertial parameters switch.
 //!
 //! The files: `config` (what the plant is built from, and its checks),
+//! `elastic` (the elastic cables' start and step),
 //! `memo` (what it keeps between calls without being part of its value),
 //! `outputs` (what it shows at one instant), `step` (the integration of one
 //! communication step).
 
 mod config;
+mod elastic;
 mod memo;
 mod outputs;
 mod step;
@@ -25,7 +28,7 @@ use serde::{Deserialize, Serialize};
 use crate::dynamics::{DynamicsError, WinchFactors};
 use crate::kinematics::PreparedGeometry;
 use crate::ode::{Solver, Statistics};
-use crate::preset::InertialParameters;
+use crate::preset::{CableModel, CableVector, InertialParameters};
 use crate::robot::{InvalidParameter, MIN_ORIENTATION_MARGIN};
 use memo::{DerivativeMemo, Kinematics, Memo};
 
@@ -37,6 +40,9 @@ const FIRST_STEP: f64 = 1e-3;
 
 /// State of the integrator: \[x; x_dot\].
 pub type PlantState = SVector<f64, 12>;
+
+/// The winches' state with elastic cables: \[q; q_dot\] \[rad, rad/s\].
+pub type WinchStateVector = SVector<f64, 16>;
 
 /// Why the plant refused a configuration or a step.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -79,6 +85,7 @@ pub enum PlantError {
 pub struct PlantSnapshot {
     time: f64,
     state: PlantState,
+    winch_state: WinchStateVector,
     step_hint: f64,
     stats: Statistics,
 }
@@ -94,6 +101,9 @@ pub struct Plant {
     config: PlantConfig,
     time: f64,
     state: PlantState,
+    /// \[q; q_dot\] with elastic cables; zero and unused with rigid cables,
+    /// whose winch angles follow the pose.
+    winch_state: WinchStateVector,
     /// Step the error control proposes next \[s\].
     step_hint: f64,
     stats: Statistics,
@@ -134,10 +144,15 @@ impl Plant {
         state
             .fixed_rows_mut::<6>(6)
             .copy_from(&config.velocity_start);
+        let winch_state = match config.robot.cables.model {
+            CableModel::Rigid => WinchStateVector::zeros(),
+            CableModel::Elastic => elastic::start_winch_state(&config),
+        };
         Ok(Self {
             config,
             time: 0.0,
             state,
+            winch_state,
             step_hint: FIRST_STEP,
             stats: Statistics::default(),
             derivative_memo: DerivativeMemo::default(),
@@ -170,6 +185,17 @@ impl Plant {
     /// Pose rates \[m/s, rad/s\].
     pub fn velocity(&self) -> Vector6<f64> {
         self.state.fixed_rows::<6>(6).into_owned()
+    }
+
+    /// Winch angles q \[rad\]: L / r with rigid cables, the winches' own
+    /// state with elastic cables (r q = L0, the unstretched length).
+    pub fn winch_angles(&self) -> CableVector {
+        self.kinematic_outputs().winch_angles
+    }
+
+    /// Winch speeds q_dot \[rad/s\].
+    pub fn winch_speeds(&self) -> CableVector {
+        self.kinematic_outputs().winch_speeds
     }
 
     /// Integrator counters since construction.
@@ -205,6 +231,7 @@ impl Plant {
         PlantSnapshot {
             time: self.time,
             state: self.state,
+            winch_state: self.winch_state,
             step_hint: self.step_hint,
             stats: self.stats,
         }
@@ -214,6 +241,7 @@ impl Plant {
     pub fn restore(&mut self, snapshot: &PlantSnapshot) {
         self.time = snapshot.time;
         self.set_state(snapshot.state);
+        self.winch_state = snapshot.winch_state;
         self.step_hint = snapshot.step_hint;
         self.stats = snapshot.stats;
     }

@@ -3,11 +3,12 @@
 
 use nalgebra::Vector6;
 
+use super::elastic::winch_state;
 use super::memo::{Evaluated, Kinematics};
 use super::{state_derivative, Plant, PlantError};
 use crate::dynamics::{forward_dynamics, ForwardModel, Inputs, PlatformState, WinchFactors};
 use crate::kinematics::{winch_angles, CableState, PreparedGeometry};
-use crate::preset::CableVector;
+use crate::preset::{CableModel, CableVector};
 
 /// What the plant shows the outside world at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -19,7 +20,9 @@ pub struct PlantOutputs {
     pub acceleration: Vector6<f64>,
     /// Cable tensions t \[N\].
     pub tensions: CableVector,
-    /// Number of cables whose rigid-cable tension is negative (they would go slack).
+    /// Number of slack cables: whose rigid-cable tension is negative (they
+    /// would go slack), or with elastic cables whose spring would push (they
+    /// carry nothing).
     pub slack_cables: u32,
 }
 
@@ -46,10 +49,15 @@ pub struct KinematicOutputs {
     pub cable_lengths: CableVector,
     /// Cable speeds L_dot \[m/s\].
     pub cable_speeds: CableVector,
-    /// Winch angles q = L / r \[rad\].
+    /// Winch angles q \[rad\]: L / r with rigid cables, the winches' own
+    /// state with elastic cables.
     pub winch_angles: CableVector,
     /// Winch speeds q_dot \[rad/s\].
     pub winch_speeds: CableVector,
+    /// Unstretched cable lengths L0 = r q \[m\] (L with rigid cables).
+    pub unstretched_lengths: CableVector,
+    /// Cable stretch L - L0 \[m\] (0 with rigid cables; negative: slack).
+    pub cable_stretches: CableVector,
 }
 
 impl Plant {
@@ -80,6 +88,14 @@ impl Plant {
         torque: &CableVector,
         disturbance: &Vector6<f64>,
     ) -> Result<FeedthroughOutputs, PlantError> {
+        if self.config.robot.cables.model == CableModel::Elastic {
+            let d = self.elastic_now(torque, disturbance)?;
+            return Ok(FeedthroughOutputs {
+                acceleration: d.acceleration,
+                tensions: d.forces.tensions,
+                slack_cables: d.forces.slack_cables,
+            });
+        }
         let Kinematics {
             cables,
             outputs: kinematic,
@@ -156,13 +172,29 @@ impl Plant {
             let cables = CableState::from_prepared(self.geometry(), &pose);
             let cable_speeds = cables.cable_speeds(&velocity);
             let ratio = &robot.winches.ratio;
+            let (winch_angles, winch_speeds) = match robot.cables.model {
+                CableModel::Rigid => (
+                    winch_angles(&cables.lengths, ratio),
+                    cable_speeds.component_div(ratio),
+                ),
+                CableModel::Elastic => {
+                    let w = winch_state(&self.winch_state);
+                    (w.angle, w.speed)
+                }
+            };
+            let unstretched_lengths = match robot.cables.model {
+                CableModel::Rigid => cables.lengths,
+                CableModel::Elastic => winch_angles.component_mul(ratio),
+            };
             let outputs = KinematicOutputs {
                 pose,
                 velocity,
                 cable_lengths: cables.lengths,
                 cable_speeds,
-                winch_angles: winch_angles(&cables.lengths, ratio),
-                winch_speeds: cable_speeds.component_div(ratio),
+                winch_angles,
+                winch_speeds,
+                cable_stretches: cables.lengths - unstretched_lengths,
+                unstretched_lengths,
             };
             Kinematics { cables, outputs }
         })

@@ -7,12 +7,12 @@ use super::{state_derivative, Plant, PlantError, PlantState, MIN_ORIENTATION_MAR
 use crate::dynamics::{forward_acceleration, ForwardModel, Inputs, PlatformState};
 use crate::kinematics::CableState;
 use crate::ode::{IntegrationError, Integrator};
-use crate::preset::CableVector;
+use crate::preset::{CableModel, CableVector};
 
 /// The error for the first input of `torque`, `disturbance` that is not
 /// finite (out of line: only a refused step builds the name).
 #[cold]
-fn non_finite_input(torque: &CableVector, disturbance: &Vector6<f64>) -> PlantError {
+pub(super) fn non_finite_input(torque: &CableVector, disturbance: &Vector6<f64>) -> PlantError {
     let torques = torque.iter().enumerate().map(|(i, &v)| ("torque", i, v));
     let wrench = (disturbance.iter().enumerate()).map(|(i, &v)| ("wrench_disturbance", i, v));
     let (input, i, value) = torques
@@ -26,29 +26,22 @@ fn non_finite_input(torque: &CableVector, disturbance: &Vector6<f64>) -> PlantEr
 }
 
 impl Plant {
-    /// Advances from the current time by `h` \[s\] with the inputs held constant.
-    /// On error the plant is left unchanged.
-    pub fn step(
-        &mut self,
-        torque: &CableVector,
-        disturbance: &Vector6<f64>,
-        h: f64,
-    ) -> Result<(), PlantError> {
-        if !torque.iter().chain(disturbance).all(|v| v.is_finite()) {
-            return Err(non_finite_input(torque, disturbance));
-        }
-        let t_end = self.time + h;
-        let mut t = self.time;
-        let mut state = self.state;
-        // Works on a copy of the integrator: a refused step changes nothing.
-        let mut integrator = Integrator {
+    /// A copy of the plant's integrator: a step works on it, so that a
+    /// refused step changes nothing.
+    pub(super) fn integrator(&self) -> Integrator {
+        Integrator {
             solver: self.config.solver,
             tolerance: self.config.tolerance,
             step_hint: self.step_hint,
             statistics: self.stats,
-        };
-        // Cut the interval at the payload switching instants inside it, in
-        // time order (attach and release are not NaN: `Plant::new` checks).
+        }
+    }
+
+    /// The ends of the pieces of the step from now to `t_end` \[s\]: the
+    /// payload's switching instants inside it, in time order, then `t_end`
+    /// (attach and release are not NaN: `Plant::new` checks).
+    pub(super) fn segment_ends(&self, t_end: f64) -> std::iter::Take<std::array::IntoIter<f64, 3>> {
+        let t = self.time;
         let p = &self.config.payload;
         let mut cuts = [t_end; 3];
         let mut n = 0;
@@ -61,7 +54,29 @@ impl Plant {
                 n += 1;
             }
         }
-        for cut in cuts.into_iter().take(n + 1) {
+        cuts.into_iter().take(n + 1)
+    }
+
+    /// Advances from the current time by `h` \[s\] with the inputs held constant.
+    /// On error the plant is left unchanged.
+    pub fn step(
+        &mut self,
+        torque: &CableVector,
+        disturbance: &Vector6<f64>,
+        h: f64,
+    ) -> Result<(), PlantError> {
+        if !torque.iter().chain(disturbance).all(|v| v.is_finite()) {
+            return Err(non_finite_input(torque, disturbance));
+        }
+        if self.config.robot.cables.model == CableModel::Elastic {
+            return self.step_elastic(torque, disturbance, h);
+        }
+        let t_end = self.time + h;
+        let mut t = self.time;
+        let mut state = self.state;
+        // Works on a copy of the integrator: a refused step changes nothing.
+        let mut integrator = self.integrator();
+        for cut in self.segment_ends(t_end) {
             if cut <= t {
                 continue;
             }

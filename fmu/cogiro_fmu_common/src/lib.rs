@@ -36,6 +36,7 @@ pub fn units() -> Vec<UnitDefinition> {
         UnitDefinition::new("N", u(1, 1, -2, 0)),
         UnitDefinition::new("N.m", u(1, 2, -2, 0)),
         UnitDefinition::new("N.m.s/rad", u(1, 2, -1, -1)),
+        UnitDefinition::new("N.s", u(1, 1, -1, 0)),
         UnitDefinition::new("kg", u(1, 0, 0, 0)),
         UnitDefinition::new("kg.m", u(1, 1, 0, 0)),
         UnitDefinition::new("kg.m2", u(1, 2, 0, 0)),

@@ -1,4 +1,4 @@
-//! The CoGiRo plant FMU: 8 rigid cables, winches with inertia and friction,
+//! The CoGiRo plant FMU: 8 cables (rigid, or elastic with `cable_model` = 1), winches with inertia and friction,
 //! a 6-DOF platform and a payload that can be attached and released.
 //!
 //! This crate only declares the variables and steps [`cogiro::plant::Plant`];
@@ -9,8 +9,8 @@ use std::sync::OnceLock;
 
 use cogiro::plant::{FeedthroughOutputs, Plant, PlantConfig, PlantError, MIN_MAX_STEP};
 use cogiro::preset::{
-    cogiro_trajectory, plant_config, solver_code, solver_from_code, CableVector, CABLES,
-    DEFAULT_MAX_STEP,
+    cable_model_code, cable_model_from_code, cogiro_trajectory, plant_config, solver_code,
+    solver_from_code, CableModel, CableVector, CABLES, DEFAULT_MAX_STEP,
 };
 use cogiro::robot::holding_torques;
 use cogiro::trajectory::Trajectory;
@@ -35,6 +35,8 @@ pub struct PlantParameters {
     pub solver: i32,
     /// `max_step` \[s\] of the fixed-step solver.
     pub max_step: f64,
+    /// `cable_model`: see [`cogiro::preset::cable_model_from_code`].
+    pub cable_model: i32,
 }
 
 impl PlantParameters {
@@ -44,6 +46,7 @@ impl PlantParameters {
         PlantParameters {
             solver: solver_code(config.solver),
             max_step: DEFAULT_MAX_STEP,
+            cable_model: cable_model_code(config.robot.cables.model),
             config,
         }
     }
@@ -54,7 +57,15 @@ impl PlantParameters {
             mut config,
             solver,
             max_step,
+            cable_model,
         } = self;
+        config.robot.cables.model = cable_model_from_code(cable_model).ok_or_else(|| {
+            ModelError::bad_value(
+                "cable_model",
+                cable_model,
+                "must be 0 (rigid cables) or 1 (elastic cables)",
+            )
+        })?;
         // max_step is checked whichever solver is chosen, so that a bad value
         // does not lie in wait for a later switch of `solver`; the core checks
         // it again, with the stability limit, for the fixed-step solver.
@@ -112,7 +123,7 @@ pub fn start_torques() -> CableVector {
 /// and slack count) depend on besides the robot model: the inputs and the
 /// plant's own parameters, the payload's included (whether it is on the
 /// platform at the start time depends on its schedule).
-const DYNAMICS: [&str; 12] = [
+const DYNAMICS: [&str; 15] = [
     "chi_p",
     "payload_chi_p",
     "payload_enabled",
@@ -125,6 +136,9 @@ const DYNAMICS: [&str; 12] = [
     "velocity_start",
     "torque",
     "wrench_disturbance",
+    "cable_model",
+    "EA",
+    "cable_damping",
 ];
 
 /// The plant's variables, each declared once, in value-reference order:
@@ -289,7 +303,7 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
     d.emitted(
         Var::real("tension", Output, Continuous)
             .unit("N")
-            .description("Cable tension (negative: the rigid-cable model would need the cable to push; see slack_cables)")
+            .description("Cable tension at the platform (rigid cables: negative when the model would need the cable to push, see slack_cables; elastic cables: never negative)")
             .array(CABLES),
         Emit::reals(|m: &PlantFmu| m.feedthrough.tensions.as_slice()),
         &dynamics,
@@ -330,7 +344,7 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
     );
     d.emitted(
         Var::integer("slack_cables", Output, Discrete)
-            .description("Number of cables whose tension is negative (they would go slack)"),
+            .description("Number of slack cables: rigid cables whose tension is negative (they would go slack); elastic cables whose spring would push (they carry nothing)"),
         Emit::integer(|m: &PlantFmu| m.feedthrough.slack_cables as i32),
         &dynamics,
     );
@@ -373,6 +387,53 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
             .description("Substeps the error control rejected and retried shorter since initialization (solver = 1 or 3)"),
         Emit::integer(move |m: &PlantFmu| count(m.plant.statistics().rejected)),
         &[],
+    );
+    // Elastic cables (issue 18), declared last for the same reason. The
+    // stretch and unstretched lengths are state: they depend on the
+    // parameters that set the start, not on the inputs.
+    let start_names: Vec<&str> = (DYNAMICS.iter().copied())
+        .filter(|n| !matches!(*n, "torque" | "wrench_disturbance"))
+        .chain(ROBOT_MODEL)
+        .collect();
+    let start = Dep::all(&start_names);
+    d.parameter(
+        Var::integer("cable_model", Parameter, Fixed)
+            .description("Cable model: 0 = rigid massless cables, the winch angles follow the pose (the paper's model, default); 1 = elastic cables, each an axial Kelvin-Voigt spring (EA, cable_damping) between its winch and the platform, the winch angles states of their own with r q = unstretched length; pre-stretched at the start so that pose_start with the holding torques is an equilibrium"),
+        Access::integer(|p: &mut PlantParameters| &mut p.cable_model),
+    );
+    d.parameter(
+        Var::real("EA", Parameter, Fixed)
+            .unit("N")
+            .min(0.0)
+            .description("Axial stiffness of the cable, tension per unit strain (cable_model = 1); default: CASPR's CoGiRo section 8.2051e-6 m2 at 100 GPa")
+            .array(CABLES),
+        Access::reals(|p: &mut PlantParameters| p.config.robot.cables.stiffness.as_mut_slice()),
+    );
+    d.parameter(
+        Var::real("cable_damping", Parameter, Fixed)
+            .unit("N.s")
+            .min(0.0)
+            .description("Kelvin-Voigt damping of the cable, tension per unit strain rate (cable_model = 1); default: EA x 2 ms")
+            .array(CABLES),
+        Access::reals(|p: &mut PlantParameters| p.config.robot.cables.damping.as_mut_slice()),
+    );
+    d.emitted(
+        output(
+            "cable_stretch",
+            "m",
+            "Cable stretch: cable_length minus unstretched_length (0 with rigid cables; negative when slack)",
+        ),
+        Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().cable_stretches.as_slice()),
+        &start,
+    );
+    d.emitted(
+        output(
+            "unstretched_length",
+            "m",
+            "Unstretched cable length out of the drum, r winch_angle (cable_length with rigid cables)",
+        ),
+        Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().unstretched_lengths.as_slice()),
+        &start,
     );
     d.finish()
 }
@@ -439,12 +500,18 @@ impl PlantFmu {
                 .last_slack_time
                 .is_none_or(|last| t - last > SLACK_QUIET_TIME);
             if new_episode {
+                let what = match self.plant.config().robot.cables.model {
+                    CableModel::Rigid => format!(
+                        "would go slack (negative rigid-cable tension {:.1} N)",
+                        out.tensions.min()
+                    ),
+                    CableModel::Elastic => "went slack (elastic cables: no tension)".into(),
+                };
                 log.warning(&format!(
-                    "t = {t}: {} cable(s) would go slack (negative rigid-cable tension {:.1} N); \
+                    "t = {t}: {} cable(s) {what}; \
                      not reported again until the cables stay taut for {SLACK_QUIET_TIME} s \
                      (slack_cables counts every point)",
                     out.slack_cables,
-                    out.tensions.min()
                 ));
             }
             self.last_slack_time = Some(t);
