@@ -146,7 +146,11 @@ fn plant_force(robot: &RobotParameters, pose: &Vector6<f64>, angles: &CableVecto
 
 /// The locked-winch stiffness at x0 from the independent functions:
 /// J^T diag(EA / L0) J + sum t_i H_i + H_V.
-fn expected_stiffness(robot: &RobotParameters, pose: &Vector6<f64>, l0: &CableVector) -> Matrix6<f64> {
+fn expected_stiffness(
+    robot: &RobotParameters,
+    pose: &Vector6<f64>,
+    l0: &CableVector,
+) -> Matrix6<f64> {
     let h = 1e-4;
     let (_, mut k) = gradient_hessian(|x| potential(robot, x), pose, h);
     for i in 0..CABLES {
@@ -171,7 +175,10 @@ fn the_start_is_an_equilibrium_and_the_stiffness_is_the_elastic_plus_geometric_t
     let (holding, solution) = holding_torques(&robot, &robot.platform, &x0);
     for i in 0..CABLES {
         let t = robot.cables.stiffness[i] * (length(&robot, &x0, i) - l0[i]) / l0[i];
-        assert!((t - solution.tensions[i]).abs() < 1e-6 * t, "cable {i}: {t}");
+        assert!(
+            (t - solution.tensions[i]).abs() < 1e-6 * t,
+            "cable {i}: {t}"
+        );
     }
     let out = plant.outputs(&holding, &Vector6::zeros()).unwrap();
     assert!(out.acceleration.amax() < 1e-9, "{:?}", out.acceleration);
@@ -193,6 +200,28 @@ fn the_start_is_an_equilibrium_and_the_stiffness_is_the_elastic_plus_geometric_t
     let error = (k_plant - k).amax();
     eprintln!("stiffness at x0: largest entry {scale:.4e}, mismatch {error:.3e}");
     assert!(error < 1e-6 * scale, "{error} of {scale}\n{k_plant}\n{k}");
+    // The platform's modes with the winches locked, for docs/model.md:
+    // A^-1 K through the Cholesky factor of A, and the damping ratio of the
+    // stiffness-proportional cable damping, zeta = omega tau / 2.
+    let a = platform_mass_matrix(&robot.platform, &CableState::new(&robot.geometry, &x0));
+    let l_inv = a.cholesky().unwrap().l().try_inverse().unwrap();
+    let symmetric = l_inv * k * l_inv.transpose();
+    let eigenvalues = ((symmetric + symmetric.transpose()) * 0.5)
+        .symmetric_eigen()
+        .eigenvalues;
+    let mut omegas: Vec<f64> = eigenvalues.iter().map(|l| l.sqrt()).collect();
+    omegas.sort_by(f64::total_cmp);
+    let tau = robot.cables.damping[0] / robot.cables.stiffness[0];
+    eprintln!(
+        "locked-winch modes at x0 [Hz]: {:?}; damping ratios {:?}; holding tensions {:?} N",
+        omegas
+            .iter()
+            .map(|w| w / std::f64::consts::TAU)
+            .collect::<Vec<_>>(),
+        omegas.iter().map(|w| w * tau / 2.0).collect::<Vec<_>>(),
+        solution.tensions.as_slice()
+    );
+    assert!(eigenvalues.min() > 0.0, "the start is a stable equilibrium");
     // Without the geometric and gravity terms the match fails: the test sees them.
     let mut elastic_only = Matrix6::zeros();
     for i in 0..CABLES {
@@ -241,7 +270,10 @@ fn a_load_step_settles_where_the_stiffness_says() {
         predicted.as_slice(),
         plant.velocity().amax()
     );
-    assert!(predicted.amax() > 1e-4, "the load moves the platform: {predicted}");
+    assert!(
+        predicted.amax() > 1e-4,
+        "the load moves the platform: {predicted}"
+    );
     // Linear prediction: its error is second order in the displacement.
     assert!(error < 2e-2 * predicted.amax(), "{moved} vs {predicted}");
     assert!(plant.velocity().amax() < 1e-4 * predicted.amax());
@@ -365,7 +397,10 @@ fn without_damping_or_friction_motor_work_is_the_energy_change_plus_the_drum_ter
     assert!((b.work - b.energy_change).abs() <= b.drum_bound + 1e-6);
     // ...and with it the balance closes to the integration error.
     assert!(residual.abs() < 1e-6 * b.gross_work, "{residual}");
-    assert!(residual.abs() < 1e-2 * b.drum.abs(), "the drum term is resolved");
+    assert!(
+        residual.abs() < 1e-2 * b.drum.abs(),
+        "the drum term is resolved"
+    );
 }
 
 #[test]
@@ -405,7 +440,10 @@ fn as_ea_grows_the_elastic_plant_tends_to_the_rigid_one() {
         poses
     };
     let rigid = run(CableModel::Rigid, 1.0);
-    let motion = rigid.iter().map(|p| (p - rigid[0]).amax()).fold(0.0, f64::max);
+    let motion = rigid
+        .iter()
+        .map(|p| (p - rigid[0]).amax())
+        .fold(0.0, f64::max);
     let deviations: Vec<f64> = [10.0, 100.0, 1000.0]
         .iter()
         .map(|&s| {
@@ -445,9 +483,7 @@ fn a_cable_paid_out_goes_slack_and_carries_nothing() {
     }
     assert!(slack_seen, "cable 1 went slack");
     let k = plant.kinematic_outputs();
-    assert!(
-        (k.cable_stretches[0] - (k.cable_lengths[0] - k.unstretched_lengths[0])).abs() < 1e-12
-    );
+    assert!((k.cable_stretches[0] - (k.cable_lengths[0] - k.unstretched_lengths[0])).abs() < 1e-12);
 }
 
 #[test]
@@ -462,8 +498,14 @@ fn bad_cable_parameters_are_refused_by_name() {
     };
     assert_eq!(refused(&|c| c.robot.cables.stiffness[2] = 0.0), "EA[3]");
     assert_eq!(refused(&|c| c.robot.cables.stiffness[0] = -1.0), "EA[1]");
-    assert_eq!(refused(&|c| c.robot.cables.stiffness[7] = f64::NAN), "EA[8]");
-    assert_eq!(refused(&|c| c.robot.cables.damping[4] = -1.0), "cable_damping[5]");
+    assert_eq!(
+        refused(&|c| c.robot.cables.stiffness[7] = f64::NAN),
+        "EA[8]"
+    );
+    assert_eq!(
+        refused(&|c| c.robot.cables.damping[4] = -1.0),
+        "cable_damping[5]"
+    );
     assert_eq!(
         refused(&|c| c.robot.cables.damping[1] = f64::INFINITY),
         "cable_damping[2]"
@@ -488,4 +530,37 @@ fn rigid_winch_angles_follow_the_cables() {
     assert_eq!(k.cable_stretches, CableVector::zeros());
     assert_eq!(k.unstretched_lengths, k.cable_lengths);
     let _: SMatrix<f64, CABLES, 1> = plant.winch_speeds();
+}
+
+/// The stiff cable modes (EA / L0 ~ 1e5 N/m on the platform and the reflected
+/// winch inertias) leave the default error-controlled solvers a few substeps
+/// per millisecond: the figure is printed for docs/benchmarks.md, the bound
+/// asserted is loose.
+#[test]
+fn the_error_controlled_solvers_take_few_substeps_per_millisecond() {
+    for solver in [Solver::Kutta32, Solver::DormandPrince] {
+        let mut config = elastic_config(1e-6);
+        config.solver = solver;
+        let robot = config.robot.clone();
+        let (holding, _) = holding_torques(&robot, &robot.platform, &config.pose_start);
+        let mut plant = Plant::new(config).unwrap();
+        let steps = 2000;
+        let clock = std::time::Instant::now();
+        for k in 0..steps {
+            let t = k as f64 * 1e-3;
+            let torque = holding
+                + CableVector::from_fn(|i, _| {
+                    2.0 * (std::f64::consts::TAU * (0.7 + 0.23 * i as f64) * t).sin()
+                });
+            plant.step(&torque, &Vector6::zeros(), 1e-3).unwrap();
+        }
+        let s = plant.statistics();
+        let per_ms = s.accepted as f64 / steps as f64;
+        eprintln!(
+            "{solver:?}: {per_ms:.2} accepted substeps per ms ({} rejected) over 2 s, {:.1} us per 1 ms step",
+            s.rejected,
+            clock.elapsed().as_secs_f64() * 1e6 / steps as f64
+        );
+        assert!((1.0..=20.0).contains(&per_ms), "{per_ms}");
+    }
 }

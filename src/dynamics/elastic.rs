@@ -108,7 +108,8 @@ pub fn elastic_dynamics(
     let rates = cables.angular_rates(state.velocity);
     let rotated = RotatedInertia::new(platform, cables);
     let bias = rotated.newton_euler(cables, &FrameMotion::at_rest(&rates, &robot.gravity));
-    let rhs = generalised_force(cables, inputs.disturbance) - bias - cables.jacobian.transpose() * t;
+    let rhs =
+        generalised_force(cables, inputs.disturbance) - bias - cables.jacobian.transpose() * t;
     let acceleration = solve_spd(&rotated.mass_matrix_lower(cables), &rhs)
         .ok_or(DynamicsError::InertiaNotPositiveDefinite)?;
     let friction_sign =

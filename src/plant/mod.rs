@@ -1,4 +1,4 @@
-//! The CoGiRo plant: rigid cables, winches with inertia and friction, a
+//! The CoGiRo plant: rigid or elastic cables, winches with inertia and friction, a
 //! payload that can be attached and released, integrated with error control.
 //!
 //! The state is \[x; x_dot\] (12); with elastic cables (`cable_model` = 1)

@@ -40,6 +40,12 @@ pub const PLANT_CASES: &[Case] = &[
     ("g", f64::NAN, &[]),
     ("pose_start[1]", f64::NEG_INFINITY, &[]),
     ("payload_attach_time", f64::NAN, &[]),
+    // Elastic cables: checked whichever cable_model is chosen.
+    ("EA[1]", 0.0, &["> 0"]),
+    ("EA[4]", -1.0, &["> 0"]),
+    ("EA[3]", f64::NAN, &[]),
+    ("cable_damping[2]", -1.0, &[">= 0"]),
+    ("cable_damping[8]", f64::INFINITY, &[]),
 ];
 
 pub const CONTROLLER_CASES: &[Case] = &[
@@ -263,4 +269,40 @@ fn bad_solver_choices_are_refused_with_a_message() {
         assert_eq!(i.set_reals(&[max_step], &[step]), Status::Ok);
         assert!(i.exit_init().is_success(), "{choice}: {:?}", i.messages());
     }
+}
+
+#[test]
+fn bad_cable_models_are_refused_and_the_elastic_one_steps() {
+    let fmu = Fmu::plant();
+    let b = fmu.binding();
+    let cable_model = fmu.vr("cable_model");
+    for choice in [-1, 2] {
+        let i = RawInstance::new(&fmu, &b);
+        assert_eq!(i.setup(0.0), Status::Ok);
+        assert_eq!(i.enter_init(), Status::Ok);
+        assert_eq!(i.set_integers(&[cable_model], &[choice]), Status::Ok);
+        assert_eq!(i.exit_init(), Status::Error, "cable_model {choice}");
+        let msgs = i.messages().join(" | ");
+        assert!(
+            msgs.contains("cable_model") && msgs.contains(&choice.to_string()),
+            "cable_model {choice}: {msgs}"
+        );
+    }
+    // Elastic cables at the start torques: the platform stays put.
+    let i = RawInstance::new(&fmu, &b);
+    assert_eq!(i.setup(0.0), Status::Ok);
+    assert_eq!(i.enter_init(), Status::Ok);
+    assert_eq!(i.set_integers(&[cable_model], &[1]), Status::Ok);
+    assert!(i.exit_init().is_success(), "{:?}", i.messages());
+    let pose: Vec<u32> = (1..=6).map(|k| fmu.vr(&format!("pose[{k}]"))).collect();
+    let before = i.reals(&pose);
+    for k in 0..100 {
+        assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), Status::Ok);
+    }
+    let after = i.reals(&pose);
+    for (a, b) in after.iter().zip(&before) {
+        assert!((a - b).abs() < 1e-6, "{before:?} -> {after:?}");
+    }
+    let stretch = i.reals(&[fmu.vr("cable_stretch[1]")])[0];
+    assert!(stretch > 0.0, "pre-stretched: {stretch}");
 }
