@@ -23,6 +23,7 @@
 //! solve), `forward` (acceleration and tensions from torques), `elastic`
 //! (the same with elastic cables, the winch angles free).
 
+mod catenary;
 mod elastic;
 mod forward;
 mod operational_space;
@@ -38,6 +39,11 @@ use nalgebra::SMatrix;
 
 use crate::preset::{PARAMETERS, PLATFORM_PARAMETERS};
 
+pub use catenary::{
+    cable_point, catenary_3d, mid_span_sag, solve_catenary, span_equations, Catenary3d,
+    CatenaryCable, CatenaryError, CatenarySolution, EndForce, CATENARY_MAX_ITERATIONS,
+    CATENARY_TOLERANCE,
+};
 pub use elastic::{cable_forces, elastic_dynamics, CableForces, ElasticDynamics, WinchState};
 pub use forward::{
     forward_acceleration, forward_dynamics, ForwardDynamics, ForwardModel, Inputs, PlatformState,
