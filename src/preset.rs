@@ -128,6 +128,10 @@ pub enum CableModel {
     /// Axial Kelvin-Voigt springs: the winch angles are states of their own,
     /// r q = L0 the unstretched length out of the drum (`cable_model` = 1).
     Elastic,
+    /// Sagging cables: the elastic cables' winches, each cable a quasi-static
+    /// elastic catenary with its own weight (`cable_model` = 2;
+    /// `dynamics::catenary_3d`).
+    Sagging,
 }
 
 /// The cables' model and their axial elasticity (read by
@@ -140,6 +144,9 @@ pub struct CableParameters {
     pub stiffness: CableVector,
     /// Kelvin-Voigt damping \[N s\]: tension per unit strain rate.
     pub damping: CableVector,
+    /// Mass per unit unstretched length \[kg/m\] (read by
+    /// [`CableModel::Sagging`] only).
+    pub linear_mass: CableVector,
 }
 
 /// Cross-section of the cables \[m^2\] in CASPR's CoGiRo model.
@@ -154,6 +161,10 @@ pub const CABLE_YOUNG_MODULUS: f64 = 100e9;
 /// cable modes (docs/model.md, section 11).
 pub const CABLE_RETARDATION_TIME: f64 = 2e-3;
 
+/// Density \[kg/m^3\] of the default cables: steel, the material whose
+/// Young's modulus [`CABLE_YOUNG_MODULUS`] is (docs/model.md, section 12).
+pub const CABLE_DENSITY: f64 = 7850.0;
+
 /// The default cables: rigid (the paper's model), with the elasticity of a
 /// CoGiRo-like rope ready for `cable_model` = 1.
 pub fn cogiro_cables() -> CableParameters {
@@ -162,15 +173,17 @@ pub fn cogiro_cables() -> CableParameters {
         model: CableModel::Rigid,
         stiffness: CableVector::repeat(stiffness),
         damping: CableVector::repeat(stiffness * CABLE_RETARDATION_TIME),
+        linear_mass: CableVector::repeat(CABLE_SECTION * CABLE_DENSITY),
     }
 }
 
-/// The plant FMU's `cable_model` numbers: 0 = rigid, 1 = elastic; `None`
+/// The plant FMU's `cable_model` numbers: 0 = rigid, 1 = elastic, 2 = sagging; `None`
 /// for any other number.
 pub fn cable_model_from_code(code: i32) -> Option<CableModel> {
     match code {
         0 => Some(CableModel::Rigid),
         1 => Some(CableModel::Elastic),
+        2 => Some(CableModel::Sagging),
         _ => None,
     }
 }
@@ -181,6 +194,7 @@ pub fn cable_model_code(model: CableModel) -> i32 {
     match model {
         CableModel::Rigid => 0,
         CableModel::Elastic => 1,
+        CableModel::Sagging => 2,
     }
 }
 
@@ -440,12 +454,12 @@ mod tests {
 
     #[test]
     fn cable_model_codes_are_inverse() {
-        for code in 0..=1 {
+        for code in 0..=2 {
             let model = cable_model_from_code(code).unwrap();
             assert_eq!(cable_model_code(model), code);
         }
         assert_eq!(cable_model_from_code(-1), None);
-        assert_eq!(cable_model_from_code(2), None);
+        assert_eq!(cable_model_from_code(3), None);
         assert_eq!(cogiro_cables().model, CableModel::Rigid);
     }
 

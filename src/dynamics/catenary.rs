@@ -19,6 +19,7 @@
 //! straight elastic cable. They are solved for (H, V) by Newton's method.
 
 use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
 
 /// Newton stops when both span residuals are below this many metres per metre
 /// of unstretched cable: 1e-12 (a few hundred times the round-off of the span
@@ -44,7 +45,7 @@ pub struct CatenaryCable {
 
 /// The end force (H, V) the platform exerts on the cable at B, in the
 /// cable's vertical plane \[N\].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EndForce {
     /// H: horizontal, along the horizontal direction from A to B \[N\].
     pub horizontal: f64,

@@ -21,7 +21,8 @@
 //! `winch` (winch factors and motion), `regressor` (Phi and chi),
 //! `operational_space` (the model of eq. (26) and A_eq), `spd` (the 6 x 6
 //! solve), `forward` (acceleration and tensions from torques), `elastic`
-//! (the same with elastic cables, the winch angles free).
+//! (the same with elastic cables, the winch angles free), `catenary` (one
+//! sagging cable), `sagging` (the robot with sagging cables).
 
 mod catenary;
 mod elastic;
@@ -29,6 +30,7 @@ mod forward;
 mod operational_space;
 mod platform;
 mod regressor;
+mod sagging;
 mod spd;
 mod winch;
 
@@ -54,6 +56,9 @@ pub use platform::{
     platform_regressor_with,
 };
 pub use regressor::{parameter_vector, regressor, split_parameter_vector};
+pub use sagging::{
+    sagging_dynamics, sagging_forces, CatenaryGuesses, SaggingDynamics, SaggingForces,
+};
 pub use winch::{smooth_sign, WinchFactors, WinchMotion};
 
 /// The 6 x 10 platform regressor Phi_p of eq. (14).
@@ -64,6 +69,14 @@ pub type Regressor = SMatrix<f64, 6, PARAMETERS>;
 /// Errors of the dynamics.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum DynamicsError {
+    /// A sagging cable's catenary was not solved.
+    #[error("cable {cable}: {source}")]
+    Catenary {
+        /// Cable number, 1 to 8.
+        cable: usize,
+        /// Why.
+        source: CatenaryError,
+    },
     /// A_eq is not positive definite (bad inertial parameters or a singular orientation).
     #[error("the equivalent inertia matrix A_eq is not positive definite")]
     InertiaNotPositiveDefinite,

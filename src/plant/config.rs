@@ -97,6 +97,7 @@ impl PlantConfig {
             for (name, v, positive) in [
                 ("EA", c.stiffness[i], true),
                 ("cable_damping", c.damping[i], false),
+                ("cable_linear_mass", c.linear_mass[i], false),
             ] {
                 let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
                 if !ok {

@@ -8,7 +8,8 @@
 //! instants, where the platform's inertial parameters switch.
 //!
 //! The files: `config` (what the plant is built from, and its checks),
-//! `elastic` (the elastic cables' start and step),
+//! `elastic` (the elastic cables' start and step), `sagging` (the sagging
+//! cables' start),
 //! `memo` (what it keeps between calls without being part of its value),
 //! `outputs` (what it shows at one instant), `step` (the integration of one
 //! communication step).
@@ -17,6 +18,7 @@ mod config;
 mod elastic;
 mod memo;
 mod outputs;
+mod sagging;
 mod step;
 
 #[cfg(test)]
@@ -25,7 +27,7 @@ mod tests;
 use nalgebra::{SVector, Vector6};
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::{DynamicsError, WinchFactors};
+use crate::dynamics::{CatenaryGuesses, DynamicsError, WinchFactors};
 use crate::kinematics::PreparedGeometry;
 use crate::ode::{Solver, Statistics};
 use crate::preset::{CableModel, CableVector, InertialParameters};
@@ -70,6 +72,12 @@ pub enum PlantError {
         /// The limit \[s\].
         limit: f64,
     },
+    /// The sagging cables' start equilibrium was not found.
+    #[error("no unstretched cable lengths hold the platform at pose_start with sagging cables (wrench residual {residual:e})")]
+    SaggingStart {
+        /// Generalised force left over \[N, N m\].
+        residual: f64,
+    },
     /// An input is not finite.
     #[error("input {name} = {value} is not finite")]
     NonFiniteInput {
@@ -86,6 +94,7 @@ pub struct PlantSnapshot {
     time: f64,
     state: PlantState,
     winch_state: WinchStateVector,
+    catenary_guesses: CatenaryGuesses,
     step_hint: f64,
     stats: Statistics,
 }
@@ -104,6 +113,10 @@ pub struct Plant {
     /// \[q; q_dot\] with elastic cables; zero and unused with rigid cables,
     /// whose winch angles follow the pose.
     winch_state: WinchStateVector,
+    /// With sagging cables, the catenaries' end forces at the current state:
+    /// the warm start of the next solve (kept with the state so that a
+    /// restored plant continues as the original).
+    catenary_guesses: CatenaryGuesses,
     /// Step the error control proposes next \[s\].
     step_hint: f64,
     stats: Statistics,
@@ -144,15 +157,20 @@ impl Plant {
         state
             .fixed_rows_mut::<6>(6)
             .copy_from(&config.velocity_start);
-        let winch_state = match config.robot.cables.model {
-            CableModel::Rigid => WinchStateVector::zeros(),
-            CableModel::Elastic => elastic::start_winch_state(&config),
+        let (winch_state, catenary_guesses) = match config.robot.cables.model {
+            CableModel::Rigid => (WinchStateVector::zeros(), [None; 8]),
+            CableModel::Elastic => (elastic::start_winch_state(&config), [None; 8]),
+            CableModel::Sagging => {
+                let start = sagging::start(&config)?;
+                (start.winches, start.guesses)
+            }
         };
         Ok(Self {
             config,
             time: 0.0,
             state,
             winch_state,
+            catenary_guesses,
             step_hint: FIRST_STEP,
             stats: Statistics::default(),
             derivative_memo: DerivativeMemo::default(),
@@ -232,6 +250,7 @@ impl Plant {
             time: self.time,
             state: self.state,
             winch_state: self.winch_state,
+            catenary_guesses: self.catenary_guesses,
             step_hint: self.step_hint,
             stats: self.stats,
         }
@@ -242,6 +261,7 @@ impl Plant {
         self.time = snapshot.time;
         self.set_state(snapshot.state);
         self.winch_state = snapshot.winch_state;
+        self.catenary_guesses = snapshot.catenary_guesses;
         self.step_hint = snapshot.step_hint;
         self.stats = snapshot.stats;
     }

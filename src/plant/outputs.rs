@@ -88,6 +88,14 @@ impl Plant {
         torque: &CableVector,
         disturbance: &Vector6<f64>,
     ) -> Result<FeedthroughOutputs, PlantError> {
+        if self.config.robot.cables.model == CableModel::Sagging {
+            let d = self.sagging_now(torque, disturbance)?;
+            return Ok(FeedthroughOutputs {
+                acceleration: d.acceleration,
+                tensions: d.forces.tensions,
+                slack_cables: d.forces.slack_cables,
+            });
+        }
         if self.config.robot.cables.model == CableModel::Elastic {
             let d = self.elastic_now(torque, disturbance)?;
             return Ok(FeedthroughOutputs {
@@ -177,14 +185,14 @@ impl Plant {
                     winch_angles(&cables.lengths, ratio),
                     cable_speeds.component_div(ratio),
                 ),
-                CableModel::Elastic => {
+                CableModel::Elastic | CableModel::Sagging => {
                     let w = winch_state(&self.winch_state);
                     (w.angle, w.speed)
                 }
             };
             let unstretched_lengths = match robot.cables.model {
                 CableModel::Rigid => cables.lengths,
-                CableModel::Elastic => winch_angles.component_mul(ratio),
+                CableModel::Elastic | CableModel::Sagging => winch_angles.component_mul(ratio),
             };
             let outputs = KinematicOutputs {
                 pose,

@@ -71,6 +71,9 @@ impl Plant {
         if self.config.robot.cables.model == CableModel::Elastic {
             return self.step_elastic(torque, disturbance, h);
         }
+        if self.config.robot.cables.model == CableModel::Sagging {
+            return self.step_sagging(torque, disturbance, h);
+        }
         let t_end = self.time + h;
         let mut t = self.time;
         let mut state = self.state;

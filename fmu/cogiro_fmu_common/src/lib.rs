@@ -39,6 +39,7 @@ pub fn units() -> Vec<UnitDefinition> {
         UnitDefinition::new("N.s", u(1, 1, -1, 0)),
         UnitDefinition::new("kg", u(1, 0, 0, 0)),
         UnitDefinition::new("kg.m", u(1, 1, 0, 0)),
+        UnitDefinition::new("kg/m", u(1, -1, 0, 0)),
         UnitDefinition::new("kg.m2", u(1, 2, 0, 0)),
         UnitDefinition::new("m/rad", u(0, 1, 0, -1)),
     ]

@@ -1,4 +1,4 @@
-//! The CoGiRo plant FMU: 8 cables (rigid, or elastic with `cable_model` = 1), winches with inertia and friction,
+//! The CoGiRo plant FMU: 8 cables (rigid, elastic with `cable_model` = 1, sagging with 2), winches with inertia and friction,
 //! a 6-DOF platform and a payload that can be attached and released.
 //!
 //! This crate only declares the variables and steps [`cogiro::plant::Plant`];
@@ -63,7 +63,7 @@ impl PlantParameters {
             ModelError::bad_value(
                 "cable_model",
                 cable_model,
-                "must be 0 (rigid cables) or 1 (elastic cables)",
+                "must be 0 (rigid cables), 1 (elastic cables) or 2 (sagging cables)",
             )
         })?;
         // max_step is checked whichever solver is chosen, so that a bad value
@@ -123,7 +123,7 @@ pub fn start_torques() -> CableVector {
 /// and slack count) depend on besides the robot model: the inputs and the
 /// plant's own parameters, the payload's included (whether it is on the
 /// platform at the start time depends on its schedule).
-const DYNAMICS: [&str; 15] = [
+const DYNAMICS: [&str; 16] = [
     "chi_p",
     "payload_chi_p",
     "payload_enabled",
@@ -139,6 +139,7 @@ const DYNAMICS: [&str; 15] = [
     "cable_model",
     "EA",
     "cable_damping",
+    "cable_linear_mass",
 ];
 
 /// The plant's variables, each declared once, in value-reference order:
@@ -398,7 +399,7 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
     let start = Dep::all(&start_names);
     d.parameter(
         Var::integer("cable_model", Parameter, Fixed)
-            .description("Cable model: 0 = rigid massless cables, the winch angles follow the pose (the paper's model, default); 1 = elastic cables, each an axial Kelvin-Voigt spring (EA, cable_damping) between its winch and the platform, the winch angles states of their own with r q = unstretched length; pre-stretched at the start so that pose_start with the holding torques is an equilibrium"),
+            .description("Cable model: 0 = rigid massless cables, the winch angles follow the pose (the paper's model, default); 1 = elastic cables, each an axial Kelvin-Voigt spring (EA, cable_damping) between its winch and the platform, the winch angles states of their own with r q = unstretched length; pre-stretched at the start so that pose_start with the holding torques is an equilibrium; 2 = sagging cables, the elastic cables' winches with each cable a quasi-static elastic catenary of linear mass cable_linear_mass, started in equilibrium at pose_start with torques that hold the cables' weight too (they differ from the start torques of torque by up to 0.25 N.m, docs/model.md section 12)"),
         Access::integer(|p: &mut PlantParameters| &mut p.cable_model),
     );
     d.parameter(
@@ -433,6 +434,26 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
             "Unstretched cable length out of the drum, r winch_angle (cable_length with rigid cables)",
         ),
         Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().unstretched_lengths.as_slice()),
+        &start,
+    );
+    // Sagging cables (issue 18), declared last for the same reason.
+    d.parameter(
+        Var::real("cable_linear_mass", Parameter, Fixed)
+            .unit("kg/m")
+            .min(0.0)
+            .description("Mass of the cable per unit unstretched length (cable_model = 2); default: steel, 7850 kg/m3 x CASPR's CoGiRo section 8.2051e-6 m2")
+            .array(CABLES),
+        Access::reals(|p: &mut PlantParameters| p.config.robot.cables.linear_mass.as_mut_slice()),
+    );
+    d.emitted(
+        output(
+            "cable_sag",
+            "m",
+            "Vertical distance from the chord down to the cable at mid-span (cable_model = 2; 0 otherwise)",
+        ),
+        Emit::computed(|m: &PlantFmu, out: &mut [f64]| {
+            out.copy_from_slice(m.plant.cable_sags().as_slice())
+        }),
         &start,
     );
     d.finish()
@@ -506,6 +527,9 @@ impl PlantFmu {
                         out.tensions.min()
                     ),
                     CableModel::Elastic => "went slack (elastic cables: no tension)".into(),
+                    CableModel::Sagging => {
+                        "went slack (sagging cables: no tension, or hanging below both ends)".into()
+                    }
                 };
                 log.warning(&format!(
                     "t = {t}: {} cable(s) {what}; \
