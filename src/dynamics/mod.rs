@@ -21,13 +21,16 @@
 //! `winch` (winch factors and motion), `regressor` (Phi and chi),
 //! `operational_space` (the model of eq. (26) and A_eq), `spd` (the 6 x 6
 //! solve), `forward` (acceleration and tensions from torques), `elastic`
-//! (the same with elastic cables, the winch angles free).
+//! (the same with elastic cables, the winch angles free), `catenary` (one
+//! sagging cable), `sagging` (the robot with sagging cables).
 
+mod catenary;
 mod elastic;
 mod forward;
 mod operational_space;
 mod platform;
 mod regressor;
+mod sagging;
 mod spd;
 mod winch;
 
@@ -38,6 +41,11 @@ use nalgebra::SMatrix;
 
 use crate::preset::{PARAMETERS, PLATFORM_PARAMETERS};
 
+pub use catenary::{
+    cable_point, catenary_3d, mid_span_sag, solve_catenary, span_equations, Catenary3d,
+    CatenaryCable, CatenaryError, CatenarySolution, EndForce, CATENARY_MAX_ITERATIONS,
+    CATENARY_TOLERANCE,
+};
 pub use elastic::{cable_forces, elastic_dynamics, CableForces, ElasticDynamics, WinchState};
 pub use forward::{
     forward_acceleration, forward_dynamics, ForwardDynamics, ForwardModel, Inputs, PlatformState,
@@ -48,6 +56,9 @@ pub use platform::{
     platform_regressor_with,
 };
 pub use regressor::{parameter_vector, regressor, split_parameter_vector};
+pub use sagging::{
+    sagging_dynamics, sagging_forces, CatenaryGuesses, SaggingDynamics, SaggingForces,
+};
 pub use winch::{WinchFactors, WinchMotion};
 
 /// The 6 x 10 platform regressor Phi_p of eq. (14).
@@ -58,6 +69,14 @@ pub type Regressor = SMatrix<f64, 6, PARAMETERS>;
 /// Errors of the dynamics.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum DynamicsError {
+    /// A sagging cable's catenary was not solved.
+    #[error("cable {cable}: {source}")]
+    Catenary {
+        /// Cable number, 1 to 8.
+        cable: usize,
+        /// Why.
+        source: CatenaryError,
+    },
     /// A_eq is not positive definite (bad inertial parameters or a singular orientation).
     #[error("the equivalent inertia matrix A_eq is not positive definite")]
     InertiaNotPositiveDefinite,
