@@ -105,9 +105,9 @@ impl PlantConfig {
                         name: format!("{name}[{}]", i + 1),
                         value: v,
                         reason: if positive {
-                            "must be finite and > 0"
+                            "must be finite and > 0".into()
                         } else {
-                            "must be finite and >= 0"
+                            "must be finite and >= 0".into()
                         },
                     }
                     .into());
