@@ -17,6 +17,7 @@ use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{platform_regressor_with, WinchFactors, WinchMotion};
+use crate::feedback::FeedbackConfig;
 use crate::kinematics::{orientation_margin, CableState, PreparedGeometry};
 use crate::preset::{
     CableVector, ControllerGains, ParameterVector, RobotParameters, TrajectorySpec, CABLES,
@@ -42,6 +43,9 @@ pub struct ControllerConfig {
     pub chi_hat_start: ParameterVector,
     /// The reference trajectory.
     pub trajectory: TrajectorySpec,
+    /// What the pose and rate come from: the inputs or the winch encoders
+    /// (read by the controller FMU, see [`crate::feedback`]).
+    pub feedback: FeedbackConfig,
 }
 
 /// A configuration value out of its range.
@@ -218,6 +222,7 @@ impl AdaptiveNtsm {
             return Err(invalid("t_max", limits.max, "must be finite and > t_min"));
         }
         validate_shared_parameters(&config.model)?;
+        config.feedback.validate()?;
         validate_trajectory(&config.trajectory, &config.model)?;
         let trajectory = Trajectory::new(&config.trajectory)?;
         let chi_hat = config.chi_hat_start;
@@ -235,6 +240,11 @@ impl AdaptiveNtsm {
     /// The configuration.
     pub fn config(&self) -> &ControllerConfig {
         &self.config
+    }
+
+    /// The geometry prepared for the per-pose computations.
+    pub fn geometry(&self) -> &PreparedGeometry {
+        &self.geometry
     }
 
     /// The reference trajectory.
@@ -504,6 +514,7 @@ mod tests {
             gains: cogiro_paper_gains(),
             chi_hat_start: parameter_vector(&robot.platform, &robot.winches),
             trajectory: cogiro_trajectory(),
+            feedback: crate::preset::controller_config().feedback,
         })
         .unwrap();
         let expected = FrameBounds::new(&robot.geometry);

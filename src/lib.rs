@@ -10,6 +10,7 @@ pub mod closed_loop;
 pub mod control;
 pub mod dynamics;
 pub mod elementary;
+pub mod feedback;
 pub mod kinematics;
 pub mod ode;
 pub mod plant;

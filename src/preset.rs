@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::ControllerConfig;
 use crate::dynamics::parameter_vector;
+use crate::feedback::{FeedbackConfig, FeedbackSource};
 use crate::ode::Solver;
 use crate::ode::Tolerance;
 use crate::plant::{PayloadSchedule, PlantConfig};
@@ -342,9 +343,16 @@ pub fn plant_config() -> PlantConfig {
     }
 }
 
+/// The controller's default model of the cables' axial stiffness EA \[N\]
+/// for its stretch compensation: CASPR's CoGiRo cable section,
+/// 8.2051e-6 m^2, at a Young's modulus of 100 GPa (inside CASPR's 17 to
+/// 120 GPa; see docs/model.md).
+pub const CONTROLLER_CABLE_STIFFNESS: f64 = 8.2051e-6 * 100e9;
+
 /// Every default of the controller: the robot model of Tables 1 and 3,
 /// Table 6's gains, the estimate at [`ESTIMATE_START_FACTOR`] times the true
-/// no-load parameters, the trajectory of Tables 4 and 5.
+/// no-load parameters, the trajectory of Tables 4 and 5, fed back the pose
+/// inputs (no encoders).
 pub fn controller_config() -> ControllerConfig {
     let model = cogiro_robot();
     ControllerConfig {
@@ -352,6 +360,11 @@ pub fn controller_config() -> ControllerConfig {
         model,
         gains: cogiro_paper_gains(),
         trajectory: cogiro_trajectory(),
+        feedback: FeedbackConfig {
+            source: FeedbackSource::Pose,
+            stretch_compensation: false,
+            stiffness: CableVector::repeat(CONTROLLER_CABLE_STIFFNESS),
+        },
     }
 }
 

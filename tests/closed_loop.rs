@@ -50,6 +50,7 @@ fn controller_config(chi_hat_start: ParameterVector) -> ControllerConfig {
         gains: cogiro_paper_gains(),
         chi_hat_start,
         trajectory: hold_x0(),
+        feedback: cogiro::preset::controller_config().feedback,
     }
 }
 

@@ -1,0 +1,207 @@
+//! What the controller measures the platform by: its pose and rate as
+//! given (a motion-capture system, or the plant's own state), or the winch
+//! encoders through forward kinematics.
+//!
+//! From the encoders, with the project's convention r_i q_i = L0_i (the
+//! unstretched cable length out of the drum; the cable length itself for
+//! rigid cables):
+//! - the cable lengths are l = r q, or with stretch compensation
+//!   l = r q (1 + t / EA) from the controller's own cable model EA and the
+//!   tension t it commanded over the last step;
+//! - the pose is the forward kinematics of l
+//!   ([`crate::robot::forward_kinematics`]), warm-started from the pose of
+//!   the last accepted step;
+//! - the rate is the least-squares solution of L_dot = J x_dot, with
+//!   L_dot = r q_dot (times the same 1 + t / EA when compensating; the rate
+//!   of the tension is left out).
+//!
+//! On rigid cables the compensation is a bias: it lengthens every cable by
+//! its commanded strain t / EA (about 1e-3 for CoGiRo's ropes at 1 kN) that
+//! the rigid cable does not have.
+
+use nalgebra::Vector6;
+use serde::{Deserialize, Serialize};
+
+use crate::kinematics::PreparedGeometry;
+use crate::preset::{CableVector, InertialParameters, RobotParameters, PLATFORM_PARAMETERS};
+use crate::robot::{
+    forward_kinematics, holding_torques, pose_rate, ForwardKinematicsError, InvalidParameter,
+};
+
+/// Where the pose and rate the control law uses come from (the controller
+/// FMU's `feedback` parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FeedbackSource {
+    /// The pose and rate inputs (`feedback` = 0).
+    Pose,
+    /// The winch angles and speeds through forward kinematics (`feedback` = 1).
+    Encoders,
+}
+
+/// The `feedback` number of a source: 0 pose, 1 encoders.
+pub fn feedback_code(source: FeedbackSource) -> i32 {
+    match source {
+        FeedbackSource::Pose => 0,
+        FeedbackSource::Encoders => 1,
+    }
+}
+
+/// The source of a `feedback` number, `None` for any other number.
+pub fn feedback_from_code(code: i32) -> Option<FeedbackSource> {
+    match code {
+        0 => Some(FeedbackSource::Pose),
+        1 => Some(FeedbackSource::Encoders),
+        _ => None,
+    }
+}
+
+/// How the controller measures the platform.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FeedbackConfig {
+    /// Pose inputs or encoders.
+    pub source: FeedbackSource,
+    /// With encoders: lengthen each cable by the stretch its commanded
+    /// tension implies, l = L0 (1 + t / EA).
+    pub stretch_compensation: bool,
+    /// The controller's model of the cables' axial stiffness EA \[N\]
+    /// (read only with `stretch_compensation`).
+    pub stiffness: CableVector,
+}
+
+impl FeedbackConfig {
+    /// Checks EA (finite and > 0, whether used or not, so that a bad value
+    /// does not lie in wait for a later switch).
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        for (i, &ea) in self.stiffness.iter().enumerate() {
+            if !(ea.is_finite() && ea > 0.0) {
+                return Err(InvalidParameter::new(
+                    format!("EA[{}]", i + 1),
+                    ea,
+                    "must be finite and > 0",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The stretched lengths l = L0 (1 + t / EA) \[m\] of cables of unstretched
+/// length `unstretched` L0 \[m\] under tensions `tension` t \[N\] with axial
+/// stiffness `stiffness` EA \[N\]: a linear elastic cable's strain is t / EA.
+pub fn compensate_stretch(
+    unstretched: &CableVector,
+    tension: &CableVector,
+    stiffness: &CableVector,
+) -> CableVector {
+    CableVector::from_fn(|i, _| unstretched[i] * (1.0 + tension[i] / stiffness[i]))
+}
+
+/// The pose and rate from one encoder reading.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Estimate {
+    /// x \[m, rad\].
+    pub pose: Vector6<f64>,
+    /// x_dot \[m/s, rad/s\].
+    pub velocity: Vector6<f64>,
+    /// Largest |l_i(x) - l_i| \[m\] of the forward kinematics.
+    pub residual: f64,
+    /// Iterations of the forward kinematics.
+    pub iterations: u32,
+}
+
+/// The encoder feedback of one controller: what it keeps from step to step
+/// (the warm start of the forward kinematics and, for the compensation,
+/// the tension in force).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EncoderFeedback {
+    /// Transmission ratios r \[m/rad\].
+    ratio: CableVector,
+    /// EA \[N\] when compensating the stretch.
+    compensation: Option<CableVector>,
+    /// The pose of the last accepted step: the start of the next forward
+    /// kinematics \[m, rad\].
+    previous_pose: Vector6<f64>,
+    /// The tension command held over the step that ends at the next
+    /// reading \[N\].
+    tension: CableVector,
+}
+
+impl EncoderFeedback {
+    /// Starts at `start_pose` \[m, rad\] (the trajectory's first pose), with
+    /// the tensions that hold the platform of the estimate `platform` at
+    /// rest there: what the cables carry before the first command.
+    pub fn new(
+        config: &FeedbackConfig,
+        model: &RobotParameters,
+        platform: &InertialParameters,
+        start_pose: &Vector6<f64>,
+    ) -> Self {
+        let (_, holding) = holding_torques(model, platform, start_pose);
+        Self {
+            ratio: model.winches.ratio,
+            compensation: config.stretch_compensation.then_some(config.stiffness),
+            previous_pose: *start_pose,
+            tension: holding.tensions,
+        }
+    }
+
+    /// The platform part chi_p of a full parameter vector.
+    pub fn platform_of(chi: &crate::preset::ParameterVector) -> InertialParameters {
+        InertialParameters(chi.fixed_rows::<PLATFORM_PARAMETERS>(0).into_owned())
+    }
+
+    /// The pose of the last accepted step \[m, rad\].
+    pub fn previous_pose(&self) -> &Vector6<f64> {
+        &self.previous_pose
+    }
+
+    /// The cable lengths and speeds \[m, m/s\] the winch angles `angle`
+    /// \[rad\] and speeds `speed` \[rad/s\] give.
+    pub fn cable_lengths(
+        &self,
+        angle: &CableVector,
+        speed: &CableVector,
+    ) -> (CableVector, CableVector) {
+        let unstretched = angle.component_mul(&self.ratio);
+        let unstretched_rate = speed.component_mul(&self.ratio);
+        match &self.compensation {
+            None => (unstretched, unstretched_rate),
+            Some(stiffness) => (
+                compensate_stretch(&unstretched, &self.tension, stiffness),
+                compensate_stretch(&unstretched_rate, &self.tension, stiffness),
+            ),
+        }
+    }
+
+    /// The pose and rate from the winch angles `angle` \[rad\] and speeds
+    /// `speed` \[rad/s\], in the frame of `geometry`. Changes nothing: the
+    /// next warm start is set by [`EncoderFeedback::accept`].
+    pub fn estimate(
+        &self,
+        geometry: &PreparedGeometry,
+        angle: &CableVector,
+        speed: &CableVector,
+    ) -> Result<Estimate, ForwardKinematicsError> {
+        let (lengths, speeds) = self.cable_lengths(angle, speed);
+        let solution = forward_kinematics(geometry, &lengths, &self.previous_pose)?;
+        let velocity = pose_rate(&solution.cables, &speeds).ok_or(
+            ForwardKinematicsError::OutsideWorkspace {
+                coordinate: 4,
+                value: solution.pose[4],
+            },
+        )?;
+        Ok(Estimate {
+            pose: solution.pose,
+            velocity,
+            residual: solution.residual,
+            iterations: solution.iterations,
+        })
+    }
+
+    /// After a step: `estimate` is the start of the next forward kinematics,
+    /// `tension_command` \[N\] the tension the cables carry at its end.
+    pub fn accept(&mut self, estimate: &Estimate, tension_command: &CableVector) {
+        self.previous_pose = estimate.pose;
+        self.tension = *tension_command;
+    }
+}

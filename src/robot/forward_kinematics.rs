@@ -1,0 +1,233 @@
+//! Forward kinematics: the pose from the eight cable lengths (8 equations,
+//! 6 unknowns), and the pose rate from the cable speeds.
+//!
+//! The pose is the least-squares solution of l(x) = l_measured, found by
+//! Levenberg-Marquardt from a starting pose (the previous pose when
+//! tracking: a warm start converges in two or three iterations). The rate
+//! solves L_dot = J x_dot in the least-squares sense with the Jacobian J of
+//! eq. (8) at that pose. Both are pure and allocate nothing (fixed-size
+//! matrices). Tested in `tests/forward_kinematics.rs`.
+
+use nalgebra::{Matrix6, Vector6};
+
+use super::MIN_ORIENTATION_MARGIN;
+use crate::kinematics::{orientation_margin, CableState, PreparedGeometry};
+use crate::preset::{CableVector, CABLES};
+
+/// Most iterations (accepted or rejected steps) the solver takes.
+pub const MAX_ITERATIONS: u32 = 40;
+
+/// The solver stops when its step is below this in every coordinate
+/// \[m, rad\]. For consistent lengths the error left is then far smaller
+/// (Gauss-Newton converges quadratically): about the round-off of the
+/// lengths, 1e-14 m on CoGiRo's 5-15 m cables.
+pub const STEP_TOLERANCE: f64 = 1e-11;
+
+/// Largest |l_i(x) - l_i| \[m\] the solution may leave: lengths that no pose
+/// fits within it are refused as inconsistent. 0.1 m is far beyond what a
+/// taut CoGiRo cable stretches (a strain of 1e-3 on 15 m is 15 mm) or what
+/// the rigid-cable model leaves, and far below a wrong cable or a wrong
+/// geometry.
+pub const RESIDUAL_LIMIT: f64 = 0.1;
+
+/// Levenberg-Marquardt damping \[1\] above which the solver gives up: the
+/// step has shrunk to a gradient step that reduces nothing.
+const MAX_DAMPING: f64 = 1e12;
+
+/// Why no pose was found.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum ForwardKinematicsError {
+    /// A cable length is not finite or not positive.
+    #[error("cable length {} = {value} m is not finite and positive", cable + 1)]
+    InvalidLength {
+        /// Cable (0-based).
+        cable: usize,
+        /// Its length \[m\].
+        value: f64,
+    },
+    /// The iterations ran out before the step fell below [`STEP_TOLERANCE`].
+    #[error("no convergence in {MAX_ITERATIONS} iterations (last step {step:.3e}, largest length residual {residual:.3e} m)")]
+    NoConvergence {
+        /// Largest component of the last step \[m, rad\].
+        step: f64,
+        /// Largest |l_i(x) - l_i| at the last pose \[m\].
+        residual: f64,
+    },
+    /// The pose found puts a cable attach point outside the frame, or is
+    /// too close to the Euler-angle singularity.
+    #[error("the pose found is outside the workspace (pose[{}] = {value})", coordinate + 1)]
+    OutsideWorkspace {
+        /// The coordinate at fault (0-based: 0..3 position, 4 the pitch).
+        coordinate: usize,
+        /// Its value \[m or rad\].
+        value: f64,
+    },
+    /// No pose fits the lengths within [`RESIDUAL_LIMIT`].
+    #[error("no pose fits the cable lengths: largest residual {residual:.3e} m > {RESIDUAL_LIMIT} m (cable {})", cable + 1)]
+    Inconsistent {
+        /// Largest |l_i(x) - l_i| at the least-squares pose \[m\].
+        residual: f64,
+        /// The cable with that residual (0-based).
+        cable: usize,
+    },
+}
+
+/// The pose that fits the lengths, and how well.
+#[derive(Clone, Debug)]
+pub struct ForwardSolution {
+    /// x \[m, rad\].
+    pub pose: Vector6<f64>,
+    /// The cables at `pose` (their Jacobian gives the rate).
+    pub cables: CableState,
+    /// Largest |l_i(x) - l_i| \[m\]: round-off for consistent lengths; the
+    /// part of the cables' stretch or of a sensor error that no pose explains.
+    pub residual: f64,
+    /// Iterations taken (accepted and rejected steps).
+    pub iterations: u32,
+}
+
+/// Residuals l(x) - l and their sum of squares.
+fn residuals(cables: &CableState, lengths: &CableVector) -> (CableVector, f64) {
+    let r = cables.lengths - lengths;
+    (r, r.norm_squared())
+}
+
+/// A pose the cable model can be evaluated at: finite and away from the
+/// Euler-angle singularity.
+fn admissible(pose: &Vector6<f64>) -> bool {
+    pose.iter().all(|v| v.is_finite()) && orientation_margin(pose) >= MIN_ORIENTATION_MARGIN
+}
+
+/// The pose whose cable lengths are `lengths` \[m\] (least squares), by
+/// Levenberg-Marquardt from `start` \[m, rad\].
+///
+/// Each iteration solves (J^T J + mu diag(J^T J)) dx = -J^T r for the
+/// residuals r = l(x) - l; a step that lowers |r|^2 is taken and mu divided
+/// by 10 (mu = 0 is Gauss-Newton, where it starts), one that does not is
+/// refused and mu raised. It stops when the step is below
+/// [`STEP_TOLERANCE`] in every coordinate, and then checks the pose: inside
+/// the frame (as [`crate::robot::outside_workspace`]) and the residual below
+/// [`RESIDUAL_LIMIT`].
+pub fn forward_kinematics(
+    geometry: &PreparedGeometry,
+    lengths: &CableVector,
+    start: &Vector6<f64>,
+) -> Result<ForwardSolution, ForwardKinematicsError> {
+    if let Some(cable) = (0..CABLES).find(|&i| !(lengths[i].is_finite() && lengths[i] > 0.0)) {
+        return Err(ForwardKinematicsError::InvalidLength {
+            cable,
+            value: lengths[cable],
+        });
+    }
+    if !admissible(start) {
+        return Err(outside(start));
+    }
+    let mut pose = *start;
+    let mut cables = CableState::from_prepared(geometry, &pose);
+    let (mut r, mut cost) = residuals(&cables, lengths);
+    let mut damping = 0.0;
+    let mut step = f64::INFINITY;
+    for iteration in 1..=MAX_ITERATIONS {
+        let j = &cables.jacobian;
+        let normal: Matrix6<f64> = j.tr_mul(j);
+        let gradient = j.tr_mul(&r);
+        let mut system = normal;
+        for k in 0..6 {
+            system[(k, k)] += damping * normal[(k, k)];
+        }
+        let Some(factor) = system.cholesky() else {
+            // J rank-deficient at this pose: damp and try again.
+            damping = (damping * 10.0).max(1e-6);
+            if damping > MAX_DAMPING {
+                break;
+            }
+            continue;
+        };
+        let dx = -factor.solve(&gradient);
+        step = dx.amax();
+        let trial = pose + dx;
+        let accepted = admissible(&trial).then(|| {
+            let trial_cables = CableState::from_prepared(geometry, &trial);
+            let (trial_r, trial_cost) = residuals(&trial_cables, lengths);
+            (trial_cables, trial_r, trial_cost)
+        });
+        match accepted {
+            Some((trial_cables, trial_r, trial_cost)) if trial_cost <= cost => {
+                pose = trial;
+                cables = trial_cables;
+                r = trial_r;
+                cost = trial_cost;
+                damping = if damping < 1e-9 { 0.0 } else { damping / 10.0 };
+            }
+            // Refused: a step that small is lost in the round-off of |r|^2,
+            // the pose is as good as it gets.
+            _ if step < STEP_TOLERANCE => {}
+            _ => {
+                damping = (damping * 10.0).max(1e-6);
+                if damping > MAX_DAMPING {
+                    break;
+                }
+                continue;
+            }
+        }
+        if step < STEP_TOLERANCE {
+            return check(geometry, pose, cables, &r, iteration);
+        }
+    }
+    Err(ForwardKinematicsError::NoConvergence {
+        step,
+        residual: r.amax(),
+    })
+}
+
+/// The workspace error of a pose the model cannot be evaluated at.
+fn outside(pose: &Vector6<f64>) -> ForwardKinematicsError {
+    let coordinate = (0..6).find(|&k| !pose[k].is_finite()).unwrap_or(4);
+    ForwardKinematicsError::OutsideWorkspace {
+        coordinate,
+        value: pose[coordinate],
+    }
+}
+
+/// The converged pose, checked: inside the frame, residual within the limit.
+fn check(
+    geometry: &PreparedGeometry,
+    pose: Vector6<f64>,
+    cables: CableState,
+    r: &CableVector,
+    iterations: u32,
+) -> Result<ForwardSolution, ForwardKinematicsError> {
+    let position = pose.fixed_rows::<3>(0).into_owned();
+    if let Some(coordinate) = geometry
+        .frame
+        .attach_point_outside(&position, &cables.lever_arms)
+    {
+        return Err(ForwardKinematicsError::OutsideWorkspace {
+            coordinate,
+            value: pose[coordinate],
+        });
+    }
+    let cable = r.iamax();
+    let residual = r[cable].abs();
+    if !(residual <= RESIDUAL_LIMIT) {
+        return Err(ForwardKinematicsError::Inconsistent { residual, cable });
+    }
+    Ok(ForwardSolution {
+        pose,
+        cables,
+        residual,
+        iterations,
+    })
+}
+
+/// The pose rate x_dot \[m/s, rad/s\] that best explains the cable speeds
+/// `cable_speeds` L_dot \[m/s\] at `cables`: the least-squares solution of
+/// L_dot = J x_dot, (J^T J) x_dot = J^T L_dot. `None` when J is rank
+/// deficient (a singular pose).
+pub fn pose_rate(cables: &CableState, cable_speeds: &CableVector) -> Option<Vector6<f64>> {
+    let j = &cables.jacobian;
+    let normal: Matrix6<f64> = j.tr_mul(j);
+    normal
+        .cholesky()
+        .map(|factor| factor.solve(&j.tr_mul(cable_speeds)))
+}
