@@ -450,7 +450,9 @@ class ClosedLoop:
         self.members = [self.plant, self.controller]
         # level 0: no direct feedthrough (state at t_k); level 1: feedthrough
         self.levels = [
-            _Link(self.plant, self.controller, [("pose", "pose"), ("velocity", "velocity")]),
+            _Link(self.plant, self.controller, [("pose", "pose"), ("velocity", "velocity"),
+                                                ("winch_angle", "winch_angle"),
+                                                ("winch_speed", "winch_speed")]),
             _Link(self.controller, self.plant, [("torque", "torque")]),
         ]
 

@@ -4,8 +4,10 @@
 Contents of ``build/ssp/cogiro.ssp`` (a zip)::
 
     SystemStructure.ssd            system "CoGiRo": components plant and controller,
-                                   their connectors, the 20 connections
+                                   their connectors, the 36 connections
                                    plant.pose/velocity -> controller.pose/velocity,
+                                   plant.winch_angle/winch_speed -> the same of
+                                   the controller (its encoder feedback),
                                    controller.torque -> plant.torque
     resources/cogiro_plant.fmu
     resources/cogiro_controller.fmu
@@ -56,6 +58,8 @@ OMS_ANNOTATION = "org.openmodelica"
 OMS_MASTER = "oms-ma"
 CONNECTIONS = [("plant", "pose", "controller", "pose"),
                ("plant", "velocity", "controller", "velocity"),
+               ("plant", "winch_angle", "controller", "winch_angle"),
+               ("plant", "winch_speed", "controller", "winch_speed"),
                ("controller", "torque", "plant", "torque")]
 
 
@@ -158,7 +162,7 @@ def ssd_text(plant_md, controller_md, ssv_resource, stop, step, tolerance=1e-6):
     xmlns:oms="{OMS}"
     version="1.0" name="CoGiRo" generationTool="scripts/make_ssp.py"
     description="CoGiRo cable-driven parallel robot: plant FMU and adaptive NTSM controller FMU in closed loop">
-  <ssd:System name="CoGiRo" description="The controller reads the platform pose and velocity, the plant receives the motor torques">
+  <ssd:System name="CoGiRo" description="The controller reads the platform pose and velocity (or the winch encoders), the plant receives the motor torques">
     <ssd:Elements>
       <ssd:Component name="plant" type="application/x-fmu-sharedlibrary" source="resources/cogiro_plant.fmu">
         <ssd:Connectors>

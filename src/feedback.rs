@@ -58,8 +58,10 @@ pub fn feedback_from_code(code: i32) -> Option<FeedbackSource> {
 /// How the controller measures the platform.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FeedbackConfig {
-    /// Pose inputs or encoders.
-    pub source: FeedbackSource,
+    /// Pose inputs or encoders, by the number of the controller FMU's
+    /// `feedback` parameter ([`feedback_code`]; checked by
+    /// [`FeedbackConfig::validate`], read by [`FeedbackConfig::source`]).
+    pub code: i32,
     /// With encoders: lengthen each cable by the stretch its commanded
     /// tension implies, l = L0 (1 + t / EA).
     pub stretch_compensation: bool,
@@ -69,9 +71,22 @@ pub struct FeedbackConfig {
 }
 
 impl FeedbackConfig {
-    /// Checks EA (finite and > 0, whether used or not, so that a bad value
-    /// does not lie in wait for a later switch).
+    /// The feedback source; the pose inputs for a code
+    /// [`FeedbackConfig::validate`] refuses.
+    pub fn source(&self) -> FeedbackSource {
+        feedback_from_code(self.code).unwrap_or(FeedbackSource::Pose)
+    }
+
+    /// Checks the code and EA (finite and > 0, whether used or not, so that
+    /// a bad value does not lie in wait for a later switch).
     pub fn validate(&self) -> Result<(), InvalidParameter> {
+        if feedback_from_code(self.code).is_none() {
+            return Err(InvalidParameter::new(
+                "feedback",
+                f64::from(self.code),
+                "must be 0 (the pose and velocity inputs) or 1 (the winch encoders)",
+            ));
+        }
         for (i, &ea) in self.stiffness.iter().enumerate() {
             if !(ea.is_finite() && ea > 0.0) {
                 return Err(InvalidParameter::new(

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::ControllerConfig;
 use crate::dynamics::parameter_vector;
-use crate::feedback::{FeedbackConfig, FeedbackSource};
+use crate::feedback::{feedback_code, FeedbackConfig, FeedbackSource};
 use crate::ode::Solver;
 use crate::ode::Tolerance;
 use crate::plant::{PayloadSchedule, PlantConfig};
@@ -361,7 +361,7 @@ pub fn controller_config() -> ControllerConfig {
         gains: cogiro_paper_gains(),
         trajectory: cogiro_trajectory(),
         feedback: FeedbackConfig {
-            source: FeedbackSource::Pose,
+            code: feedback_code(FeedbackSource::Pose),
             stretch_compensation: false,
             stiffness: CableVector::repeat(CONTROLLER_CABLE_STIFFNESS),
         },

@@ -3,7 +3,9 @@
 //! directly), finite differences of l along a motion, and the linear elastic
 //! stretch t / EA of a cable.
 
-use cogiro::feedback::{compensate_stretch, EncoderFeedback, FeedbackConfig, FeedbackSource};
+use cogiro::feedback::{
+    compensate_stretch, feedback_code, EncoderFeedback, FeedbackConfig, FeedbackSource,
+};
 use cogiro::kinematics::{rotation, CableState, PreparedGeometry};
 use cogiro::preset::{
     cogiro_geometry, cogiro_robot, cogiro_trajectory, CableVector, CONTROLLER_CABLE_STIFFNESS,
@@ -158,7 +160,7 @@ fn impossible_lengths_fail_clearly() {
 
 fn encoder_config(stretch_compensation: bool) -> FeedbackConfig {
     FeedbackConfig {
-        source: FeedbackSource::Encoders,
+        code: feedback_code(FeedbackSource::Encoders),
         stretch_compensation,
         stiffness: CableVector::repeat(CONTROLLER_CABLE_STIFFNESS),
     }

@@ -11,7 +11,7 @@ fn default_loop_half_second_at_1ms() {
     sys.add_fmu("plant", &plant).unwrap();
     sys.add_fmu("controller", &controller).unwrap();
     sys.add_connections(&cogiro::connections()).unwrap();
-    assert_eq!(sys.connections().len(), 20);
+    assert_eq!(sys.connections().len(), 36);
     let levels = sys.exchange_levels().unwrap();
     assert!(
         levels[0].iter().all(|c| c.from.instance == "plant"),

@@ -19,9 +19,13 @@ fn cogiro_vars() -> BTreeMap<String, Vec<String>> {
     plant.extend(names("velocity", 6));
     plant.extend(names("torque", 8));
     plant.extend(names("tension", 8));
+    plant.extend(names("winch_angle", 8));
+    plant.extend(names("winch_speed", 8));
     plant.push("slack_cables".into());
     let mut ctrl = names("pose", 6);
     ctrl.extend(names("velocity", 6));
+    ctrl.extend(names("winch_angle", 8));
+    ctrl.extend(names("winch_speed", 8));
     ctrl.extend(names("torque", 8));
     ctrl.extend(names("chi_hat", 34));
     BTreeMap::from([("plant".to_owned(), plant), ("controller".to_owned(), ctrl)])
@@ -57,15 +61,19 @@ fn connection_parse_errors_have_line_numbers() {
 }
 
 #[test]
-fn builtin_cogiro_loop_expands_to_20_connections() {
+fn builtin_cogiro_loop_expands_to_36_connections() {
     let c = expand_connections(&cogiro::connections(), &cogiro_vars()).unwrap();
-    assert_eq!(c.len(), 6 + 6 + 8);
+    assert_eq!(c.len(), 6 + 6 + 8 + 8 + 8);
     assert_eq!(c[0].to_string(), "plant.pose[1] -> controller.pose[1]");
     assert_eq!(
         c[11].to_string(),
         "plant.velocity[6] -> controller.velocity[6]"
     );
-    assert_eq!(c[19].to_string(), "controller.torque[8] -> plant.torque[8]");
+    assert_eq!(
+        c[27].to_string(),
+        "plant.winch_speed[8] -> controller.winch_speed[8]"
+    );
+    assert_eq!(c[35].to_string(), "controller.torque[8] -> plant.torque[8]");
 }
 
 #[test]

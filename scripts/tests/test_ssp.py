@@ -17,7 +17,7 @@ def test_ssp_contents_and_fmpy_reader(fmus, tmp_path):
     assert [e.name for e in ssd.system.elements] == ["plant", "controller"]
     conns = {(c.startElement, c.startConnector, c.endElement, c.endConnector)
              for c in ssd.system.connections}
-    assert len(conns) == 20
+    assert len(conns) == 36
     assert ("plant", "pose[1]", "controller", "pose[1]") in conns
     assert ("controller", "torque[8]", "plant", "torque[8]") in conns
     params = ssd.system.elements[1].parameterBindings[0].parameterValues[0].parameters
@@ -62,7 +62,7 @@ def test_ssp_pyssp_standard_validates(fmus, tmp_path):
     with SSP(p, mode="r") as ssp:
         ssd = ssp.system_structure
         ssd.__check_compliance__()
-        assert len(ssd.connections()) == 20
+        assert len(ssd.connections()) == 36
         [ssv] = ssp.ssv
         ssv.__check_compliance__()
         written = zipfile.ZipFile(p).read("resources/controller_tuned.ssv").decode()

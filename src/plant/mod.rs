@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 use crate::dynamics::{DynamicsError, WinchFactors};
 use crate::kinematics::PreparedGeometry;
 use crate::ode::{Solver, Statistics};
-use crate::preset::InertialParameters;
+use crate::preset::{CableVector, InertialParameters};
 use crate::robot::{InvalidParameter, MIN_ORIENTATION_MARGIN};
 use memo::{DerivativeMemo, Kinematics, Memo};
 
@@ -170,6 +170,18 @@ impl Plant {
     /// Pose rates \[m/s, rad/s\].
     pub fn velocity(&self) -> Vector6<f64> {
         self.state.fixed_rows::<6>(6).into_owned()
+    }
+
+    /// Winch angles q \[rad\]: r q = L0, the unstretched cable length out of
+    /// the drum, which for rigid cables is the cable length (q = l / r).
+    pub fn winch_angles(&self) -> &CableVector {
+        &self.kinematic_outputs().winch_angles
+    }
+
+    /// Winch speeds q_dot \[rad/s\]: r q_dot = L0_dot (for rigid cables the
+    /// cable speed, q_dot = l_dot / r).
+    pub fn winch_speeds(&self) -> &CableVector {
+        &self.kinematic_outputs().winch_speeds
     }
 
     /// Integrator counters since construction.

@@ -9,9 +9,10 @@
 use std::sync::OnceLock;
 
 use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
-use cogiro::kinematics::orientation_margin;
-use cogiro::preset::{cogiro_trajectory, controller_config, CABLES, PARAMETERS};
-use cogiro::robot::MIN_ORIENTATION_MARGIN;
+use cogiro::feedback::{EncoderFeedback, Estimate, FeedbackSource};
+use cogiro::kinematics::{orientation_margin, CableState};
+use cogiro::preset::{cogiro_trajectory, controller_config, CableVector, CABLES, PARAMETERS};
+use cogiro::robot::{ForwardKinematicsError, MIN_ORIENTATION_MARGIN};
 use cogiro::tension::TensionStatus;
 use cogiro::trajectory::Trajectory;
 use cogiro_fmu_common::{
@@ -40,6 +41,49 @@ pub mod status {
     pub const SINGULAR: i32 = 2;
 }
 
+/// `forward_kinematics_status` values.
+pub mod forward_kinematics_status {
+    /// Converged (or `feedback` = 0: no forward kinematics).
+    pub const CONVERGED: i32 = 0;
+    /// The iterations ran out.
+    pub const NO_CONVERGENCE: i32 = 1;
+    /// The pose found is outside the workspace.
+    pub const OUTSIDE_WORKSPACE: i32 = 2;
+    /// No pose fits the cable lengths within 0.1 m.
+    pub const INCONSISTENT: i32 = 3;
+    /// A winch input is not finite, or gives a cable length <= 0.
+    pub const INVALID_INPUT: i32 = 4;
+}
+
+/// The `forward_kinematics_status` of a failure.
+fn forward_kinematics_code(e: &ForwardKinematicsError) -> i32 {
+    use forward_kinematics_status::*;
+    match e {
+        ForwardKinematicsError::InvalidLength { .. } => INVALID_INPUT,
+        ForwardKinematicsError::NoConvergence { .. } => NO_CONVERGENCE,
+        ForwardKinematicsError::OutsideWorkspace { .. } => OUTSIDE_WORKSPACE,
+        ForwardKinematicsError::Inconsistent { .. } => INCONSISTENT,
+    }
+}
+
+/// Decimals of the start values of `winch_angle` \[rad\] (1e-9 rad, some
+/// 2e-11 m of cable): the angles at the trajectory's first pose rounded, so
+/// that round-off in the core's kinematics does not change the interface.
+pub const START_ANGLE_DECIMALS: i32 = 9;
+
+/// The start values of `winch_angle`: q = l / r at the trajectory's first
+/// pose x0, rounded to [`START_ANGLE_DECIMALS`] decimals (the encoders of
+/// rigid cables at rest at x0).
+pub fn start_winch_angles() -> CableVector {
+    let config = controller_config();
+    let cables = CableState::new(&config.model.geometry, &config.trajectory.poses[0]);
+    let scale = 10f64.powi(START_ANGLE_DECIMALS);
+    cables
+        .lengths
+        .component_div(&config.model.winches.ratio)
+        .map(|q| (q * scale).round() / scale)
+}
+
 /// The trajectory's parameters: what the desired motion depends on.
 const TRAJECTORY: [&str; 3] = ["trajectory_pose", "max_velocity", "max_acceleration"];
 
@@ -47,14 +91,36 @@ const TRAJECTORY: [&str; 3] = ["trajectory_pose", "max_velocity", "max_accelerat
 /// robot model and the trajectory: the measurements, the gains that act at
 /// the instant (not Lambda, which acts on the estimate's rate), the estimate
 /// and the tension limits.
-const CONTROL: [&str; 10] = [
+const CONTROL: [&str; 15] = [
     "pose",
     "velocity",
+    "winch_angle",
+    "winch_speed",
+    "feedback",
+    "stretch_compensation",
+    "EA",
     "beta",
     "gamma",
     "rho",
     "K1",
     "K2",
+    "chi_hat_start",
+    "t_min",
+    "t_max",
+];
+
+/// What the pose the law uses depends on besides the `pose` input and the
+/// robot model: with `feedback` = 1 the winch angles, and with the stretch
+/// compensation the tension in force, at the start the one that holds the
+/// estimated platform (`chi_hat_start`) at rest within the tension limits;
+/// the forward kinematics starts from the trajectory's first pose (which
+/// moves its result by round-off).
+const POSE_FEEDBACK: [&str; 8] = [
+    "winch_angle",
+    "trajectory_pose",
+    "feedback",
+    "stretch_compensation",
+    "EA",
     "chi_hat_start",
     "t_min",
     "t_max",
@@ -75,6 +141,8 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
     let measured = Measurement {
         pose: config.trajectory.poses[0],
         velocity: Vector6::zeros(),
+        winch_angle: start_winch_angles(),
+        winch_speed: CableVector::zeros(),
     };
     let mut d = Declaration::new(config, measured);
     d.input(
@@ -247,6 +315,7 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
     );
     let trajectory = Dep::all(&TRAJECTORY);
     let control = Dep::all(&[&CONTROL[..], &ROBOT_MODEL, &TRAJECTORY].concat());
+    let pose_feedback = Dep::all(&[&POSE_FEEDBACK[..], &ROBOT_MODEL].concat());
     d.emitted(
         Var::real("torque", Output, Continuous)
             .unit("N.m")
@@ -295,7 +364,7 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
             "Tracking error e = x - x_d",
         ),
         Emit::reals(|m: &ControllerFmu| m.last_output.tracking_error.as_slice()),
-        &[&[Dep::Same("pose")][..], &trajectory].concat(),
+        &[&[Dep::Same("pose")][..], &pose_feedback, &trajectory].concat(),
     );
     d.emitted(
         dof(
@@ -310,9 +379,11 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
             &[
                 Dep::Same("pose"),
                 Dep::Same("velocity"),
+                Dep::All("winch_speed"),
                 Dep::All("beta"),
                 Dep::All("gamma"),
             ][..],
+            &pose_feedback,
             &trajectory,
         ]
         .concat(),
@@ -342,6 +413,86 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
         Emit::real(|m: &ControllerFmu| m.last_output.wrench_residual),
         &control,
     );
+    // Encoder feedback (issue 18): declared after the first interface, so
+    // that the value references above stay as they were.
+    d.parameter(
+        Var::integer("feedback", Parameter, Fixed)
+            .description("What the pose and rate of the control law come from: 0 = the pose and velocity inputs (default); 1 = the winch encoders, winch_angle and winch_speed, through forward kinematics (see forward_kinematics_status)"),
+        Access::integer(|c: &mut ControllerConfig| &mut c.feedback.code),
+    );
+    d.parameter(
+        Var::boolean("stretch_compensation", Parameter, Fixed)
+            .description("With feedback = 1, for elastic cables: lengthen each cable by the stretch the last tension command implies, l = r q (1 + tension_command / EA). On rigid cables it feeds a stretch they do not have back through the gains (docs/model.md, encoder feedback)"),
+        Access::boolean(|c: &mut ControllerConfig| &mut c.feedback.stretch_compensation),
+    );
+    d.parameter(
+        Var::real("EA", Parameter, Fixed)
+            .unit("N")
+            .min(0.0)
+            .description("The controller's model of the cables' axial stiffness (tension per unit strain), for stretch_compensation")
+            .array(CABLES),
+        Access::reals(|c: &mut ControllerConfig| c.feedback.stiffness.as_mut_slice()),
+    );
+    d.input(
+        Var::real("winch_angle", Input, Continuous)
+            .unit("rad")
+            .description("Measured winch angle q, r q the cable length out of the drum (read with feedback = 1)")
+            .array(CABLES),
+        Access::reals(|m: &mut Measurement| m.winch_angle.as_mut_slice()),
+    );
+    d.input(
+        Var::real("winch_speed", Input, Continuous)
+            .unit("rad/s")
+            .description("Measured winch speed q_dot (read with feedback = 1)")
+            .array(CABLES),
+        Access::reals(|m: &mut Measurement| m.winch_speed.as_mut_slice()),
+    );
+    d.emitted(
+        dof(
+            "pose_feedback",
+            Output,
+            Continuous,
+            PoseQuantity::Pose,
+            "The pose the control law uses: the pose input (feedback = 0) or the forward kinematics of the winch angles (feedback = 1)",
+        ),
+        Emit::reals(|m: &ControllerFmu| m.feedback.pose.as_slice()),
+        &[&[Dep::Same("pose")][..], &pose_feedback].concat(),
+    );
+    d.emitted(
+        dof(
+            "velocity_feedback",
+            Output,
+            Continuous,
+            PoseQuantity::Rate,
+            "The pose rate the control law uses: the velocity input (feedback = 0) or the least-squares solution of r q_dot = J x_dot (feedback = 1)",
+        ),
+        Emit::reals(|m: &ControllerFmu| m.feedback.velocity.as_slice()),
+        &[
+            &[Dep::Same("velocity"), Dep::All("winch_speed")][..],
+            &pose_feedback,
+        ]
+        .concat(),
+    );
+    d.emitted(
+        Var::integer("forward_kinematics_status", Output, Discrete)
+            .description("Forward kinematics of the winch angles: 0 converged (or feedback = 0), 1 no convergence, 2 pose outside the workspace, 3 no pose fits the cable lengths within 0.1 m, 4 a winch input not finite or a cable length <= 0 (1-4: the step is refused)"),
+        Emit::integer(|m: &ControllerFmu| m.feedback.status),
+        &pose_feedback,
+    );
+    d.emitted(
+        Var::real("forward_kinematics_residual", Output, Continuous)
+            .unit("m")
+            .description("Largest difference between a cable length from the encoders and that of the pose found: round-off for rigid cables, the stretch no pose explains for elastic ones (0 with feedback = 0)"),
+        Emit::real(|m: &ControllerFmu| m.feedback.residual),
+        &pose_feedback,
+    );
+    d.emitted(
+        Var::integer("forward_kinematics_iterations", Output, Discrete).description(
+            "Iterations of the forward kinematics at this update (0 with feedback = 0)",
+        ),
+        Emit::integer(|m: &ControllerFmu| m.feedback.iterations),
+        &pose_feedback,
+    );
     d.finish()
 }
 
@@ -349,14 +500,21 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ControllerFmu {
     controller: AdaptiveNtsm,
+    /// The encoder feedback (its warm start and the tension in force), with
+    /// `feedback` = 1.
+    encoders: Option<EncoderFeedback>,
     time: f64,
     saturation_reported: bool,
-    /// The time and the 12 inputs (bit patterns) of the control update in
+    /// The time and the inputs (bit patterns) of the control update in
     /// `last_output`, reused by the step that follows the get; `None` when
     /// `last_output` holds no valid update. Derived data, so not part of the
     /// serialized state (it is recomputed identically).
     #[serde(skip)]
-    last: Option<(f64, [u64; 12])>,
+    last: Option<(f64, [u64; INPUTS])>,
+    /// The pose and rate of the update in `last_output`, and how the
+    /// forward kinematics went (derived with it, not serialized).
+    #[serde(skip, default = "no_feedback")]
+    feedback: FeedbackOutputs,
     /// The last control update, computed in place (not moved in: a copy of
     /// ~700 bytes); valid only as `last` says.
     #[serde(skip)]
@@ -369,32 +527,68 @@ pub struct ControllerFmu {
     calculated_parameters_written: bool,
 }
 
-/// The measured pose x and pose rate x_dot (the inputs), read once per
-/// output calculation or step.
+/// The pose and rate an update used, and the forward kinematics' report.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FeedbackOutputs {
+    /// x \[m, rad\].
+    pub pose: Vector6<f64>,
+    /// x_dot \[m/s, rad/s\].
+    pub velocity: Vector6<f64>,
+    /// `forward_kinematics_status`.
+    pub status: i32,
+    /// `forward_kinematics_residual` \[m\].
+    pub residual: f64,
+    /// `forward_kinematics_iterations`.
+    pub iterations: i32,
+}
+
+fn no_feedback() -> FeedbackOutputs {
+    FeedbackOutputs {
+        pose: Vector6::zeros(),
+        velocity: Vector6::zeros(),
+        status: forward_kinematics_status::CONVERGED,
+        residual: 0.0,
+        iterations: 0,
+    }
+}
+
+/// Number of Real inputs.
+const INPUTS: usize = 12 + 2 * CABLES;
+
+/// The measurements (the inputs), read once per output calculation or step:
+/// the pose x and pose rate x_dot, and the winch angles and speeds.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Measurement {
     /// x \[m, rad\].
     pub pose: Vector6<f64>,
     /// x_dot \[m/s, rad/s\].
     pub velocity: Vector6<f64>,
+    /// q \[rad\].
+    pub winch_angle: CableVector,
+    /// q_dot \[rad/s\].
+    pub winch_speed: CableVector,
 }
 
 impl Measurement {
-    /// The 12 inputs' bit patterns, to recognise exactly the same inputs.
-    fn bits(&self) -> [u64; 12] {
-        std::array::from_fn(|i| {
-            if i < 6 {
-                self.pose[i].to_bits()
-            } else {
-                self.velocity[i - 6].to_bits()
-            }
-        })
+    /// The inputs' bit patterns, to recognise exactly the same inputs.
+    fn bits(&self) -> [u64; INPUTS] {
+        let parts = [
+            self.pose.as_slice(),
+            self.velocity.as_slice(),
+            self.winch_angle.as_slice(),
+            self.winch_speed.as_slice(),
+        ];
+        let mut bits = [0; INPUTS];
+        for (b, v) in bits.iter_mut().zip(parts.into_iter().flatten()) {
+            *b = v.to_bits();
+        }
+        bits
     }
 }
 
 /// Whether the cached update of key `last` was computed at `t` from exactly
 /// these inputs.
-fn cached(last: &Option<(f64, [u64; 12])>, inputs: &Measurement, t: f64) -> bool {
+fn cached(last: &Option<(f64, [u64; INPUTS])>, inputs: &Measurement, t: f64) -> bool {
     matches!(last, Some((time, bits)) if time.to_bits() == t.to_bits() && *bits == inputs.bits())
 }
 
@@ -437,11 +631,47 @@ enum Refusal {
 /// is written into the model's own cache while its controller is borrowed.
 fn update_into(
     controller: &AdaptiveNtsm,
+    encoders: Option<&EncoderFeedback>,
     inputs: &Measurement,
     time: f64,
     out: &mut ControlOutput,
+    feedback: &mut FeedbackOutputs,
 ) -> Result<(), Refusal> {
-    let Measurement { pose, velocity } = inputs;
+    let estimate = match encoders {
+        None => Estimate {
+            pose: inputs.pose,
+            velocity: inputs.velocity,
+            residual: 0.0,
+            iterations: 0,
+        },
+        Some(encoders) => {
+            let q = &inputs.winch_angle;
+            let q_dot = &inputs.winch_speed;
+            if !q.iter().chain(q_dot.iter()).all(|v| v.is_finite()) {
+                feedback.status = forward_kinematics_status::INVALID_INPUT;
+                return Err(Refusal::Implausible(
+                    "winch_angle or winch_speed input is not finite".to_owned(),
+                ));
+            }
+            encoders
+                .estimate(controller.geometry(), q, q_dot)
+                .map_err(|e| {
+                    feedback.status = forward_kinematics_code(&e);
+                    Refusal::Implausible(format!(
+                        "t = {time}: no pose from the winch angles {:?}: {e}",
+                        q.as_slice()
+                    ))
+                })?
+        }
+    };
+    *feedback = FeedbackOutputs {
+        pose: estimate.pose,
+        velocity: estimate.velocity,
+        status: forward_kinematics_status::CONVERGED,
+        residual: estimate.residual,
+        iterations: i32::try_from(estimate.iterations).unwrap_or(i32::MAX),
+    };
+    let (pose, velocity) = (&estimate.pose, &estimate.velocity);
     if !pose.iter().chain(velocity.iter()).all(|v| v.is_finite()) {
         return Err(Refusal::Implausible(
             "pose or velocity input is not finite".to_owned(),
@@ -493,11 +723,22 @@ impl CoSimModel for ControllerFmu {
     fn initialize(values: &Values, start_time: f64) -> Result<Self, ModelError> {
         let controller = AdaptiveNtsm::new(interface().parameters(values))
             .map_err(|e| ModelError::new(e.to_string()))?;
+        let config = controller.config();
+        let encoders = (config.feedback.source() == FeedbackSource::Encoders).then(|| {
+            EncoderFeedback::new(
+                &config.feedback,
+                &config.model,
+                &EncoderFeedback::platform_of(&config.chi_hat_start),
+                &config.trajectory.poses[0],
+            )
+        });
         Ok(Self {
             controller,
+            encoders,
             time: start_time,
             saturation_reported: false,
             last: None,
+            feedback: no_feedback(),
             last_output: ControlOutput::default(),
             calculated_parameters_written: false,
         })
@@ -515,10 +756,18 @@ impl CoSimModel for ControllerFmu {
         let inputs = interface().inputs(values);
         // The update is computed into the cache and the outputs written from there.
         self.last = None;
-        match update_into(&self.controller, &inputs, self.time, &mut self.last_output) {
+        match update_into(
+            &self.controller,
+            self.encoders.as_ref(),
+            &inputs,
+            self.time,
+            &mut self.last_output,
+            &mut self.feedback,
+        ) {
             Ok(()) => self.last = Some((self.time, inputs.bits())),
             Err(Refusal::Implausible(m) | Refusal::Singular(m)) => {
                 interface().write_only("chi_hat", self, values);
+                interface().write_only("forward_kinematics_status", self, values);
                 log.warning(&format!("{m}: outputs keep their last valid values"));
                 return Ok(());
             }
@@ -549,7 +798,14 @@ impl CoSimModel for ControllerFmu {
         let inputs = interface().inputs(values);
         if !cached(&self.last, &inputs, t) {
             self.last = None;
-            match update_into(&self.controller, &inputs, t, &mut self.last_output) {
+            match update_into(
+                &self.controller,
+                self.encoders.as_ref(),
+                &inputs,
+                t,
+                &mut self.last_output,
+                &mut self.feedback,
+            ) {
                 Ok(()) => {}
                 Err(Refusal::Implausible(m)) => return Ok(StepOutcome::Discard(m)),
                 Err(Refusal::Singular(m)) => return Err(ModelError::new(m)),
@@ -558,6 +814,16 @@ impl CoSimModel for ControllerFmu {
         self.controller
             .advance(&self.last_output, h)
             .map_err(|e| ModelError::new(e.to_string()))?;
+        if let Some(encoders) = &mut self.encoders {
+            // The next reading starts from this pose, under this command.
+            let estimate = Estimate {
+                pose: self.feedback.pose,
+                velocity: self.feedback.velocity,
+                residual: self.feedback.residual,
+                iterations: 0,
+            };
+            encoders.accept(&estimate, &self.last_output.tension_command);
+        }
         self.time = t + h;
         self.last = None;
         Ok(StepOutcome::Ok)

@@ -320,12 +320,12 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
     );
     d.emitted(
         output("winch_angle", "rad", "Winch angle q = cable_length / r"),
-        Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().winch_angles.as_slice()),
+        Emit::reals(|m: &PlantFmu| m.plant.winch_angles().as_slice()),
         &cable(&lengths, &[Dep::Same("r")]),
     );
     d.emitted(
         output("winch_speed", "rad/s", "Winch speed"),
-        Emit::reals(|m: &PlantFmu| m.plant.kinematic_outputs().winch_speeds.as_slice()),
+        Emit::reals(|m: &PlantFmu| m.plant.winch_speeds().as_slice()),
         &cable(&speeds, &[Dep::Same("r")]),
     );
     d.emitted(

@@ -146,11 +146,17 @@ impl<M: CoSimModel> Probe<M> {
     }
 }
 
-/// A probe in initialization mode at `start_time` (`initialized`: then out
-/// of it, at the first communication point), and the model's variables.
+/// Parameter settings a probe starts from: (name, value) pairs, an Integer
+/// or Boolean given as f64, set in initialization mode.
+pub type Setting<'a> = &'a [(&'a str, f64)];
+
+/// A probe in initialization mode at `start_time` with the parameters of
+/// `setting` set (`initialized`: then out of it, at the first communication
+/// point), and the model's variables.
 fn probe<M: CoSimModel>(
     start_time: f64,
     initialized: bool,
+    setting: Setting,
 ) -> Result<(Probe<M>, Vec<Variable>), String> {
     let mut probe = Probe::<M>::new()?;
     Probe::<M>::ok(probe.instance.setup_experiment(start_time, None), "setup")?;
@@ -158,6 +164,16 @@ fn probe<M: CoSimModel>(
         probe.instance.enter_initialization_mode(),
         "enter initialization",
     )?;
+    let table = M::variables();
+    for (name, value) in setting {
+        let v = table
+            .variables()
+            .iter()
+            .find(|v| v.name == *name)
+            .ok_or_else(|| format!("setting: no variable {name}"))?
+            .clone();
+        Probe::<M>::ok(probe.set(&v, *value), name)?;
+    }
     if initialized {
         Probe::<M>::ok(
             probe.instance.exit_initialization_mode(),
@@ -175,7 +191,15 @@ fn select(vars: &[Variable], keep: impl Fn(&Variable) -> bool) -> Vec<Variable> 
 /// initial unknown, the knowns of initialization (inputs and variables with
 /// `initial="exact"`, constants excepted) that change it.
 pub fn initial_dependencies<M: CoSimModel>(start_time: f64) -> Result<Observed, String> {
-    let (mut probe, vars) = probe::<M>(start_time, false)?;
+    initial_dependencies_with::<M>(start_time, &[])
+}
+
+/// [`initial_dependencies`] from the start values changed by `setting`.
+pub fn initial_dependencies_with<M: CoSimModel>(
+    start_time: f64,
+    setting: Setting,
+) -> Result<Observed, String> {
+    let (mut probe, vars) = probe::<M>(start_time, false, setting)?;
     let knowns = select(&vars, |v| {
         v.is_initial_known() && v.variability != crate::Variability::Constant
     });
@@ -185,7 +209,15 @@ pub fn initial_dependencies<M: CoSimModel>(start_time: f64) -> Result<Observed, 
 /// At the first communication point after initialization at `start_time`,
 /// from the start values: for each output, the inputs that change it.
 pub fn output_dependencies<M: CoSimModel>(start_time: f64) -> Result<Observed, String> {
-    let (mut probe, vars) = probe::<M>(start_time, true)?;
+    output_dependencies_with::<M>(start_time, &[])
+}
+
+/// [`output_dependencies`] from the start values changed by `setting`.
+pub fn output_dependencies_with<M: CoSimModel>(
+    start_time: f64,
+    setting: Setting,
+) -> Result<Observed, String> {
+    let (mut probe, vars) = probe::<M>(start_time, true, setting)?;
     let inputs = select(&vars, |v| v.causality == Causality::Input);
     probe.observe(
         &inputs,
@@ -279,4 +311,45 @@ pub fn check_output_dependencies<M: CoSimModel>(
 ) -> Result<(usize, usize), String> {
     let observed = output_dependencies::<M>(start_time)?;
     compare(&M::variables(), &observed, |v| v.depends_on.as_ref(), inert)
+}
+
+/// The union of the observations over `settings`: what an unknown depends on
+/// in any of them.
+fn union_over(
+    settings: &[Setting],
+    observe: impl Fn(Setting) -> Result<Observed, String>,
+) -> Result<Observed, String> {
+    let mut all = Observed::new();
+    for setting in settings {
+        for (u, seen) in observe(setting)? {
+            let list = all.entry(u).or_default();
+            for k in seen {
+                if !list.contains(&k) {
+                    list.push(k);
+                }
+            }
+        }
+    }
+    Ok(all)
+}
+
+/// [`check_initial_dependencies`] and [`check_output_dependencies`] over
+/// several parameter settings, for a model whose parameters switch inputs
+/// in and out of use (a choice of sensor): a dependency observed in any
+/// setting must be declared, and a declared input be observed in at least
+/// one. `Ok` holds the (observed, declared) counts of the initial and of the
+/// output dependencies.
+pub fn check_dependencies_over<M: CoSimModel>(
+    start_time: f64,
+    inert: &[&str],
+    settings: &[Setting],
+) -> Result<((usize, usize), (usize, usize)), String> {
+    let table = M::variables();
+    let initial = union_over(settings, |s| initial_dependencies_with::<M>(start_time, s))?;
+    let initial = compare(&table, &initial, |v| v.initial_depends_on.as_ref(), inert)
+        .map_err(|e| format!("initial dependencies: {e}"))?;
+    let outputs = union_over(settings, |s| output_dependencies_with::<M>(start_time, s))?;
+    let outputs = compare(&table, &outputs, |v| v.depends_on.as_ref(), inert)
+        .map_err(|e| format!("output dependencies: {e}"))?;
+    Ok((initial, outputs))
 }

@@ -534,6 +534,10 @@ pub struct LoopVrs {
     pub ctrl_velocity: Vec<u32>,
     pub ctrl_torque: Vec<u32>,
     pub ctrl_chi_hat: Vec<u32>,
+    pub plant_winch_angle: Vec<u32>,
+    pub plant_winch_speed: Vec<u32>,
+    pub ctrl_winch_angle: Vec<u32>,
+    pub ctrl_winch_speed: Vec<u32>,
 }
 
 impl LoopVrs {
@@ -547,6 +551,10 @@ impl LoopVrs {
             ctrl_velocity: ctrl.array("velocity", 6),
             ctrl_torque: ctrl.array("torque", 8),
             ctrl_chi_hat: ctrl.array("chi_hat", 34),
+            plant_winch_angle: plant.array("winch_angle", 8),
+            plant_winch_speed: plant.array("winch_speed", 8),
+            ctrl_winch_angle: ctrl.array("winch_angle", 8),
+            ctrl_winch_speed: ctrl.array("winch_speed", 8),
         }
     }
 }
@@ -562,6 +570,16 @@ fn ok(r: Result<fmi::fmi2::Fmi2Res, fmi::fmi2::Fmi2Error>, what: &str) {
 
 /// Set up, set the parameters and initialize one instance (safe API).
 pub fn initialize(inst: &mut InstanceCS, starts: &Starts, t0: f64) {
+    initialize_with_integers(inst, starts, &[], t0);
+}
+
+/// [`initialize`] with Integer parameters too: (vr, value).
+pub fn initialize_with_integers(
+    inst: &mut InstanceCS,
+    starts: &Starts,
+    integers: &[(u32, i32)],
+    t0: f64,
+) {
     ok(inst.setup_experiment(None, t0, None), "fmi2SetupExperiment");
     ok(
         inst.enter_initialization_mode(),
@@ -569,6 +587,9 @@ pub fn initialize(inst: &mut InstanceCS, starts: &Starts, t0: f64) {
     );
     for &(vr, v) in starts {
         ok(inst.set_real(&[vr], &[v]), "fmi2SetReal (parameter)");
+    }
+    for &(vr, v) in integers {
+        ok(inst.set_integer(&[vr], &[v]), "fmi2SetInteger (parameter)");
     }
     ok(
         inst.exit_initialization_mode(),
@@ -601,10 +622,22 @@ impl ClosedLoop {
         ctrl_starts: &Starts,
         name: &str,
     ) -> ClosedLoop {
+        Self::with_controller_integers(plant, ctrl, plant_starts, ctrl_starts, &[], name)
+    }
+
+    /// [`ClosedLoop::new`] with Integer parameters of the controller (vr, value).
+    pub fn with_controller_integers(
+        plant: &Fmu,
+        ctrl: &Fmu,
+        plant_starts: &Starts,
+        ctrl_starts: &Starts,
+        ctrl_integers: &[(u32, i32)],
+        name: &str,
+    ) -> ClosedLoop {
         let mut p = plant.instantiate(&format!("{name}_plant"));
         let mut c = ctrl.instantiate(&format!("{name}_controller"));
         initialize(&mut p, plant_starts, 0.0);
-        initialize(&mut c, ctrl_starts, 0.0);
+        initialize_with_integers(&mut c, ctrl_starts, ctrl_integers, 0.0);
         ClosedLoop {
             plant: p,
             ctrl: c,
@@ -629,6 +662,15 @@ impl ClosedLoop {
             self.ctrl.set_real(&v.ctrl_velocity, &vel),
             "controller velocity",
         );
+        // The winch encoders (the controller reads them with feedback = 1).
+        for (from, to, what) in [
+            (&v.plant_winch_angle, &v.ctrl_winch_angle, "winch angle"),
+            (&v.plant_winch_speed, &v.ctrl_winch_speed, "winch speed"),
+        ] {
+            let mut q = vec![0.0; 8];
+            ok(self.plant.get_real(from, &mut q), what);
+            ok(self.ctrl.set_real(to, &q), what);
+        }
         let mut torque = vec![0.0; 8];
         ok(
             self.ctrl.get_real(&v.ctrl_torque, &mut torque),

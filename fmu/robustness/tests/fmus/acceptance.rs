@@ -317,3 +317,58 @@ fn plant_state_outputs_read_first_or_with_all_are_the_same() {
     }
     assert_ne!(with_all[0], with_all[29], "the plant did not move");
 }
+
+/// Encoder feedback (`feedback` = 1) through both FMUs: on rigid cables the
+/// forward kinematics of the winch angles is the plant's pose, so the loop
+/// follows the pose-feedback loop to round-off; and its FMU state (the warm
+/// start of the forward kinematics) round-trips bit for bit.
+#[test]
+fn encoder_feedback_follows_the_pose_and_its_state_round_trips() {
+    let (p, c) = (plant(), controller());
+    let encoders = [(c.vr("feedback"), 1)];
+    let pose_loop = closed_loop(&p, &c, &Vec::new(), &Vec::new(), 0.01, 50);
+    let mut lp = ClosedLoop::with_controller_integers(
+        &p,
+        &c,
+        &Vec::new(),
+        &Vec::new(),
+        &encoders,
+        "encoders",
+    );
+    let first = lp.run(0.01, 20);
+    let sp = lp.plant.get_fmu_state().unwrap();
+    let sc = lp.ctrl.get_fmu_state().unwrap();
+    let bytes_c = lp.ctrl.serialize_fmu_state(&sc).unwrap();
+    let t_saved = lp.time;
+    let reference = lp.run(0.01, 30);
+    // The trace of pose feedback, to round-off (the two loops differ by the
+    // forward kinematics' error, some 1e-14 m, amplified by the gains).
+    for (k, (a, b)) in pose_loop
+        .iter()
+        .zip(first.iter().take(20).chain(&reference))
+        .enumerate()
+    {
+        for j in 0..6 {
+            assert!(
+                (a.pose[j] - b.pose[j]).abs() < 1e-9,
+                "step {k}: pose[{j}] {} with pose feedback, {} with encoders",
+                a.pose[j],
+                b.pose[j]
+            );
+        }
+    }
+    lp.plant.set_fmu_state(&sp).ok().expect("set plant state");
+    let fresh = c.instantiate("encoders_fresh");
+    let dc = fresh.deserialize_fmu_state(&bytes_c).unwrap();
+    lp.ctrl = fresh;
+    lp.ctrl
+        .set_fmu_state(&dc)
+        .ok()
+        .expect("set controller state");
+    lp.time = t_saved;
+    let again = lp.run(0.01, 30);
+    assert!(
+        same_bits(&reference, &again),
+        "the encoder feedback's FMU state does not reproduce the run"
+    );
+}

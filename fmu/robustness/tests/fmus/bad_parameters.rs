@@ -71,6 +71,10 @@ pub const CONTROLLER_CASES: &[Case] = &[
     ("chi_hat_start[1]", f64::INFINITY, &[]),
     ("g", f64::INFINITY, &[]),
     ("trajectory_pose[1,1]", f64::NAN, &[]),
+    // The controller's cable model of the stretch compensation.
+    ("EA[3]", 0.0, &[]),
+    ("EA[8]", -1.0e5, &[]),
+    ("EA[1]", f64::NAN, &[]),
 ];
 
 /// The list of bad parameters tried (for the report).
@@ -219,6 +223,41 @@ fn bad_tunable_gains_in_step_complete_are_refused_and_not_half_applied() {
         out
     };
     assert_eq!(run(false), run(true), "refused sets changed the run");
+}
+
+/// The controller's `feedback` choice: only 0 (pose inputs) and 1 (winch
+/// encoders) initialize.
+#[test]
+fn bad_feedback_choices_are_refused_with_a_message() {
+    let fmu = controller();
+    let b = fmu.binding();
+    let feedback = fmu.vr("feedback");
+    for choice in [-1, 2, 7] {
+        let i = RawInstance::new(&fmu, &b);
+        assert_eq!(i.setup(0.0), Status::Ok);
+        assert_eq!(i.enter_init(), Status::Ok);
+        assert_eq!(i.set_integers(&[feedback], &[choice]), Status::Ok);
+        assert_eq!(i.exit_init(), Status::Error, "feedback {choice}");
+        let msgs = i.messages().join(" | ");
+        for w in ["feedback", &choice.to_string()] {
+            assert!(
+                msgs.contains(w),
+                "feedback {choice}: '{w}' missing in {msgs}"
+            );
+        }
+    }
+    for choice in [0, 1] {
+        let i = RawInstance::new(&fmu, &b);
+        assert_eq!(i.setup(0.0), Status::Ok);
+        assert_eq!(i.enter_init(), Status::Ok);
+        assert_eq!(i.set_integers(&[feedback], &[choice]), Status::Ok);
+        assert_eq!(
+            i.exit_init(),
+            Status::Ok,
+            "feedback {choice}: {:?}",
+            i.messages()
+        );
+    }
 }
 
 #[test]
