@@ -358,7 +358,7 @@ fn encoder_feedback_follows_the_pose_and_its_state_round_trips() {
         }
     }
     lp.plant.set_fmu_state(&sp).ok().expect("set plant state");
-    let fresh = c.instantiate("encoders_fresh");
+    let mut fresh = c.instantiate("encoders_fresh");
     let dc = fresh.deserialize_fmu_state(&bytes_c).unwrap();
     lp.ctrl = fresh;
     lp.ctrl
