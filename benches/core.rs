@@ -1,6 +1,7 @@
 //! Timing of the core's hot paths: kinematics + Jacobian, the 6 x 34
 //! regressor, one full controller update (kinematics, regressor,
-//! adaptation, tension distribution, torques), and one 1 ms plant step.
+//! adaptation, tension distribution, torques), the same from the winch
+//! encoders (forward kinematics first), and one 1 ms plant step.
 //!
 //! `cargo bench -p cogiro --bench core`
 
@@ -10,14 +11,16 @@ use cogiro::control::AdaptiveNtsm;
 use cogiro::dynamics::{
     forward_dynamics, regressor, ForwardModel, Inputs, PlatformState, WinchFactors,
 };
+use cogiro::feedback::{feedback_code, EncoderFeedback, Estimate, FeedbackSource};
 use cogiro::kinematics::CableState;
 use cogiro::ode::Solver;
 use cogiro::ode::Tolerance;
 use cogiro::plant::{PayloadSchedule, Plant, PlantConfig};
 use cogiro::preset::{
-    cogiro_robot, cogiro_trajectory, controller_config, DEFAULT_MAX_STEP, DEFAULT_SOLVER,
-    DEFAULT_TOLERANCE,
+    cogiro_robot, cogiro_trajectory, controller_config, CableVector, DEFAULT_MAX_STEP,
+    DEFAULT_SOLVER, DEFAULT_TOLERANCE,
 };
+use cogiro::robot::forward_kinematics;
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector6;
 
@@ -63,6 +66,53 @@ fn bench(c: &mut Criterion) {
             controller.advance(&out, 1e-3).unwrap();
             t += 1e-6;
             out.torque
+        })
+    });
+
+    // The same update from the winch encoders: forward kinematics warm-started
+    // one 1 ms step behind (as when tracking at `velocity`), the rate by least
+    // squares, then the law.
+    let mut config = controller_config();
+    config.feedback.code = feedback_code(FeedbackSource::Encoders);
+    let mut controller = AdaptiveNtsm::new(config).unwrap();
+    let mut encoders = EncoderFeedback::new(
+        &controller.config().feedback,
+        &robot,
+        &robot.platform,
+        &pose,
+    );
+    let behind = Estimate {
+        pose: pose - velocity * 1e-3,
+        velocity,
+        residual: 0.0,
+        iterations: 0,
+    };
+    encoders.accept(&behind, &CableVector::repeat(1000.0));
+    let angle = cables.lengths.component_div(&robot.winches.ratio);
+    let speed = cables
+        .cable_speeds(&velocity)
+        .component_div(&robot.winches.ratio);
+    let mut t = 20.0;
+    c.bench_function("controller_update_encoders", |b| {
+        b.iter(|| {
+            let estimate = encoders
+                .estimate(controller.geometry(), black_box(&angle), black_box(&speed))
+                .unwrap();
+            let out = controller.compute(black_box(t), &estimate.pose, &estimate.velocity);
+            controller.advance(&out, 1e-3).unwrap();
+            t += 1e-6;
+            out.torque
+        })
+    });
+    c.bench_function("forward_kinematics_warm", |b| {
+        b.iter(|| {
+            forward_kinematics(
+                controller.geometry(),
+                black_box(&cables.lengths),
+                black_box(&behind.pose),
+            )
+            .unwrap()
+            .pose
         })
     });
 

@@ -15,9 +15,11 @@
 //!   L_dot = r q_dot (times the same 1 + t / EA when compensating; the rate
 //!   of the tension is left out).
 //!
-//! On rigid cables the compensation is a bias: it lengthens every cable by
+//! On rigid cables the compensation is an error: it lengthens every cable by
 //! its commanded strain t / EA (about 1e-3 for CoGiRo's ropes at 1 kN) that
-//! the rigid cable does not have.
+//! the rigid cable does not have, and feeds it back through the gains
+//! (docs/model.md, section 12: a bias with Table 6's gains, a runaway with
+//! the tuned ones).
 
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};

@@ -1,8 +1,9 @@
 //! The hot paths do not touch the heap: a counting global allocator (per
 //! thread, so the harness's own allocations on other threads do not count)
 //! sees zero allocations during 1000 calls of `distribute` (feasible and
-//! saturated wrenches, several poses), of `distribute_with_basis`, and of
-//! `Trajectory::sample`.
+//! saturated wrenches, several poses), of `distribute_with_basis`, of
+//! `Trajectory::sample`, of the controller update, and of the encoder
+//! feedback (forward kinematics and rate).
 //!
 //! This file holds the core's only `unsafe` (a test, not the library): the
 //! `GlobalAlloc` impl, which forwards to the system allocator unchanged.
@@ -136,5 +137,40 @@ fn controller_update_does_not_allocate() {
         allocations() - before,
         0,
         "a full controller update allocated"
+    );
+}
+
+#[test]
+fn encoder_feedback_does_not_allocate() {
+    use cogiro::feedback::{feedback_code, EncoderFeedback, FeedbackSource};
+    let mut config = cogiro::preset::controller_config();
+    config.feedback.code = feedback_code(FeedbackSource::Encoders);
+    config.feedback.stretch_compensation = true;
+    let robot = cogiro::preset::cogiro_robot();
+    let geometry = cogiro::kinematics::PreparedGeometry::from(&robot.geometry);
+    let poses = cogiro_trajectory().poses;
+    let mut feedback = EncoderFeedback::new(&config.feedback, &robot, &robot.platform, &poses[0]);
+    let velocity = Vector6::repeat(0.01);
+    let readings: Vec<_> = (0..1000)
+        .map(|k| {
+            let pose = poses[k % poses.len()] + Vector6::repeat(1e-3);
+            let cables = CableState::new(&cogiro_geometry(), &pose);
+            (
+                cables.lengths.component_div(&robot.winches.ratio),
+                cables
+                    .cable_speeds(&velocity)
+                    .component_div(&robot.winches.ratio),
+            )
+        })
+        .collect();
+    let before = allocations();
+    for (angle, speed) in &readings {
+        let estimate = feedback.estimate(&geometry, angle, speed).unwrap();
+        feedback.accept(&estimate, &cogiro::preset::CableVector::repeat(500.0));
+    }
+    assert_eq!(
+        allocations() - before,
+        0,
+        "the forward kinematics allocated"
     );
 }
