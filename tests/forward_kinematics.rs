@@ -84,7 +84,8 @@ fn recovers_workspace_poses_from_a_cold_start_at_x0() {
 fn a_warm_start_one_step_behind_converges_in_a_few_iterations() {
     let geometry = prepared();
     // The previous pose 1 ms earlier at 1 m/s and 1.57 rad/s (Table 5's limits).
-    let rate = Vector6::new(1.0, -1.0, 1.0, 1.5708, -1.5708, 1.5708);
+    let w = cogiro_trajectory().max_velocity[3];
+    let rate = Vector6::new(1.0, -1.0, 1.0, w, -w, w);
     for pose in workspace_poses(300) {
         let previous = pose - rate * 1e-3;
         let solution = forward_kinematics(&geometry, &lengths(&pose), &previous).unwrap();

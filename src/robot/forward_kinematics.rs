@@ -209,7 +209,7 @@ fn check(
     }
     let cable = r.iamax();
     let residual = r[cable].abs();
-    if !(residual <= RESIDUAL_LIMIT) {
+    if residual.is_nan() || residual > RESIDUAL_LIMIT {
         return Err(ForwardKinematicsError::Inconsistent { residual, cable });
     }
     Ok(ForwardSolution {

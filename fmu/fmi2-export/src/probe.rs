@@ -313,6 +313,9 @@ pub fn check_output_dependencies<M: CoSimModel>(
     compare(&M::variables(), &observed, |v| v.depends_on.as_ref(), inert)
 }
 
+/// How many dependencies were observed, of how many declared.
+pub type Counts = (usize, usize);
+
 /// The union of the observations over `settings`: what an unknown depends on
 /// in any of them.
 fn union_over(
@@ -343,7 +346,7 @@ pub fn check_dependencies_over<M: CoSimModel>(
     start_time: f64,
     inert: &[&str],
     settings: &[Setting],
-) -> Result<((usize, usize), (usize, usize)), String> {
+) -> Result<(Counts, Counts), String> {
     let table = M::variables();
     let initial = union_over(settings, |s| initial_dependencies_with::<M>(start_time, s))?;
     let initial = compare(&table, &initial, |v| v.initial_depends_on.as_ref(), inert)
