@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::ControllerConfig;
 use crate::dynamics::parameter_vector;
+use crate::feedback::{feedback_code, FeedbackConfig, FeedbackSource};
 use crate::ode::Solver;
 use crate::ode::Tolerance;
 use crate::plant::{PayloadSchedule, PlantConfig};
@@ -426,7 +427,8 @@ pub fn plant_config() -> PlantConfig {
 
 /// Every default of the controller: the robot model of Tables 1 and 3,
 /// Table 6's gains, the estimate at [`ESTIMATE_START_FACTOR`] times the true
-/// no-load parameters, the trajectory of Tables 4 and 5.
+/// no-load parameters, the trajectory of Tables 4 and 5, fed back the pose
+/// inputs (no encoders).
 pub fn controller_config() -> ControllerConfig {
     let model = cogiro_robot();
     ControllerConfig {
@@ -434,6 +436,12 @@ pub fn controller_config() -> ControllerConfig {
         model,
         gains: cogiro_paper_gains(),
         trajectory: cogiro_trajectory(),
+        feedback: FeedbackConfig {
+            code: feedback_code(FeedbackSource::Pose),
+            stretch_compensation: false,
+            // Its model of EA for the stretch compensation: the plant's default rope.
+            stiffness: cogiro_cables().stiffness,
+        },
     }
 }
 

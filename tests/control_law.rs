@@ -10,7 +10,7 @@ use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
 use cogiro::dynamics::{parameter_vector, regressor};
 use cogiro::kinematics::CableState;
 use cogiro::preset::{
-    cogiro_paper_gains, cogiro_robot, cogiro_trajectory, ControllerGains, ParameterVector,
+    cogiro_paper_gains, cogiro_robot, controller_config, cogiro_trajectory, ControllerGains, ParameterVector,
     TrajectorySpec,
 };
 use cogiro::tension::TensionStatus;
@@ -38,6 +38,7 @@ fn controller(gains: ControllerGains) -> AdaptiveNtsm {
         gains,
         chi_hat_start: estimate(),
         trajectory: hold_x0(),
+        feedback: controller_config().feedback,
     })
     .unwrap()
 }
@@ -217,6 +218,7 @@ fn the_sliding_correction_opposes_the_error() {
         gains: gains.clone(),
         chi_hat_start: truth,
         trajectory: hold_x0(),
+        feedback: controller_config().feedback,
     })
     .unwrap();
     let x0 = cogiro_trajectory().poses[0];

@@ -169,7 +169,7 @@ fn the_start_is_an_equilibrium_and_the_stiffness_is_the_elastic_plus_geometric_t
     let x0 = config.pose_start;
     let plant = Plant::new(config).unwrap();
     let l0 = plant.kinematic_outputs().unstretched_lengths;
-    let angles = plant.winch_angles();
+    let angles = *plant.winch_angles();
     assert_eq!(l0, angles.component_mul(&robot.winches.ratio));
     // Pre-stretched: each cable carries the holding tension at x0.
     let (holding, solution) = holding_torques(&robot, &robot.platform, &x0);
@@ -286,7 +286,7 @@ fn energy(robot: &RobotParameters, plant: &Plant) -> f64 {
     let rates = plant.velocity();
     let w = &robot.winches;
     let l0 = plant.winch_angles().component_mul(&w.ratio);
-    let speeds = plant.winch_speeds();
+    let speeds = *plant.winch_speeds();
     let mut e = platform_kinetic(robot, &pose, &rates) + potential(robot, &pose);
     for i in 0..CABLES {
         e += 0.5 * w.inertia[i] * speeds[i] * speeds[i];
@@ -347,7 +347,7 @@ fn run_balance(config: PlantConfig) -> Balance {
     let mut p0 = drum_power(&robot, &plant);
     for k in 0..5000 {
         // Simpson over two steps of the same torque.
-        let q0 = plant.winch_angles();
+        let q0 = *plant.winch_angles();
         plant.step(&torque, &Vector6::zeros(), h).unwrap();
         let p1 = drum_power(&robot, &plant);
         plant.step(&torque, &Vector6::zeros(), h).unwrap();
@@ -526,10 +526,10 @@ fn rigid_winch_angles_follow_the_cables() {
     let r = config.robot.winches.ratio;
     let plant = Plant::new(config).unwrap();
     let k = plant.kinematic_outputs();
-    assert_eq!(plant.winch_angles(), k.cable_lengths.component_div(&r));
+    assert_eq!(*plant.winch_angles(), k.cable_lengths.component_div(&r));
     assert_eq!(k.cable_stretches, CableVector::zeros());
     assert_eq!(k.unstretched_lengths, k.cable_lengths);
-    let _: SMatrix<f64, CABLES, 1> = plant.winch_speeds();
+    let _: SMatrix<f64, CABLES, 1> = *plant.winch_speeds();
 }
 
 /// The stiff cable modes (EA / L0 ~ 1e5 N/m on the platform and the reflected

@@ -217,13 +217,13 @@ impl Plant {
 
     /// Winch angles q \[rad\]: L / r with rigid cables, the winches' own
     /// state with elastic cables (r q = L0, the unstretched length).
-    pub fn winch_angles(&self) -> CableVector {
-        self.kinematic_outputs().winch_angles
+    pub fn winch_angles(&self) -> &CableVector {
+        &self.kinematic_outputs().winch_angles
     }
 
     /// Winch speeds q_dot \[rad/s\].
-    pub fn winch_speeds(&self) -> CableVector {
-        self.kinematic_outputs().winch_speeds
+    pub fn winch_speeds(&self) -> &CableVector {
+        &self.kinematic_outputs().winch_speeds
     }
 
     /// Integrator counters since construction.
