@@ -16,5 +16,6 @@ pub mod ode;
 pub mod plant;
 pub mod preset;
 pub mod robot;
+pub mod sensors;
 pub mod tension;
 pub mod trajectory;

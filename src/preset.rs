@@ -368,6 +368,12 @@ pub fn controller_config() -> ControllerConfig {
     }
 }
 
+/// The sensors' defaults: every effect off (the measurement is the truth,
+/// bit for bit), seed 0.
+pub fn sensor_config() -> crate::sensors::SensorConfig {
+    crate::sensors::SensorConfig::default()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
