@@ -66,6 +66,9 @@ ROOT = Path(__file__).resolve().parent.parent
 FMU_DIR = ROOT / "build" / "fmus"
 PLANT_FMU = FMU_DIR / "cogiro_plant.fmu"
 CONTROLLER_FMU = FMU_DIR / "cogiro_controller.fmu"
+SENSORS_FMU = FMU_DIR / "cogiro_sensors.fmu"
+#: The three-FMU loop plant -> sensors -> controller (the Rust master reads the same file).
+SENSORS_CONNECTIONS = ROOT / "master" / "connections" / "cogiro-sensors.txt"
 PRESETS = ROOT / "presets"
 
 __all__ = [
@@ -81,6 +84,9 @@ __all__ = [
     "write_csv",
     "PLANT_FMU",
     "CONTROLLER_FMU",
+    "SENSORS_FMU",
+    "SENSORS_CONNECTIONS",
+    "load_connections",
 ]
 
 
@@ -123,6 +129,22 @@ def load_preset(preset) -> dict:
             raise ValueError(f"{p}:{lineno}: expected 'name = value'")
         name, value = line.split("=", 1)
         out[name.strip()] = _parse_value(value)
+    return out
+
+
+def load_connections(path) -> list:
+    """A connection list (master/connections/*.txt: ``a.y -> b.u`` a line,
+    ``#`` comments, arrays element-wise) as ``(a, y, b, u)`` tuples in file order."""
+    out = []
+    for lineno, line in enumerate(Path(path).read_text().splitlines(), 1):
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        sides = [x.strip() for x in line.split("->")]
+        if len(sides) != 2 or not all("." in x for x in sides):
+            raise ValueError(f"{path}:{lineno}: expected 'instance.var -> instance.var'")
+        (a, y), (b, u) = (x.split(".", 1) for x in sides)
+        out.append((a.strip(), y.strip(), b.strip(), u.strip()))
     return out
 
 
@@ -437,22 +459,46 @@ def _n_steps(t0, stop, h):
 
 
 class ClosedLoop:
-    """The plant and the controller, instantiated once; ``run`` can be called
-    many times (``fmi2Reset`` between runs), e.g. once per Monte Carlo sample."""
+    """The plant and the controller (and, with ``sensors_fmu``, the sensors
+    between them), instantiated once; ``run`` can be called many times
+    (``fmi2Reset`` between runs), e.g. once per Monte Carlo sample."""
 
-    def __init__(self, plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FMU):
-        self.plant = _Member("plant", plant_fmu)
+    def __init__(self, plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FMU, sensors_fmu=None,
+                 connections=None):
+        """``sensors_fmu``: the sensors FMU as instance ``sensors``, connected by
+        ``connections`` (default :data:`SENSORS_CONNECTIONS`), whose lines are in
+        the Gauss-Seidel order (no-feedthrough outputs first, then each
+        feedthrough level after the inputs it depends on)."""
+        specs = [("plant", plant_fmu)]
+        if sensors_fmu is not None:
+            specs.append(("sensors", sensors_fmu))
+        specs.append(("controller", controller_fmu))
+        self.members = []
         try:
-            self.controller = _Member("controller", controller_fmu)
+            for name, path in specs:
+                self.members.append(_Member(name, path))
         except BaseException:
-            self.plant.close()  # the plant must not outlive a loop that failed
+            for m in self.members:  # no member outlives a loop that failed
+                m.close()
             raise
-        self.members = [self.plant, self.controller]
-        # level 0: no direct feedthrough (state at t_k); level 1: feedthrough
-        self.levels = [
-            _Link(self.plant, self.controller, [("pose", "pose"), ("velocity", "velocity")]),
-            _Link(self.controller, self.plant, [("torque", "torque")]),
-        ]
+        by_name = {m.name: m for m in self.members}
+        self.plant, self.controller = by_name["plant"], by_name["controller"]
+        self.sensors = by_name.get("sensors")
+        if self.sensors is None and connections is None:
+            # level 0: no direct feedthrough (state at t_k); level 1: feedthrough
+            self.levels = [
+                _Link(self.plant, self.controller, [("pose", "pose"), ("velocity", "velocity")]),
+                _Link(self.controller, self.plant, [("torque", "torque")]),
+            ]
+        else:
+            # Consecutive lines between the same two instances make one batched link.
+            groups = []
+            for a, y, b, u in load_connections(connections or SENSORS_CONNECTIONS):
+                if groups and groups[-1][0] == (a, b):
+                    groups[-1][1].append((y, u))
+                else:
+                    groups.append(((a, b), [(y, u)]))
+            self.levels = [_Link(by_name[a], by_name[b], pairs) for (a, b), pairs in groups]
 
     def default_stop(self):
         return self.plant.default_stop() or 1.0
@@ -496,6 +542,7 @@ class ClosedLoop:
         start=0.0,
         plant_params=None,
         controller_params=None,
+        sensors_params=None,
         record_every=1,
         record=None,
         monitor=None,
@@ -510,8 +557,8 @@ class ClosedLoop:
         ``monitor``: variables read at every communication point, e.g.
         :data:`SUMMARY_INPUTS` (what the Rust master's online summary reads);
         their series is ``Result.monitor`` (columns ``Result.monitor_columns``).
-        ``plant_params``/``controller_params``: extra start values (dicts),
-        applied after the case and the preset. ``observer(k, t, loop)`` is
+        ``plant_params``/``controller_params``/``sensors_params``: extra start
+        values (dicts), applied after the case and the preset. ``observer(k, t, loop)`` is
         called after initialization (k = 0) and after every step.
         ``coupling``: ``"gauss-seidel"`` (default) or ``"jacobi"`` (see
         :data:`COUPLINGS`).
@@ -531,10 +578,10 @@ class ClosedLoop:
             if not m.fresh:
                 m.fmu.reset()
             m.fresh = False
-        p, c = self.plant, self.controller
         starts = {
             "plant": {**_case_starts(case), **(plant_params or {})},
             "controller": {**load_preset(preset), **(controller_params or {})},
+            "sensors": dict(sensors_params or {}),
         }
         total = _n_steps(start, stop, h)
         recorded = _Readout(self.members, record)
@@ -586,23 +633,19 @@ class ClosedLoop:
                 from tqdm import tqdm
 
                 bar = tqdm(total=total, unit="step", mininterval=0.5, leave=False)
-            pf, cf = p.fmu, c.fmu
-            p_step, c_step = pf.fmi2DoStep, cf.fmi2DoStep
-            pc, cc = pf.component, cf.component
+            # Every member steps from t_k with the inputs it holds (plant first).
+            steppers = [(m.name, m.fmu.fmi2DoStep, m.fmu.component) for m in self.members]
             read_row = recorded.read
             read_monitor = watched.read if watched else None
             for k in range(total):
                 t_next = stop if k + 1 == total else start + (k + 1) * h
                 hk = t_next - t
                 # fmpy raises on a status above fmi2Warning (its return is then OK/Warning).
-                try:
-                    p_step(pc, t, hk, 1)
-                except FMICallException as e:
-                    raise _CallFailed(p.name, e) from e
-                try:
-                    c_step(cc, t, hk, 1)
-                except FMICallException as e:
-                    raise _CallFailed(c.name, e) from e
+                for name, do_step, component in steppers:
+                    try:
+                        do_step(component, t, hk, 1)
+                    except FMICallException as e:
+                        raise _CallFailed(name, e) from e
                 t = t_next
                 steps = k + 1
                 exchange()
@@ -652,7 +695,8 @@ def run_closed_loop(plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FMU, case="b"
 
     ``stop=None`` is the FMUs' DefaultExperiment stopTime (trajectory_duration + 2).
     """
-    with ClosedLoop(plant_fmu, controller_fmu) as loop:
+    sensors = {k: kw.pop(k) for k in ("sensors_fmu", "connections") if k in kw}
+    with ClosedLoop(plant_fmu, controller_fmu, **sensors) as loop:
         return loop.run(case=case, preset=preset, step=step, stop=stop, **kw)
 
 
@@ -663,6 +707,11 @@ def main(argv=None):
     ap.add_argument("--preset", default="tuned", help="controller gain preset: tuned, paper or a file (default tuned)")
     ap.add_argument("--plant", default=str(PLANT_FMU))
     ap.add_argument("--controller", default=str(CONTROLLER_FMU))
+    ap.add_argument("--sensors", default=None, metavar="FMU",
+                    help="put this sensors FMU (e.g. build/fmus/cogiro_sensors.fmu) between plant "
+                    "and controller, connected by --connections")
+    ap.add_argument("--connections", default=None, metavar="FILE",
+                    help=f"connection list with --sensors (default {SENSORS_CONNECTIONS.relative_to(ROOT)})")
     ap.add_argument("--step", type=float, default=1e-3, help="communication step [s] (default 1e-3)")
     ap.add_argument("--stop", type=float, default=None, help="stop time [s] (default: DefaultExperiment stopTime)")
     ap.add_argument("--csv", default=None, help="write the recorded rows to this CSV")
@@ -679,7 +728,7 @@ def main(argv=None):
                     "(as libcosim and ecos; each FMU sees the other one step late)")
     ap.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     a = ap.parse_args(argv)
-    params = {"plant": {}, "controller": {}}
+    params = {"plant": {}, "controller": {}, "sensors": {}}
     for s in a.set:
         target, value = s.split("=", 1)
         inst, var = target.split(".", 1)
@@ -688,6 +737,8 @@ def main(argv=None):
         res = run_closed_loop(a.plant, a.controller, case=a.case, preset=a.preset, step=a.step,
                               stop=a.stop, plant_params=params["plant"],
                               controller_params=params["controller"],
+                              sensors_params=params["sensors"], sensors_fmu=a.sensors,
+                              connections=a.connections,
                               record_every=max(1, a.csv_every),
                               record=None if a.all_outputs else RECORDED,
                               monitor=SUMMARY_INPUTS, coupling=a.coupling,

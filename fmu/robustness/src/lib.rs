@@ -28,6 +28,8 @@ use fmi2_test_logger::{fmi2_test_logger, Capture, Record};
 pub const PLANT: &str = "cogiro_plant";
 /// The FMU in the controller's role (in `fmu/fmus.txt`).
 pub const CONTROLLER: &str = "cogiro_controller";
+/// The sensors FMU, between plant and controller (in `fmu/fmus.txt`).
+pub const SENSORS: &str = "cogiro_sensors";
 
 /// The workspace root (two levels above this crate).
 pub fn workspace_root() -> PathBuf {

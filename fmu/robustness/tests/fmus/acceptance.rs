@@ -317,3 +317,128 @@ fn plant_state_outputs_read_first_or_with_all_are_the_same() {
     }
     assert_ne!(with_all[0], with_all[29], "the plant did not move");
 }
+
+/// The sensors FMU with `delay_steps` and its effects set at initialization.
+fn sensors_instance<'a>(
+    fmu: &Fmu,
+    b: &'a binding::Fmi2Binding,
+    delay: i32,
+    effects: bool,
+) -> RawInstance<'a> {
+    let i = RawInstance::new(fmu, b);
+    assert_eq!(i.setup(0.0), Status::Ok);
+    assert_eq!(i.enter_init(), Status::Ok);
+    assert_eq!(
+        i.set_integers(&[fmu.vr("delay_steps")], &[delay]),
+        Status::Ok
+    );
+    if effects {
+        let ints = [fmu.vr("counts_per_revolution"), fmu.vr("noise_seed")];
+        assert_eq!(i.set_integers(&ints, &[1 << 18, 42]), Status::Ok);
+        let noise: Vec<u32> = ["pose_noise", "velocity_noise"]
+            .iter()
+            .flat_map(|n| fmu.array(n, 6))
+            .chain(
+                ["winch_angle_noise", "winch_speed_noise"]
+                    .iter()
+                    .flat_map(|n| fmu.array(n, 8)),
+            )
+            .collect();
+        assert_eq!(i.set_reals(&noise, &vec![1e-4; noise.len()]), Status::Ok);
+    }
+    assert!(i.exit_init().is_success(), "{:?}", i.messages());
+    i
+}
+
+/// The 28 true inputs at step `n`: a different value per channel and step.
+fn sensor_truth(n: usize) -> Vec<f64> {
+    (0..28)
+        .map(|c| 0.5 + ((n * 29 + c) as f64 * 0.013).sin())
+        .collect()
+}
+
+/// Sets the inputs of step `n`, reads the outputs, steps: the outputs' bits per step.
+fn sensor_run(fmu: &Fmu, i: &RawInstance, from: usize, steps: usize) -> Vec<Vec<u64>> {
+    let inputs: Vec<u32> = fmu
+        .vars
+        .iter()
+        .filter(|v| v.is_input())
+        .map(|v| v.vr)
+        .collect();
+    let outputs: Vec<u32> = fmu
+        .vars
+        .iter()
+        .filter(|v| v.is_output())
+        .map(|v| v.vr)
+        .collect();
+    assert_eq!((inputs.len(), outputs.len()), (28, 28));
+    (from..from + steps)
+        .map(|n| {
+            assert_eq!(i.set_reals(&inputs, &sensor_truth(n)), Status::Ok);
+            let y = i.reals(&outputs).iter().map(|v| v.to_bits()).collect();
+            assert!(
+                i.do_step(n as f64 * 1e-3, 1e-3).is_success(),
+                "{:?}",
+                i.messages()
+            );
+            y
+        })
+        .collect()
+}
+
+/// Through the importer: the delayed outputs are the inputs of exactly
+/// `delay` steps before (the first ones until then), bit for bit, in the
+/// order of the variable table (inputs and outputs both pose, velocity,
+/// winch_angle, winch_speed).
+#[test]
+fn sensors_delay_is_an_exact_shift_through_the_importer() {
+    let fmu = sensors();
+    let b = fmu.binding();
+    for delay in [0, 1, 4] {
+        let i = sensors_instance(&fmu, &b, delay, false);
+        let out = sensor_run(&fmu, &i, 0, 30);
+        for (n, y) in out.iter().enumerate() {
+            let x: Vec<u64> = sensor_truth(n.saturating_sub(delay as usize))
+                .iter()
+                .map(|v| v.to_bits())
+                .collect();
+            assert_eq!(y, &x, "delay {delay}, step {n}");
+        }
+    }
+}
+
+/// The delay buffer, the sample count (hence the noise) and the encoder are
+/// in the FMU state: get / set and serialize / deserialize reproduce the run.
+#[test]
+fn sensors_fmu_state_round_trip_bit_for_bit() {
+    let fmu = sensors();
+    let b = fmu.binding();
+    let i = sensors_instance(&fmu, &b, 3, true);
+    sensor_run(&fmu, &i, 0, 20);
+    let (s, mut st) = i.get_state();
+    assert_eq!(s, Status::Ok);
+    let bytes = i.serialize(st).unwrap();
+    let reference = sensor_run(&fmu, &i, 20, 30);
+    assert_eq!(i.set_state(st), Status::Ok);
+    assert_eq!(sensor_run(&fmu, &i, 20, 30), reference, "set FMU state");
+    assert_eq!(i.free_state(&mut st), Status::Ok);
+
+    let fresh = RawInstance::new(&fmu, &b);
+    let (s, mut dst) = fresh.deserialize(&bytes);
+    assert_eq!(s, Status::Ok);
+    assert_eq!(
+        fresh.serialize(dst).unwrap(),
+        bytes,
+        "serialize(deserialize(b)) != b"
+    );
+    assert_eq!(fresh.set_state(dst), Status::Ok);
+    assert_eq!(
+        sensor_run(&fmu, &fresh, 20, 30),
+        reference,
+        "deserialized FMU state"
+    );
+    assert_eq!(fresh.free_state(&mut dst), Status::Ok);
+    // The effects are on: the outputs are not the inputs.
+    let x: Vec<u64> = sensor_truth(17).iter().map(|v| v.to_bits()).collect();
+    assert_ne!(reference[0], x);
+}

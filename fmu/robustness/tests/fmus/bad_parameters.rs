@@ -73,6 +73,22 @@ pub const CONTROLLER_CASES: &[Case] = &[
     ("trajectory_pose[1,1]", f64::NAN, &[]),
 ];
 
+/// Integer parameters are set with fmi2SetInteger (the values are whole).
+pub const SENSORS_CASES: &[Case] = &[
+    ("counts_per_revolution", -1.0, &[">= 0"]),
+    ("quantisation", 2.0, &["floor", "nearest"]),
+    ("quantisation", -1.0, &["floor"]),
+    ("delay_steps", -1.0, &["[0, 1000]"]),
+    ("delay_steps", 1001.0, &["[0, 1000]"]),
+    ("pose_noise[1]", -1e-3, &[">= 0"]),
+    ("velocity_noise[6]", -1.0, &[">= 0"]),
+    ("winch_angle_noise[3]", -1e-6, &[">= 0"]),
+    ("winch_speed_noise[8]", -2.0, &[">= 0"]),
+    // Non-finite values.
+    ("winch_angle_noise[1]", f64::NAN, &[]),
+    ("pose_noise[4]", f64::INFINITY, &[]),
+];
+
 /// The list of bad parameters tried (for the report).
 pub fn describe(cases: &[Case]) -> String {
     cases
@@ -99,9 +115,12 @@ fn check(fmu: &Fmu, cases: &[Case]) -> Vec<String> {
         assert_eq!(i.setup(0.0), Status::Ok);
         assert_eq!(i.enter_init(), Status::Ok);
         let vr = fmu.vr(name);
-        let set = i.set_reals(&[vr], &[value]);
+        let (setter, set) = match fmu.var(name).kind {
+            Kind::Integer => ("fmi2SetInteger", i.set_integers(&[vr], &[value as i32])),
+            _ => ("fmi2SetReal", i.set_reals(&[vr], &[value])),
+        };
         let (stage, status) = if set == Status::Error {
-            ("fmi2SetReal", set)
+            (setter, set)
         } else {
             ("fmi2ExitInitializationMode", i.exit_init())
         };
@@ -171,6 +190,18 @@ fn bad_controller_parameters_are_refused_with_a_message() {
         describe(CONTROLLER_CASES)
     );
     let f = check(&fmu, CONTROLLER_CASES);
+    assert!(f.is_empty(), "{} failure(s):\n{}", f.len(), f.join("\n"));
+}
+
+#[test]
+fn bad_sensors_parameters_are_refused_with_a_message() {
+    let fmu = sensors();
+    eprintln!(
+        "sensors bad parameters tried ({}): {}",
+        SENSORS_CASES.len(),
+        describe(SENSORS_CASES)
+    );
+    let f = check(&fmu, SENSORS_CASES);
     assert!(f.is_empty(), "{} failure(s):\n{}", f.len(), f.join("\n"));
 }
 

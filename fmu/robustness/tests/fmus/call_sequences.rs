@@ -236,10 +236,10 @@ fn cat_index(c: Cat) -> usize {
 
 impl Pools {
     fn new(fmu: &Fmu) -> Pools {
-        let (bad_name, bad_value, absurd) = if fmu.id == PLANT {
-            ("chi_p[10]", -1.0, Some(("wrench_disturbance[3]", 1e9)))
-        } else {
-            ("t_max", -5.0, None)
+        let (bad_name, bad_value, absurd) = match fmu.id.as_str() {
+            PLANT => ("chi_p[10]", -1.0, Some(("wrench_disturbance[3]", 1e9))),
+            SENSORS => ("winch_angle_noise[2]", -1.0, None),
+            _ => ("t_max", -5.0, None),
         };
         let mut p = Pools {
             real: Default::default(),
@@ -902,6 +902,11 @@ fn random_call_sequences_plant() {
 #[test]
 fn random_call_sequences_controller() {
     run_sequences(&controller());
+}
+
+#[test]
+fn random_call_sequences_sensors() {
+    run_sequences(&sensors());
 }
 
 /// Issue #3: every illegal call, in every reachable state, returns

@@ -11,6 +11,10 @@ pub fn controller() -> Fmu {
     Fmu::controller()
 }
 
+pub fn sensors() -> Fmu {
+    Fmu::load(SENSORS)
+}
+
 /// `chi_hat_start` = the true no-load parameters (exact estimates).
 pub fn exact_estimates(c: &Fmu) -> Starts {
     let robot = cogiro::preset::cogiro_robot();
