@@ -441,6 +441,7 @@ fn sensors_fmu_state_round_trip_bit_for_bit() {
     // The effects are on: the outputs are not the inputs.
     let x: Vec<u64> = sensor_truth(17).iter().map(|v| v.to_bits()).collect();
     assert_ne!(reference[0], x);
+}
 
 /// Encoder feedback (`feedback` = 1) through both FMUs: on rigid cables the
 /// forward kinematics of the winch angles is the plant's pose, so the loop
