@@ -10,8 +10,8 @@ use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
 use cogiro::dynamics::{parameter_vector, regressor};
 use cogiro::kinematics::CableState;
 use cogiro::preset::{
-    cogiro_paper_gains, cogiro_robot, controller_config, cogiro_trajectory, ControllerGains, ParameterVector,
-    TrajectorySpec,
+    cogiro_paper_gains, cogiro_robot, cogiro_trajectory, controller_config, ControllerGains,
+    ParameterVector, TrajectorySpec,
 };
 use cogiro::tension::TensionStatus;
 use nalgebra::Vector6;

@@ -8,7 +8,8 @@ use cogiro::feedback::{
 };
 use cogiro::kinematics::{rotation, CableState, PreparedGeometry};
 use cogiro::preset::{
-    cogiro_geometry, cogiro_robot, cogiro_trajectory, CableVector, CABLE_SECTION, CABLE_YOUNG_MODULUS,
+    cogiro_geometry, cogiro_robot, cogiro_trajectory, CableVector, CABLE_SECTION,
+    CABLE_YOUNG_MODULUS,
 };
 use cogiro::robot::forward_kinematics::RESIDUAL_LIMIT;
 use cogiro::robot::{
