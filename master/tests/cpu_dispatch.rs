@@ -139,11 +139,22 @@ fn every_output_is_bit_identical_with_and_without_the_x86_64_v3_builds() {
         std::fs::read_to_string(on).unwrap(),
         std::fs::read_to_string(off).unwrap(),
     );
-    // time and the 138 outputs (62 of the plant, 76 of the controller), at
+    // time and every output of both FMUs (their modelDescriptions), at
     // t = 0 and the 5000 steps; the CSV holds each double in shortest
     // round-trip form, so equal text is equal bits.
+    let outputs: usize = ["cogiro_plant", "cogiro_controller"]
+        .iter()
+        .map(|id| {
+            let xml = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join(format!("../modelDescription/{id}.xml"));
+            std::fs::read_to_string(&xml)
+                .unwrap()
+                .matches("causality=\"output\"")
+                .count()
+        })
+        .sum();
     let header = on.lines().next().unwrap();
-    assert_eq!(header.split(',').count(), 1 + 138, "{header}");
+    assert_eq!(header.split(',').count(), 1 + outputs, "{header}");
     assert_eq!(on.lines().count(), 1 + 5001);
     let differing: Vec<(usize, &str, &str)> = on
         .lines()

@@ -103,6 +103,11 @@ fn library_reading(instance: &str, name: &str) -> Reading {
         ("plant", "integrator_rejected_steps") => {
             Box::new(|cl, _| cl.plant.statistics().rejected as f64)
         }
+        ("plant", "cable_stretch") => Box::new(move |_, s| s.plant.kinematic.cable_stretches[i]),
+        ("plant", "unstretched_length") => {
+            Box::new(move |_, s| s.plant.kinematic.unstretched_lengths[i])
+        }
+        ("plant", "cable_sag") => Box::new(move |cl, _| cl.plant.cable_sags()[i]),
         ("controller", "torque") => Box::new(move |_, s| s.control.torque[i]),
         ("controller", "tension_command") => Box::new(move |_, s| s.control.tension_command[i]),
         ("controller", "pose_desired") => Box::new(move |_, s| s.control.desired.position[i]),
@@ -117,6 +122,13 @@ fn library_reading(instance: &str, name: &str) -> Reading {
             TensionStatus::Singular | TensionStatus::InvalidInput => 2.0,
         }),
         ("controller", "wrench_residual") => Box::new(|_, s| s.control.wrench_residual),
+        // feedback = 0: the control law reads the pose and velocity inputs,
+        // the plant's state at the exchange; no forward kinematics runs.
+        ("controller", "pose_feedback") => Box::new(move |_, s| s.plant.kinematic.pose[i]),
+        ("controller", "velocity_feedback") => Box::new(move |_, s| s.plant.kinematic.velocity[i]),
+        ("controller", "forward_kinematics_status")
+        | ("controller", "forward_kinematics_residual")
+        | ("controller", "forward_kinematics_iterations") => Box::new(|_, _| 0.0),
         _ => panic!("{instance}.{name}: an FMU output this test does not compare yet"),
     };
     r
@@ -281,11 +293,12 @@ fn assert_bit_identical(what: &str, differences: &[Difference]) {
 
 /// Outputs of the two FMUs, counted from the interface (README): the plant's
 /// pose, velocity, acceleration (6 each), tension, cable_length,
-/// cable_speed, winch_angle, winch_speed (8 each), 4 scalars; the
-/// controller's torque, tension_command (8 each), pose_desired,
-/// velocity_desired, tracking_error, sliding_variable (6 each), chi_hat (34),
-/// 2 scalars.
-const OUTPUTS: usize = (3 * 6 + 5 * 8 + 4) + (2 * 8 + 4 * 6 + 34 + 2);
+/// cable_speed, winch_angle, winch_speed, cable_stretch, unstretched_length,
+/// cable_sag (8 each), 4 scalars; the controller's torque, tension_command
+/// (8 each), pose_desired, velocity_desired, tracking_error,
+/// sliding_variable, pose_feedback, velocity_feedback (6 each), chi_hat (34),
+/// 5 scalars.
+const OUTPUTS: usize = (3 * 6 + 8 * 8 + 4) + (2 * 8 + 6 * 6 + 34 + 5);
 
 #[test]
 fn case_b_tuned_equals_library() {

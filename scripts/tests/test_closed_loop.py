@@ -11,6 +11,11 @@ import cosim_fmpy
 from cosim_fmpy import RECORDED, SUMMARY_INPUTS, ClosedLoop, read_csv, run_closed_loop
 
 
+
+# Every output of both FMUs, from their modelDescriptions.
+_OUTPUTS = sum((ROOT / "modelDescription" / f"{m}.xml").read_text().count('causality="output"')
+               for m in ("cogiro_plant", "cogiro_controller"))
+
 def _differences(py, rs):
     """Compare two runs value by value, as bit patterns (NaN = NaN, -0.0 != 0.0):
     the same columns, rows and times, and the number of other values that differ,
@@ -30,7 +35,7 @@ def _assert_bit_identical(what, py, rs):
     values = py.data.size - len(py.time)
     print(f"\n{what}: {len(py.time)} points x {len(py.columns) - 1} outputs, "
           f"{n} of {values} values differ from the Rust master's")
-    assert len(py.columns) - 1 == 138  # every output of both FMUs (README's interface)
+    assert len(py.columns) - 1 == _OUTPUTS  # every output of both FMUs
     assert n == 0, f"{what}: {n} values differ (up to {largest:.3e}) in {where[:10]}"
 
 
@@ -97,7 +102,7 @@ def test_cli(fmus, tmp_path):
                         "--csv-every", "1", "--all-outputs"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     full = read_csv(out)
-    assert full.data.shape == (501, 139)
+    assert full.data.shape == (501, 1 + _OUTPUTS)
     # The default rows are every 10th row of the full run, RECORDED columns.
     cols = [full.columns.index(c) for c in res.columns]
     assert np.array_equal(full.data[::10][:, cols], res.data)

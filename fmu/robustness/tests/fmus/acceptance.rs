@@ -103,10 +103,9 @@ fn fmu_state_get_set_serialize_round_trip_bit_for_bit() {
     let bytes_c = lp.ctrl.serialize_fmu_state(&sc).unwrap();
     let t_saved = lp.time;
     let reference = lp.run(0.01, 30);
-    // Each point holds every output of both FMUs (138: README's interface).
+    // Each point holds every output of both FMUs.
     let outputs = |f: &Fmu| f.vars.iter().filter(|v| v.is_output()).count();
     assert_eq!(reference[0].outputs.len(), outputs(&p) + outputs(&c));
-    assert_eq!(reference[0].outputs.len(), 138);
 
     // Restore in place.
     lp.plant.set_fmu_state(&sp).ok().expect("set plant state");

@@ -397,7 +397,7 @@ fn bad_cable_models_are_refused_and_the_elastic_one_steps() {
     let fmu = Fmu::plant();
     let b = fmu.binding();
     let cable_model = fmu.vr("cable_model");
-    for choice in [-1, 2] {
+    for choice in [-1, 3] {
         let i = RawInstance::new(&fmu, &b);
         assert_eq!(i.setup(0.0), Status::Ok);
         assert_eq!(i.enter_init(), Status::Ok);
