@@ -44,6 +44,9 @@
     <Unit name="kg.m">
       <BaseUnit kg="1" m="1"/>
     </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
     </Unit>

@@ -35,11 +35,17 @@
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
     </Unit>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
     </Unit>
     <Unit name="kg.m">
       <BaseUnit kg="1" m="1"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>

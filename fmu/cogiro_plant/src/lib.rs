@@ -268,6 +268,14 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
     ];
     let speeds = cable(&lengths, &[Dep::All("velocity_start")]);
     let dynamics = Dep::all(&[&DYNAMICS[..], &ROBOT_MODEL].concat());
+    // What the state at the start depends on: the parameters, not the inputs
+    // (with elastic or sagging cables the winch angles, stretches and
+    // unstretched lengths come from the start equilibrium).
+    let start_names: Vec<&str> = (DYNAMICS.iter().copied())
+        .filter(|n| !matches!(*n, "torque" | "wrench_disturbance"))
+        .chain(ROBOT_MODEL)
+        .collect();
+    let start = Dep::all(&start_names);
     d.emitted(
         dof(
             "pose",
@@ -334,14 +342,18 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
         &speeds,
     );
     d.emitted(
-        output("winch_angle", "rad", "Winch angle q = cable_length / r"),
+        output(
+            "winch_angle",
+            "rad",
+            "Winch angle q, r q = unstretched cable length (= cable_length with rigid cables)",
+        ),
         Emit::reals(|m: &PlantFmu| m.plant.winch_angles().as_slice()),
-        &cable(&lengths, &[Dep::Same("r")]),
+        &start,
     );
     d.emitted(
         output("winch_speed", "rad/s", "Winch speed"),
         Emit::reals(|m: &PlantFmu| m.plant.winch_speeds().as_slice()),
-        &cable(&speeds, &[Dep::Same("r")]),
+        &start,
     );
     d.emitted(
         Var::integer("slack_cables", Output, Discrete)
@@ -392,11 +404,6 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
     // Elastic cables (issue 18), declared last for the same reason. The
     // stretch and unstretched lengths are state: they depend on the
     // parameters that set the start, not on the inputs.
-    let start_names: Vec<&str> = (DYNAMICS.iter().copied())
-        .filter(|n| !matches!(*n, "torque" | "wrench_disturbance"))
-        .chain(ROBOT_MODEL)
-        .collect();
-    let start = Dep::all(&start_names);
     d.parameter(
         Var::integer("cable_model", Parameter, Fixed)
             .description("Cable model: 0 = rigid massless cables, the winch angles follow the pose (the paper's model, default); 1 = elastic cables, each an axial Kelvin-Voigt spring (EA, cable_damping) between its winch and the platform, the winch angles states of their own with r q = unstretched length; pre-stretched at the start so that pose_start with the holding torques is an equilibrium; 2 = sagging cables, the elastic cables' winches with each cable a quasi-static elastic catenary of linear mass cable_linear_mass, started in equilibrium at pose_start with torques that hold the cables' weight too (they differ from the start torques of torque by up to 0.25 N.m, docs/model.md section 12)"),
