@@ -138,12 +138,16 @@ def _opt(d: Path, model: str, stop, step):
 
 def input_rows(model: str, md):
     """The :data:`INPUTS` rows of ``model`` as (column names, array), every input
-    of the modelDescription ``md`` a column (arrays expanded)."""
+    of the modelDescription ``md`` a column (arrays expanded). An input that
+    :data:`INPUTS` does not name holds its start value (the controller's
+    encoder inputs, which it reads only with ``feedback`` = 1)."""
     from cosim_fmpy import _Vars
 
     v = _Vars(md)
     inputs = [x.name for x in md.modelVariables if x.causality == "input"]
-    current, rows = {}, []
+    current = {x.name: float(x.start) for x in md.modelVariables
+               if x.causality == "input" and x.start is not None}
+    rows = []
     for t, values in INPUTS[model]:
         for base, vals in values.items():
             for sv, x in zip(v.expand(base), vals, strict=True):
