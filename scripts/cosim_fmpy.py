@@ -67,6 +67,10 @@ FMU_DIR = ROOT / "build" / "fmus"
 PLANT_FMU = FMU_DIR / "cogiro_plant.fmu"
 CONTROLLER_FMU = FMU_DIR / "cogiro_controller.fmu"
 SENSORS_FMU = FMU_DIR / "cogiro_sensors.fmu"
+#: The CoGiRo loop with pose feedback, and with encoder feedback (the
+#: controller's ``feedback`` = 1); the Rust master reads the same files.
+CONNECTIONS = ROOT / "master" / "connections" / "cogiro.txt"
+ENCODER_CONNECTIONS = ROOT / "master" / "connections" / "cogiro-encoders.txt"
 #: The three-FMU loop plant -> sensors -> controller (the Rust master reads the same file).
 SENSORS_CONNECTIONS = ROOT / "master" / "connections" / "cogiro-sensors.txt"
 PRESETS = ROOT / "presets"
@@ -85,6 +89,8 @@ __all__ = [
     "PLANT_FMU",
     "CONTROLLER_FMU",
     "SENSORS_FMU",
+    "CONNECTIONS",
+    "ENCODER_CONNECTIONS",
     "SENSORS_CONNECTIONS",
     "load_connections",
 ]
@@ -484,23 +490,33 @@ class ClosedLoop:
         by_name = {m.name: m for m in self.members}
         self.plant, self.controller = by_name["plant"], by_name["controller"]
         self.sensors = by_name.get("sensors")
-        if self.sensors is None and connections is None:
-            # level 0: no direct feedthrough (state at t_k); level 1: feedthrough
-            self.levels = [
-                _Link(self.plant, self.controller, [("pose", "pose"), ("velocity", "velocity"),
-                                                    ("winch_angle", "winch_angle"),
-                                                    ("winch_speed", "winch_speed")]),
-                _Link(self.controller, self.plant, [("torque", "torque")]),
-            ]
-        else:
-            # Consecutive lines between the same two instances make one batched link.
-            groups = []
-            for a, y, b, u in load_connections(connections or SENSORS_CONNECTIONS):
-                if groups and groups[-1][0] == (a, b):
-                    groups[-1][1].append((y, u))
-                else:
-                    groups.append(((a, b), [(y, u)]))
-            self.levels = [_Link(by_name[a], by_name[b], pairs) for (a, b), pairs in groups]
+        # None: the two-FMU loop chosen at each run by the controller's feedback
+        # (CONNECTIONS or ENCODER_CONNECTIONS); else the given list, fixed.
+        self._fixed = None
+        if self.sensors is not None or connections is not None:
+            self._fixed = self._links(connections or SENSORS_CONNECTIONS)
+        self.levels = self._fixed or self._links(CONNECTIONS)
+
+    def _links(self, path):
+        """The lines of a connection list as batched links in file order: consecutive
+        lines between the same two instances make one link. The lists are written in
+        the Gauss-Seidel order (no-feedthrough outputs first, then each feedthrough
+        level after the inputs it depends on)."""
+        by_name = {m.name: m for m in self.members}
+        groups = []
+        for a, y, b, u in load_connections(path):
+            if groups and groups[-1][0] == (a, b):
+                groups[-1][1].append((y, u))
+            else:
+                groups.append(((a, b), [(y, u)]))
+        return [_Link(by_name[a], by_name[b], pairs) for (a, b), pairs in groups]
+
+    def _feedback(self, controller_starts) -> int:
+        """The controller's ``feedback`` start value of a run (0 without one)."""
+        if "feedback" in controller_starts:
+            return int(controller_starts["feedback"])
+        sv = self.controller.vars.by_name.get("feedback")
+        return int(sv.start) if sv is not None and sv.start is not None else 0
 
     def default_stop(self):
         return self.plant.default_stop() or 1.0
@@ -585,6 +601,9 @@ class ClosedLoop:
             "controller": {**load_preset(preset), **(controller_params or {})},
             "sensors": dict(sensors_params or {}),
         }
+        if self._fixed is None:
+            encoders = self._feedback(starts["controller"]) == 1
+            self.levels = self._links(ENCODER_CONNECTIONS if encoders else CONNECTIONS)
         total = _n_steps(start, stop, h)
         recorded = _Readout(self.members, record)
         data = np.empty((total // record_every + 2, 1 + len(recorded.columns)))

@@ -4,11 +4,13 @@
 Contents of ``build/ssp/cogiro.ssp`` (a zip)::
 
     SystemStructure.ssd            system "CoGiRo": components plant and controller,
-                                   their connectors, the 36 connections
-                                   plant.pose/velocity -> controller.pose/velocity,
-                                   plant.winch_angle/winch_speed -> the same of
-                                   the controller (its encoder feedback),
-                                   controller.torque -> plant.torque
+                                   their connectors, the 20 connections of
+                                   master/connections/cogiro.txt
+                                   (plant.pose/velocity -> controller.pose/velocity,
+                                   controller.torque -> plant.torque), or with a
+                                   preset setting feedback = 1 the 24 of
+                                   cogiro-encoders.txt (the winch encoders instead
+                                   of the pose)
     resources/cogiro_plant.fmu
     resources/cogiro_controller.fmu
     resources/controller_<preset>.ssv   the controller's gain preset (bound to the
@@ -45,7 +47,9 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from cosim_fmpy import ROOT, PLANT_FMU, CONTROLLER_FMU, load_preset, _Vars  # noqa: E402
+from cosim_fmpy import (ROOT, PLANT_FMU, CONTROLLER_FMU, CONNECTIONS as POSE_LOOP,  # noqa: E402
+                        ENCODER_CONNECTIONS as ENCODER_LOOP, load_connections, load_preset,
+                        _Vars)
 
 SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
@@ -56,11 +60,17 @@ OMS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/
 OMS_ANNOTATION = "org.openmodelica"
 #: OMSimulator's fixed-step co-simulation master (a "weakly coupled" system).
 OMS_MASTER = "oms-ma"
-CONNECTIONS = [("plant", "pose", "controller", "pose"),
-               ("plant", "velocity", "controller", "velocity"),
-               ("plant", "winch_angle", "controller", "winch_angle"),
-               ("plant", "winch_speed", "controller", "winch_speed"),
-               ("controller", "torque", "plant", "torque")]
+#: The loop with pose feedback, (instance, variable, instance, variable) tuples
+#: from master/connections/cogiro.txt (the file the masters read).
+CONNECTIONS = load_connections(POSE_LOOP)
+#: The loop with encoder feedback (the controller's feedback = 1).
+ENCODER_CONNECTIONS = load_connections(ENCODER_LOOP)
+
+
+def loop_connections(preset):
+    """The loop a preset asks for: encoders when it sets feedback = 1."""
+    feedback = load_preset(preset).get("feedback", 0) if preset else 0
+    return ENCODER_CONNECTIONS if int(feedback) == 1 else CONNECTIONS
 
 
 def _connectors(md):
@@ -132,10 +142,11 @@ def _oms_annotations(inner: str, indent: str) -> str:
             f'{indent}</ssd:Annotations>')
 
 
-def ssd_text(plant_md, controller_md, ssv_resource, stop, step, tolerance=1e-6):
+def ssd_text(plant_md, controller_md, ssv_resource, stop, step, tolerance=1e-6,
+             connections=CONNECTIONS):
     conns = []
     mds = {"plant": plant_md, "controller": controller_md}
-    for a, va, b, vb in CONNECTIONS:
+    for a, va, b, vb in connections:
         na = _Vars(mds[a]).expand(va)
         nb = _Vars(mds[b]).expand(vb)
         for x, y in zip(na, nb):
@@ -202,7 +213,8 @@ def build_ssp(out=ROOT / "build" / "ssp" / "cogiro.ssp", preset="tuned", plant=P
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", ssd_text(pmd, cmd, ssv, stop, step, tolerance))
+        z.writestr("SystemStructure.ssd", ssd_text(pmd, cmd, ssv, stop, step, tolerance,
+                                                    loop_connections(preset)))
         z.write(plant, "resources/cogiro_plant.fmu")
         z.write(controller, "resources/cogiro_controller.fmu")
         if ssv:

@@ -61,19 +61,32 @@ fn connection_parse_errors_have_line_numbers() {
 }
 
 #[test]
-fn builtin_cogiro_loop_expands_to_36_connections() {
+fn builtin_cogiro_loops_expand_to_20_and_24_connections() {
+    // Pose feedback: pose, velocity to the controller, torque back.
     let c = expand_connections(&cogiro::connections(), &cogiro_vars()).unwrap();
-    assert_eq!(c.len(), 6 + 6 + 8 + 8 + 8);
+    assert_eq!(c.len(), 6 + 6 + 8);
     assert_eq!(c[0].to_string(), "plant.pose[1] -> controller.pose[1]");
     assert_eq!(
         c[11].to_string(),
         "plant.velocity[6] -> controller.velocity[6]"
     );
+    assert_eq!(c[19].to_string(), "controller.torque[8] -> plant.torque[8]");
+    assert!(c.iter().all(|c| !c.from.var.starts_with("winch")), "{c:?}");
+    // Encoder feedback: winch angles and speeds to the controller, no pose.
+    let c = expand_connections(&cogiro::encoder_connections(), &cogiro_vars()).unwrap();
+    assert_eq!(c.len(), 8 + 8 + 8);
     assert_eq!(
-        c[27].to_string(),
+        c[0].to_string(),
+        "plant.winch_angle[1] -> controller.winch_angle[1]"
+    );
+    assert_eq!(
+        c[15].to_string(),
         "plant.winch_speed[8] -> controller.winch_speed[8]"
     );
-    assert_eq!(c[35].to_string(), "controller.torque[8] -> plant.torque[8]");
+    assert_eq!(c[23].to_string(), "controller.torque[8] -> plant.torque[8]");
+    assert!(c
+        .iter()
+        .all(|c| c.from.var != "pose" && !c.from.var.starts_with("pose[")));
 }
 
 #[test]

@@ -23,9 +23,10 @@ def fmus():
     return PLANT, CONTROLLER
 
 
-def run_rust(out_csv, case, preset, stop, step=1e-3, coupling="gauss-seidel"):
+def run_rust(out_csv, case, preset, stop, step=1e-3, coupling="gauss-seidel", sets=()):
     """The Rust master (cosim run) on the same FMUs; returns its CSV path.
-    ``coupling``: passed as ``--coupling`` unless the default (gauss-seidel)."""
+    ``coupling``: passed as ``--coupling`` unless the default (gauss-seidel);
+    ``sets``: extra ``--set INSTANCE.VAR=VALUE`` start values."""
     if shutil.which("cargo") is None:
         pytest.fail("cargo not found: the Rust master is needed for the agreement test")
     cmd = ["cargo", "run", "-q", "--release", "-p", "cogiro-cosim", "--bin", "cosim", "--",
@@ -37,6 +38,8 @@ def run_rust(out_csv, case, preset, stop, step=1e-3, coupling="gauss-seidel"):
         cmd += ["--set", "plant.payload_enabled=false"]
     if coupling != "gauss-seidel":
         cmd += ["--coupling", coupling]
+    for s in sets:
+        cmd += ["--set", s]
     r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=1800)
     assert r.returncode == 0, f"cosim failed:\n{r.stderr[-3000:]}"
     return out_csv

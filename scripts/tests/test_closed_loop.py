@@ -54,6 +54,16 @@ def test_cases_and_presets_match_rust(fmus, tmp_path, case, preset):
     _assert_bit_identical(f"Case {case.upper()} {preset}, 1 s", py, rs)
 
 
+def test_encoder_feedback_matches_rust(fmus, tmp_path):
+    """feedback = 1: both masters take master/connections/cogiro-encoders.txt
+    (the controller reads the encoders, not the pose) and agree to the bit."""
+    rs = read_csv(run_rust(tmp_path / "rust.csv", "b", "tuned", 2.0,
+                           sets=["controller.feedback=1"]))
+    py = run_closed_loop(*fmus, case="b", preset="tuned", stop=2.0,
+                         controller_params={"feedback": 1})
+    _assert_bit_identical("Case B tuned, encoder feedback, 2 s", py, rs)
+
+
 def test_a_changed_value_is_told_apart(fmus, tmp_path):
     """The comparison sees a change in the last bit of one value of one column."""
     rs = read_csv(run_rust(tmp_path / "rust.csv", "a", "tuned", 0.05))

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import make_ssp
-from cosim_fmpy import load_preset
+from cosim_fmpy import ROOT, load_preset
 
 
 def test_ssp_contents_and_fmpy_reader(fmus, tmp_path):
@@ -17,7 +17,7 @@ def test_ssp_contents_and_fmpy_reader(fmus, tmp_path):
     assert [e.name for e in ssd.system.elements] == ["plant", "controller"]
     conns = {(c.startElement, c.startConnector, c.endElement, c.endConnector)
              for c in ssd.system.connections}
-    assert len(conns) == 36
+    assert len(conns) == 20  # master/connections/cogiro.txt: pose loop, no encoders
     assert ("plant", "pose[1]", "controller", "pose[1]") in conns
     assert ("controller", "torque[8]", "plant", "torque[8]") in conns
     params = ssd.system.elements[1].parameterBindings[0].parameterValues[0].parameters
@@ -62,8 +62,25 @@ def test_ssp_pyssp_standard_validates(fmus, tmp_path):
     with SSP(p, mode="r") as ssp:
         ssd = ssp.system_structure
         ssd.__check_compliance__()
-        assert len(ssd.connections()) == 36
+        assert len(ssd.connections()) == 20
         [ssv] = ssp.ssv
         ssv.__check_compliance__()
         written = zipfile.ZipFile(p).read("resources/controller_tuned.ssv").decode()
         assert len(ssv.parameters) == written.count("<ssv:Parameter ") > 0
+
+
+def test_ssp_of_an_encoder_preset_carries_the_encoder_loop(fmus, tmp_path):
+    """A preset with feedback = 1 gets master/connections/cogiro-encoders.txt:
+    the winch encoders instead of the pose, 8 + 8 + 8 connections."""
+    preset = tmp_path / "encoders.txt"
+    preset.write_text((ROOT / "presets" / "tuned.txt").read_text() + "feedback = 1\n")
+    p = make_ssp.build_ssp(tmp_path / "cogiro.ssp", preset, *fmus)
+    make_ssp.check_omsimulator(p)
+    from fmpy.ssp.ssd import read_ssd
+
+    ssd = read_ssd(str(p))
+    conns = {(c.startElement, c.startConnector, c.endElement, c.endConnector)
+             for c in ssd.system.connections}
+    assert len(conns) == 24
+    assert ("plant", "winch_angle[8]", "controller", "winch_angle[8]") in conns
+    assert not any(c[1].startswith("pose") for c in conns)

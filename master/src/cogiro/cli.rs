@@ -62,7 +62,9 @@ struct RunArgs {
     /// Any FMU, as NAME=PATH (repeatable).
     #[arg(long = "fmu", value_name = "NAME=PATH")]
     fmus: Vec<String>,
-    /// Connection list file (default with --plant/--controller: the CoGiRo loop).
+    /// Connection list file (default with --plant/--controller: the CoGiRo loop,
+    /// master/connections/cogiro.txt, or cogiro-encoders.txt when the
+    /// controller's feedback start value is 1).
     #[arg(long)]
     connections: Option<PathBuf>,
     /// Communication step size [s].
@@ -466,13 +468,9 @@ fn run(a: &RunArgs) -> Result<(), Error> {
         ));
     }
 
-    let conns = match &a.connections {
-        Some(f) => load_connections(f)?,
-        None if cogiro && a.plant.is_some() && a.controller.is_some() => super::connections(),
-        None => Vec::new(),
-    };
-    sys.add_connections(&conns)?;
-    sys.set_coupling(a.coupling)?;
+    if let Some(f) = &a.connections {
+        sys.add_connections(&load_connections(f)?)?;
+    }
 
     if let Some(f) = &a.preset_plant {
         sys.apply_preset("plant", &Preset::load(f)?)?;
@@ -488,6 +486,11 @@ fn run(a: &RunArgs) -> Result<(), Error> {
         let (target, value) = parse_assignment(s)?;
         sys.set_start_text(&target.instance, &target.var, &value)?;
     }
+    // The built-in loop follows the controller's feedback start value.
+    if a.connections.is_none() && cogiro && a.plant.is_some() && a.controller.is_some() {
+        super::connect_loop(&mut sys)?;
+    }
+    sys.set_coupling(a.coupling)?;
     if !a.record.is_empty() {
         let vars = a
             .record

@@ -278,13 +278,13 @@ pub fn build(s: &Scenario) -> Result<System> {
     let mut sys = System::new();
     sys.add_fmu_with("plant", &s.plant_fmu, opts)?;
     sys.add_fmu_with("controller", &s.controller_fmu, opts)?;
-    sys.add_connections(&super::connections())?;
-    sys.set_coupling(s.coupling)?;
     sys.set_start("plant", "payload_enabled", s.case.payload())?;
     sys.apply_preset("controller", &Preset::load(s.preset.path())?)?;
     for (target, value) in &s.sets {
         sys.set_start_text(&target.instance, &target.var, value)?;
     }
+    super::connect_loop(&mut sys)?;
+    sys.set_coupling(s.coupling)?;
     sys.monitor(&var_refs(&INPUTS))?;
     sys.record(&var_refs(RECORDED))?;
     sys.set_record_interval(s.record_every);

@@ -40,6 +40,30 @@ impl System {
         Ok(())
     }
 
+    /// The start value `var` of `instance` will get at initialization: the
+    /// one set (by [`set_start`](Self::set_start), a preset or text), else
+    /// the modelDescription's `start`, else `None`. Lets an application
+    /// choose its connections from its FMUs' configuration before it runs.
+    pub fn start_value(&self, instance: &str, var: &str) -> Result<Option<Value>> {
+        let r = VarRef::new(instance, var);
+        let at = self.var(&r)?;
+        if let Some((_, v)) = self.members[at.0].starts.iter().find(|(v, _)| *v == at.1) {
+            return Ok(Some(*v));
+        }
+        let kind = self.kind_of(&r, at)?;
+        match &self.var_info(at).start {
+            Some(text) => Value::parse_as(kind, text)
+                .map(Some)
+                .map_err(|msg| Error::BadValue {
+                    instance: instance.to_owned(),
+                    var: var.to_owned(),
+                    value: text.clone(),
+                    msg: format!("the modelDescription's start value: {msg}"),
+                }),
+            None => Ok(None),
+        }
+    }
+
     /// Set a start value from text, parsed with the variable's declared type.
     pub fn set_start_text(&mut self, instance: &str, var: &str, text: &str) -> Result<()> {
         let r = VarRef::new(instance, var);
