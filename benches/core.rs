@@ -87,7 +87,7 @@ fn bench(c: &mut Criterion) {
         residual: 0.0,
         iterations: 0,
     };
-    encoders.accept(&behind, &CableVector::repeat(1000.0));
+    encoders.accept(&behind, || CableVector::repeat(1000.0));
     let angle = cables.lengths.component_div(&robot.winches.ratio);
     let speed = cables
         .cable_speeds(&velocity)

@@ -5,11 +5,18 @@
 //!
 //! The co-simulation through the two FMUs must reproduce this exactly; it is
 //! the reference the FMI tests compare against.
+//!
+//! With the controller's `feedback` = encoders the pose and rate come from
+//! the plant's winch angles and speeds through [`EncoderFeedback`], as in
+//! the controller FMU: the estimate of t_k from the angles of t_k, and
+//! after the step the warm start and the compensation's tension for t_k + h.
 
 use nalgebra::Vector6;
 
 use crate::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
+use crate::feedback::{EncoderFeedback, Estimate, FeedbackSource};
 use crate::plant::{Plant, PlantConfig, PlantError, PlantOutputs};
+use crate::robot::ForwardKinematicsError;
 
 /// Plant plus controller, stepped at a fixed communication step.
 #[derive(Clone, Debug)]
@@ -18,6 +25,8 @@ pub struct ClosedLoop {
     pub plant: Plant,
     /// The controller.
     pub controller: AdaptiveNtsm,
+    /// The encoder feedback, with the controller's `feedback` = encoders.
+    encoders: Option<EncoderFeedback>,
     start_time: f64,
     steps: u64,
 }
@@ -42,6 +51,9 @@ pub enum ClosedLoopError {
     /// The plant refused its configuration or a step.
     #[error("plant: {0}")]
     Plant(#[from] PlantError),
+    /// No pose from the winch angles (encoder feedback).
+    #[error("encoder feedback: {0}")]
+    ForwardKinematics(#[from] ForwardKinematicsError),
 }
 
 impl ClosedLoop {
@@ -54,9 +66,19 @@ impl ClosedLoop {
         let mut plant = Plant::new(plant)?;
         plant.set_time(start_time);
         let controller = AdaptiveNtsm::new(controller)?;
+        let config = controller.config();
+        let encoders = (config.feedback.source() == FeedbackSource::Encoders).then(|| {
+            EncoderFeedback::new(
+                &config.feedback,
+                &config.model,
+                &EncoderFeedback::platform_of(&config.chi_hat_start),
+                &config.trajectory.poses[0],
+            )
+        });
         Ok(Self {
             plant,
             controller,
+            encoders,
             start_time,
             steps: 0,
         })
@@ -68,13 +90,37 @@ impl ClosedLoop {
         self.start_time + self.steps as f64 * h
     }
 
+    /// The pose and rate the controller reads: the plant's, or with encoder
+    /// feedback the estimate from its winch angles and speeds.
+    pub fn measurement(&self) -> Result<Estimate, ClosedLoopError> {
+        match &self.encoders {
+            None => Ok(Estimate {
+                pose: self.plant.pose(),
+                velocity: self.plant.velocity(),
+                residual: 0.0,
+                iterations: 0,
+            }),
+            Some(encoders) => Ok(encoders.estimate(
+                self.controller.geometry(),
+                self.plant.winch_angles(),
+                self.plant.winch_speeds(),
+            )?),
+        }
+    }
+
+    /// The encoder feedback, with the controller's `feedback` = encoders.
+    pub fn encoders(&self) -> Option<&EncoderFeedback> {
+        self.encoders.as_ref()
+    }
+
     /// The exchange at the current communication point: controller outputs
-    /// from the plant's current pose, then the plant's outputs for those torques.
+    /// from the measured pose, then the plant's outputs for those torques.
     pub fn sample(&self, h: f64) -> Result<Sample, ClosedLoopError> {
         let time = self.time(h);
+        let measured = self.measurement()?;
         let control = self
             .controller
-            .compute(time, &self.plant.pose(), &self.plant.velocity());
+            .compute(time, &measured.pose, &measured.velocity);
         let plant = self.plant.outputs(&control.torque, &Vector6::zeros())?;
         Ok(Sample {
             time,
@@ -85,9 +131,20 @@ impl ClosedLoop {
 
     /// Advances both sides over one communication step `h` with the inputs of `sample`.
     pub fn advance(&mut self, sample: &Sample, h: f64) -> Result<(), ClosedLoopError> {
+        // The estimate `sample` used (a pure function of the angles, which
+        // the step is about to change).
+        let measured = match self.encoders {
+            Some(_) => Some(self.measurement()?),
+            None => None,
+        };
         self.plant
             .step(&sample.control.torque, &Vector6::zeros(), h)?;
         self.controller.advance(&sample.control, h)?;
+        if let (Some(encoders), Some(measured)) = (&mut self.encoders, measured) {
+            let controller = &self.controller;
+            let next = sample.time + h;
+            encoders.accept(&measured, || controller.model_tension(next));
+        }
         self.steps += 1;
         Ok(())
     }

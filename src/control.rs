@@ -421,6 +421,23 @@ impl AdaptiveNtsm {
         out.wrench_residual = solution.wrench_residual;
     }
 
+    /// The cable tensions \[N\] of the model part alone at the desired state
+    /// of time `t` \[s\]: the distribution, at the desired pose x_d, of the
+    /// wrench Phi_p(x_d, x_d_dot, x_d_ddot) chi_hat_p that carries the
+    /// estimated platform along the trajectory, without the feedback u_s.
+    /// It depends on the trajectory and the estimate only, never on a
+    /// measurement: the tension the stretch compensation assumes
+    /// ([`crate::feedback`], docs/model.md section 13).
+    pub fn model_tension(&self, t: f64) -> CableVector {
+        let model = &self.config.model;
+        let desired = self.trajectory.sample(t);
+        let cables = CableState::from_prepared(&self.geometry, &desired.position);
+        let rates = cables.angular_rates(&desired.velocity);
+        let phi_p = platform_regressor_with(&cables, &rates, &desired.acceleration, &model.gravity);
+        let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
+        distribute_from_jacobian(&cables.jacobian, &(phi_p * chi_p), &model.tension_limits).tensions
+    }
+
     /// Integrates the adaptation law over `h` \[s\] (explicit Euler with the rate
     /// of the last update, i.e. the inputs held over the step). A step that
     /// would make the estimate non-finite is refused and changes nothing.

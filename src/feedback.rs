@@ -7,7 +7,8 @@
 //! rigid cables):
 //! - the cable lengths are l = r q, or with stretch compensation
 //!   l = r q (1 + t / EA) from the controller's own cable model EA and the
-//!   tension t it commanded over the last step;
+//!   tension t of the model part of the law at the desired state
+//!   ([`crate::control::AdaptiveNtsm::model_tension`]);
 //! - the pose is the forward kinematics of l
 //!   ([`crate::robot::forward_kinematics`]), warm-started from the pose of
 //!   the last accepted step;
@@ -15,11 +16,13 @@
 //!   L_dot = r q_dot (times the same 1 + t / EA when compensating; the rate
 //!   of the tension is left out).
 //!
-//! On rigid cables the compensation is an error: it lengthens every cable by
-//! its commanded strain t / EA (about 1e-3 for CoGiRo's ropes at 1 kN) that
-//! the rigid cable does not have, and feeds it back through the gains
-//! (docs/model.md, section 13: a bias with Table 6's gains, a runaway with
-//! the tuned ones).
+//! Why not the tension command: it contains the feedback -K1 s of the very
+//! estimate it would correct, so the estimate would move by about
+//! K1 L / EA (over the cables' share) per unit of its own error, a loop
+//! through the gains of gain above 1 with the tuned K1 (docs/model.md,
+//! section 13). The model part depends on the trajectory and the estimate
+//! chi_hat only, which breaks that loop; the stretch of the feedback part
+//! is left uncompensated.
 
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
@@ -128,7 +131,7 @@ pub struct Estimate {
 
 /// The encoder feedback of one controller: what it keeps from step to step
 /// (the warm start of the forward kinematics and, for the compensation,
-/// the tension in force).
+/// the tension it assumes).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EncoderFeedback {
     /// Transmission ratios r \[m/rad\].
@@ -138,15 +141,16 @@ pub struct EncoderFeedback {
     /// The pose of the last accepted step: the start of the next forward
     /// kinematics \[m, rad\].
     previous_pose: Vector6<f64>,
-    /// The tension command held over the step that ends at the next
-    /// reading \[N\].
+    /// The tension the compensation assumes at the next reading \[N\]
+    /// (read only when compensating).
     tension: CableVector,
 }
 
 impl EncoderFeedback {
     /// Starts at `start_pose` \[m, rad\] (the trajectory's first pose), with
     /// the tensions that hold the platform of the estimate `platform` at
-    /// rest there: what the cables carry before the first command.
+    /// rest there: the model tension at the start of a trajectory that
+    /// starts at rest.
     pub fn new(
         config: &FeedbackConfig,
         model: &RobotParameters,
@@ -215,10 +219,25 @@ impl EncoderFeedback {
         })
     }
 
+    /// Whether the cable lengths are corrected for the stretch.
+    pub fn compensates(&self) -> bool {
+        self.compensation.is_some()
+    }
+
     /// After a step: `estimate` is the start of the next forward kinematics,
-    /// `tension_command` \[N\] the tension the cables carry at its end.
-    pub fn accept(&mut self, estimate: &Estimate, tension_command: &CableVector) {
+    /// and, when compensating, `model_tension` \[N\] gives the tension to
+    /// assume at the next reading, the model part of the law at the next
+    /// time ([`crate::control::AdaptiveNtsm::model_tension`], called only
+    /// then).
+    pub fn accept(&mut self, estimate: &Estimate, model_tension: impl FnOnce() -> CableVector) {
         self.previous_pose = estimate.pose;
-        self.tension = *tension_command;
+        if self.compensates() {
+            self.tension = model_tension();
+        }
+    }
+
+    /// The tension the compensation assumes at the next reading \[N\].
+    pub fn assumed_tension(&self) -> &CableVector {
+        &self.tension
     }
 }

@@ -191,8 +191,8 @@ fn stretch_compensation_removes_the_static_stretch_bias() {
         let mut compensated =
             EncoderFeedback::new(&encoder_config(true), &robot, &robot.platform, &start);
         let warm = plain.estimate(&geometry, &angle, &speed).unwrap();
-        plain.accept(&warm, &t);
-        compensated.accept(&warm, &t);
+        plain.accept(&warm, || t);
+        compensated.accept(&warm, || t);
         let biased = plain.estimate(&geometry, &angle, &speed).unwrap();
         let bias = (biased.pose - pose).fixed_rows::<3>(0).amax();
         assert!(
@@ -237,6 +237,6 @@ fn without_compensation_the_encoders_give_the_pose_of_rigid_cables() {
         assert_pose_near(&estimate.pose, &pose, 1e-9);
         assert_pose_near(&estimate.velocity, &rate, 1e-9);
         assert!(estimate.iterations <= 3, "{}", estimate.iterations);
-        feedback.accept(&estimate, &CableVector::repeat(1000.0));
+        feedback.accept(&estimate, || CableVector::repeat(1000.0));
     }
 }

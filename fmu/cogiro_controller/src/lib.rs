@@ -422,7 +422,7 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
     );
     d.parameter(
         Var::boolean("stretch_compensation", Parameter, Fixed)
-            .description("With feedback = 1, for elastic cables: lengthen each cable by the stretch the last tension command implies, l = r q (1 + tension_command / EA). On rigid cables it feeds a stretch they do not have back through the gains (docs/model.md, encoder feedback)"),
+            .description("With feedback = 1, for elastic cables: lengthen each cable by the stretch the model part of the law implies, l = r q (1 + t / EA) with t the tensions that carry the estimated platform along the desired trajectory (not the tension command, whose feedback part would close a loop through the gains). On rigid cables it biases the pose by a stretch they do not have (docs/model.md, encoder feedback)"),
         Access::boolean(|c: &mut ControllerConfig| &mut c.feedback.stretch_compensation),
     );
     d.parameter(
@@ -818,14 +818,17 @@ impl CoSimModel for ControllerFmu {
             .advance(&self.last_output, h)
             .map_err(|e| ModelError::new(e.to_string()))?;
         if let Some(encoders) = &mut self.encoders {
-            // The next reading starts from this pose, under this command.
+            // The next reading starts from this pose; the compensation
+            // assumes the model tension of the next time, with the estimate
+            // just advanced (src/feedback.rs: not the command).
             let estimate = Estimate {
                 pose: self.feedback.pose,
                 velocity: self.feedback.velocity,
                 residual: self.feedback.residual,
                 iterations: 0,
             };
-            encoders.accept(&estimate, &self.last_output.tension_command);
+            let controller = &self.controller;
+            encoders.accept(&estimate, || controller.model_tension(t + h));
         }
         self.time = t + h;
         self.last = None;
