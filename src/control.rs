@@ -12,11 +12,21 @@
 //!   Gamma = R t - Phi_a chi_hat_a, so that -J^T R^-1 Gamma = F_ext;
 //! - chi_hat_dot = -beta gamma Lambda Phi^T (|e_dot|^(gamma - 1) o s), the
 //!   corrected eq. (52).
+//!
+//! The baselines of [`ControllerConfig::law`] ([`computed_torque`],
+//! [`sliding_mode`]) share the model-based path from v and u_s to the torques
+//! ([`ModelCommand`]); docs/controllers.md documents every law.
+
+mod computed_torque;
+mod law;
+mod sliding_mode;
+
+pub use law::{law_code, law_from_code, ComputedTorqueGains, Law, LawConfig, SlidingModeGains};
 
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::{platform_regressor_with, WinchFactors, WinchMotion};
+use crate::dynamics::{platform_regressor_with, PlatformRegressor, WinchFactors, WinchMotion};
 use crate::feedback::FeedbackConfig;
 use crate::kinematics::{orientation_margin, CableState, PreparedGeometry};
 use crate::preset::{
@@ -27,7 +37,7 @@ use crate::robot::{
     outside_workspace, validate_shared_parameters, InvalidParameter,
     MIN_TRAJECTORY_ORIENTATION_MARGIN,
 };
-use crate::tension::{distribute_from_jacobian, TensionStatus};
+use crate::tension::{distribute_from_jacobian, TensionSolution, TensionStatus};
 use crate::trajectory::{Trajectory, TrajectoryError, TrajectorySample};
 
 /// Everything the controller is configured with.
@@ -46,6 +56,8 @@ pub struct ControllerConfig {
     /// What the pose and rate come from: the inputs or the winch encoders
     /// (read by the controller FMU, see [`crate::feedback`]).
     pub feedback: FeedbackConfig,
+    /// The control law (the adaptive NTSM or a baseline) and the baselines' gains.
+    pub law: LawConfig,
 }
 
 /// A configuration value out of its range.
@@ -130,7 +142,9 @@ fn power(x: &Vector6<f64>, p: f64) -> Vector6<f64> {
     }
 }
 
-/// The adaptive NTSM controller: configuration, trajectory and the estimate chi_hat.
+/// The controller: configuration, trajectory, the estimate chi_hat and the
+/// integral of the error (computed-torque PID only). It runs the adaptive
+/// NTSM, or the baseline law `config.law` chooses.
 ///
 /// Serialized (an FMU state) as its configuration, trajectory and estimate
 /// only (`StoredNtsm`); the prepared geometry (points by coordinate, frame
@@ -142,6 +156,8 @@ pub struct AdaptiveNtsm {
     config: ControllerConfig,
     trajectory: Trajectory,
     chi_hat: ParameterVector,
+    /// int(e) dt \[m s, rad s\] of the PID (zero for the other laws).
+    error_integral: Vector6<f64>,
     /// `PreparedGeometry::from(&config.model.geometry)`, for the kinematics
     /// and the workspace test of every update (built once).
     #[serde(skip_serializing)]
@@ -158,6 +174,7 @@ struct StoredNtsm {
     config: ControllerConfig,
     trajectory: Trajectory,
     chi_hat: ParameterVector,
+    error_integral: Vector6<f64>,
 }
 
 impl From<StoredNtsm> for AdaptiveNtsm {
@@ -166,6 +183,7 @@ impl From<StoredNtsm> for AdaptiveNtsm {
             config,
             trajectory,
             chi_hat,
+            error_integral,
         } = stored;
         let geometry = PreparedGeometry::from(&config.model.geometry);
         let winch_factors = WinchFactors::new(&config.model);
@@ -173,6 +191,7 @@ impl From<StoredNtsm> for AdaptiveNtsm {
             config,
             trajectory,
             chi_hat,
+            error_integral,
             geometry,
             winch_factors,
         }
@@ -227,6 +246,7 @@ impl AdaptiveNtsm {
         }
         validate_shared_parameters(&config.model)?;
         config.feedback.validate()?;
+        config.law.validate()?;
         validate_trajectory(&config.trajectory, &config.model)?;
         let trajectory = Trajectory::new(&config.trajectory)?;
         let chi_hat = config.chi_hat_start;
@@ -236,6 +256,7 @@ impl AdaptiveNtsm {
             config,
             trajectory,
             chi_hat,
+            error_integral: Vector6::zeros(),
             geometry,
             winch_factors,
         })
@@ -261,15 +282,35 @@ impl AdaptiveNtsm {
         &self.chi_hat
     }
 
-    /// Puts the estimate back to `chi_hat_start`.
+    /// int(e) dt of the computed-torque PID \[m s, rad s\].
+    pub fn error_integral(&self) -> &Vector6<f64> {
+        &self.error_integral
+    }
+
+    /// Puts the estimate back to `chi_hat_start` (and the PID's integral to 0).
     pub fn reset_estimate(&mut self) {
         self.chi_hat = self.config.chi_hat_start;
+        self.error_integral = Vector6::zeros();
     }
 
     /// Replaces the gains (tunable during a simulation).
     pub fn set_gains(&mut self, gains: ControllerGains) -> Result<(), ControlError> {
+        let law = self.config.law.clone();
+        self.set_tunable(gains, law.computed_torque, law.sliding_mode)
+    }
+
+    /// Replaces every tunable gain at once, the NTSM's and the baselines',
+    /// or none of them when one is invalid.
+    pub fn set_tunable(
+        &mut self,
+        gains: ControllerGains,
+        computed_torque: ComputedTorqueGains,
+        sliding_mode: SlidingModeGains,
+    ) -> Result<(), ControlError> {
         let mut config = self.config.clone();
         config.gains = gains;
+        config.law.computed_torque = computed_torque;
+        config.law.sliding_mode = sliding_mode;
         let checked = Self::new(config)?;
         self.config = checked.config;
         self.geometry = checked.geometry;
@@ -324,8 +365,27 @@ impl AdaptiveNtsm {
         }
     }
 
-    /// The update with `cables` = `CableState::new(geometry, pose)`, into `out`.
+    /// The update with `cables` = `CableState::new(geometry, pose)`, into
+    /// `out`, by the law of the configuration.
     fn compute_into(
+        &self,
+        t: f64,
+        pose: &Vector6<f64>,
+        velocity: &Vector6<f64>,
+        cables: &CableState,
+        out: &mut ControlOutput,
+    ) {
+        match self.config.law.law() {
+            Law::AdaptiveNtsm => self.ntsm_into(t, pose, velocity, cables, out),
+            Law::ComputedTorque => {
+                computed_torque::compute_into(self, t, pose, velocity, cables, out)
+            }
+            Law::SlidingMode => sliding_mode::compute_into(self, t, pose, velocity, cables, out),
+        }
+    }
+
+    /// The adaptive NTSM update, eqs. (36), (49)-(52), into `out`.
+    fn ntsm_into(
         &self,
         t: f64,
         pose: &Vector6<f64>,
@@ -341,7 +401,6 @@ impl AdaptiveNtsm {
             k2,
             lambda,
         } = &self.config.gains;
-        let model = &self.config.model;
         let desired = self.trajectory.sample(t);
         let e = pose - desired.position;
         let e_dot = velocity - desired.velocity;
@@ -365,33 +424,13 @@ impl AdaptiveNtsm {
         let s_power = signed_power(&s, *rho);
         let u_s = Vector6::from_fn(|i, _| -k1[i] * s[i] - k2[i] * s_power[i]);
 
-        // omega and T_dot phi_dot once, for Phi_p and J_dot x_dot.
-        let rates = cables.angular_rates(velocity);
-        let phi_p = platform_regressor_with(cables, &rates, &v, &model.gravity);
-        let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
-        let ratio = &model.winches.ratio;
+        let ModelCommand {
+            phi_p,
+            winch,
+            solution,
+            torque,
+        } = self.model_command(cables, velocity, &v, &u_s);
         let factors = &self.winch_factors;
-        let winch = WinchMotion::new(
-            factors,
-            &cables.cable_speeds(velocity),
-            &(cables.jacobian * v + cables.jacobian_rate_times_velocity_with(velocity, &rates)),
-        );
-        let ia = self.chi_hat.fixed_rows::<CABLES>(PLATFORM_PARAMETERS);
-        let fv = self
-            .chi_hat
-            .fixed_rows::<CABLES>(PLATFORM_PARAMETERS + CABLES);
-        let fc = self
-            .chi_hat
-            .fixed_rows::<CABLES>(PLATFORM_PARAMETERS + 2 * CABLES);
-        // Phi_a chi_hat_a: what the winches need on top of R t [N m].
-        let winch_torque = ia.component_mul(&winch.acceleration)
-            + fv.component_mul(&winch.speed)
-            + fc.component_mul(&winch.friction_sign);
-
-        let platform_wrench = phi_p * chi_p + u_s;
-        let solution =
-            distribute_from_jacobian(&cables.jacobian, &platform_wrench, &model.tension_limits);
-        let torque = ratio.component_mul(&solution.tensions) - winch_torque;
 
         // chi_hat_dot = -beta gamma Lambda Phi^T y with y = |e_dot|^(gamma-1) o s.
         let y = rate_power.component_mul(&s);
@@ -421,10 +460,68 @@ impl AdaptiveNtsm {
         out.wrench_residual = solution.wrench_residual;
     }
 
+    /// The model-based command of every law: the platform wrench
+    /// w = Phi_p(x, x_dot, v) chi_hat_p + u distributed on the cables
+    /// (-J^T t = w, t in \[t_min, t_max\]) and the torques
+    /// Gamma = R t - Phi_a(v) chi_hat_a, so that -J^T R^-1 Gamma = Phi(x, x_dot, v) chi_hat + u
+    /// when feasible; v is the desired acceleration \[m/s^2, rad/s^2\], u an
+    /// added wrench \[N, N m\].
+    #[inline]
+    fn model_command(
+        &self,
+        cables: &CableState,
+        velocity: &Vector6<f64>,
+        v: &Vector6<f64>,
+        u: &Vector6<f64>,
+    ) -> ModelCommand {
+        let model = &self.config.model;
+        // omega and T_dot phi_dot once, for Phi_p and J_dot x_dot.
+        let rates = cables.angular_rates(velocity);
+        let phi_p = platform_regressor_with(cables, &rates, v, &model.gravity);
+        let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
+        let ratio = &model.winches.ratio;
+        let factors = &self.winch_factors;
+        let winch = WinchMotion::new(
+            factors,
+            &cables.cable_speeds(velocity),
+            &(cables.jacobian * v + cables.jacobian_rate_times_velocity_with(velocity, &rates)),
+        );
+        let ia = self.chi_hat.fixed_rows::<CABLES>(PLATFORM_PARAMETERS);
+        let fv = self
+            .chi_hat
+            .fixed_rows::<CABLES>(PLATFORM_PARAMETERS + CABLES);
+        let fc = self
+            .chi_hat
+            .fixed_rows::<CABLES>(PLATFORM_PARAMETERS + 2 * CABLES);
+        // Phi_a chi_hat_a: what the winches need on top of R t [N m].
+        let winch_torque = ia.component_mul(&winch.acceleration)
+            + fv.component_mul(&winch.speed)
+            + fc.component_mul(&winch.friction_sign);
+
+        let platform_wrench = phi_p * chi_p + u;
+        let solution =
+            distribute_from_jacobian(&cables.jacobian, &platform_wrench, &model.tension_limits);
+        let torque = ratio.component_mul(&solution.tensions) - winch_torque;
+        ModelCommand {
+            phi_p,
+            winch,
+            solution,
+            torque,
+        }
+    }
+
     /// Integrates the adaptation law over `h` \[s\] (explicit Euler with the rate
-    /// of the last update, i.e. the inputs held over the step). A step that
-    /// would make the estimate non-finite is refused and changes nothing.
+    /// of the last update, i.e. the inputs held over the step), and with
+    /// computed torque the PID's integral of e. A step that would make the
+    /// estimate non-finite is refused and changes nothing.
     pub fn advance(&mut self, output: &ControlOutput, h: f64) -> Result<(), ControlError> {
+        if self.config.law.law() == Law::ComputedTorque {
+            let next = self.error_integral + output.tracking_error * h;
+            if !next.iter().all(|v| v.is_finite()) {
+                return Err(ControlError::EstimateDiverged);
+            }
+            self.error_integral = next;
+        }
         // On the slices: the same sums, but nalgebra's generic 34-element
         // expression cost several times more instructions.
         let mut next = self.chi_hat;
@@ -441,6 +538,18 @@ impl AdaptiveNtsm {
         self.chi_hat = next;
         Ok(())
     }
+}
+
+/// What [`AdaptiveNtsm::model_command`] computes.
+struct ModelCommand {
+    /// Phi_p(x, x_dot, v).
+    phi_p: PlatformRegressor,
+    /// Winch speeds and accelerations q_dot, R^-1 (J v + J_dot x_dot), and the Coulomb sign.
+    winch: WinchMotion,
+    /// The distributed tensions.
+    solution: TensionSolution,
+    /// Gamma \[N m\].
+    torque: CableVector,
 }
 
 /// Checks the trajectory specification with the names of the FMU interface
@@ -531,6 +640,7 @@ mod tests {
             chi_hat_start: parameter_vector(&robot.platform, &robot.winches),
             trajectory: cogiro_trajectory(),
             feedback: crate::preset::controller_config().feedback,
+            law: crate::preset::controller_config().law,
         })
         .unwrap();
         let expected = FrameBounds::new(&robot.geometry);
@@ -547,6 +657,7 @@ mod tests {
             &controller.config,
             &controller.trajectory,
             &controller.chi_hat,
+            &controller.error_integral,
         );
         assert_eq!(bytes, postcard::to_allocvec(&stored).unwrap());
     }

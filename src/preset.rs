@@ -12,7 +12,9 @@
 use nalgebra::{SVector, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
-use crate::control::ControllerConfig;
+use crate::control::{
+    law_code, ComputedTorqueGains, ControllerConfig, Law, LawConfig, SlidingModeGains,
+};
 use crate::dynamics::parameter_vector;
 use crate::feedback::{feedback_code, FeedbackConfig, FeedbackSource};
 use crate::ode::Solver;
@@ -425,10 +427,30 @@ pub fn plant_config() -> PlantConfig {
     }
 }
 
+/// The computed-torque PID gains (law 1), tuned on Case B as
+/// docs/controllers.md describes (presets/computed-torque.txt).
+pub fn cogiro_computed_torque_gains() -> ComputedTorqueGains {
+    ComputedTorqueGains {
+        kp: Vector6::repeat(2700.0),
+        ki: Vector6::repeat(27000.0),
+        kd: Vector6::repeat(90.0),
+    }
+}
+
+/// The sliding-mode gains (law 2), tuned on Case B as docs/controllers.md
+/// describes (presets/sliding-mode.txt).
+pub fn cogiro_sliding_mode_gains() -> SlidingModeGains {
+    SlidingModeGains {
+        lambda: Vector6::repeat(30.0),
+        gain: Vector6::new(2000.0, 2000.0, 3000.0, 3000.0, 3000.0, 2000.0),
+        boundary_layer: Vector6::repeat(0.1),
+    }
+}
+
 /// Every default of the controller: the robot model of Tables 1 and 3,
-/// Table 6's gains, the estimate at [`ESTIMATE_START_FACTOR`] times the true
-/// no-load parameters, the trajectory of Tables 4 and 5, fed back the pose
-/// inputs (no encoders).
+/// the adaptive NTSM with Table 6's gains (and the baselines' gains), the
+/// estimate at [`ESTIMATE_START_FACTOR`] times the true no-load parameters,
+/// the trajectory of Tables 4 and 5, fed back the pose inputs (no encoders).
 pub fn controller_config() -> ControllerConfig {
     let model = cogiro_robot();
     ControllerConfig {
@@ -441,6 +463,11 @@ pub fn controller_config() -> ControllerConfig {
             stretch_compensation: false,
             // Its model of EA for the stretch compensation: the plant's default rope.
             stiffness: cogiro_cables().stiffness,
+        },
+        law: LawConfig {
+            code: law_code(Law::AdaptiveNtsm),
+            computed_torque: cogiro_computed_torque_gains(),
+            sliding_mode: cogiro_sliding_mode_gains(),
         },
     }
 }

@@ -51,6 +51,7 @@ fn controller_config(chi_hat_start: ParameterVector) -> ControllerConfig {
         chi_hat_start,
         trajectory: hold_x0(),
         feedback: cogiro::preset::controller_config().feedback,
+        law: cogiro::preset::controller_config().law,
     }
 }
 

@@ -39,6 +39,7 @@ fn controller(gains: ControllerGains) -> AdaptiveNtsm {
         chi_hat_start: estimate(),
         trajectory: hold_x0(),
         feedback: controller_config().feedback,
+        law: cogiro::preset::controller_config().law,
     })
     .unwrap()
 }
@@ -219,6 +220,7 @@ fn the_sliding_correction_opposes_the_error() {
         chi_hat_start: truth,
         trajectory: hold_x0(),
         feedback: controller_config().feedback,
+        law: cogiro::preset::controller_config().law,
     })
     .unwrap();
     let x0 = cogiro_trajectory().poses[0];

@@ -1,6 +1,7 @@
 //! The CoGiRo controller FMU: the 12-pose pick-and-place trajectory, the
 //! adaptive non-singular terminal sliding mode controller and the
-//! feasible-polygon tension distribution.
+//! feasible-polygon tension distribution; by its `law` parameter, the
+//! baselines computed torque with PID and classical sliding mode instead.
 //!
 //! This crate only declares the variables and calls
 //! [`cogiro::control::AdaptiveNtsm`]; the FMI functions come from `fmi2-export`.
@@ -91,7 +92,7 @@ const TRAJECTORY: [&str; 3] = ["trajectory_pose", "max_velocity", "max_accelerat
 /// robot model and the trajectory: the measurements, the gains that act at
 /// the instant (not Lambda, which acts on the estimate's rate), the estimate
 /// and the tension limits.
-const CONTROL: [&str; 15] = [
+const CONTROL: [&str; 22] = [
     "pose",
     "velocity",
     "winch_angle",
@@ -107,6 +108,13 @@ const CONTROL: [&str; 15] = [
     "chi_hat_start",
     "t_min",
     "t_max",
+    "law",
+    "Kp",
+    "Ki",
+    "Kd",
+    "smc_lambda",
+    "smc_gain",
+    "boundary_layer",
 ];
 
 /// What the pose the law uses depends on besides the `pose` input and the
@@ -372,7 +380,7 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
             Output,
             Continuous,
             PoseQuantity::None,
-            "Sliding variable s = e + beta |e_dot|^gamma sign(e_dot)",
+            "Sliding variable: s = e + beta |e_dot|^gamma sign(e_dot) (law 0), s = e_dot + smc_lambda e (law 2), 0 (law 1)",
         ),
         Emit::reals(|m: &ControllerFmu| m.last_output.sliding_variable.as_slice()),
         &[
@@ -382,6 +390,8 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
                 Dep::All("winch_speed"),
                 Dep::All("beta"),
                 Dep::All("gamma"),
+                Dep::All("law"),
+                Dep::All("smc_lambda"),
             ][..],
             &pose_feedback,
             &trajectory,
@@ -492,6 +502,76 @@ fn declare() -> Interface<ControllerConfig, Measurement, ControllerFmu> {
         ),
         Emit::integer(|m: &ControllerFmu| m.feedback.iterations),
         &pose_feedback,
+    );
+    // The control laws (issue 19), declared after the encoder feedback's
+    // variables; every law shares the trajectory, the tension distribution
+    // and the feedback (docs/controllers.md).
+    d.parameter(
+        Var::integer("law", Parameter, Fixed)
+            .description("Control law: 0 = adaptive NTSM (default; beta ... Lambda); 1 = computed torque with PID on the model chi_hat_start (Kp, Ki, Kd); 2 = classical sliding mode, s = e_dot + smc_lambda e, u = -smc_gain sat(s / boundary_layer), on the model chi_hat_start; laws 1 and 2 do not adapt chi_hat"),
+        Access::integer(|c: &mut ControllerConfig| &mut c.law.code),
+    );
+    d.parameter(
+        dof(
+            "Kp",
+            Parameter,
+            Tunable,
+            PoseQuantity::None,
+            "Computed torque (law 1): proportional gain Kp > 0 [1/s2], v = x_d_ddot - Kd e_dot - Kp e - Ki int(e)",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.law.computed_torque.kp.as_mut_slice()),
+    );
+    d.parameter(
+        dof(
+            "Ki",
+            Parameter,
+            Tunable,
+            PoseQuantity::None,
+            "Computed torque (law 1): integral gain 0 <= Ki < Kd Kp [1/s3]",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.law.computed_torque.ki.as_mut_slice()),
+    );
+    d.parameter(
+        dof(
+            "Kd",
+            Parameter,
+            Tunable,
+            PoseQuantity::None,
+            "Computed torque (law 1): derivative gain Kd > 0 [1/s]",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.law.computed_torque.kd.as_mut_slice()),
+    );
+    d.parameter(
+        dof(
+            "smc_lambda",
+            Parameter,
+            Tunable,
+            PoseQuantity::None,
+            "Sliding mode (law 2): slope lambda > 0 of the surface s = e_dot + lambda e [1/s]",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.law.sliding_mode.lambda.as_mut_slice()),
+    );
+    d.parameter(
+        dof(
+            "smc_gain",
+            Parameter,
+            Tunable,
+            PoseQuantity::Wrench,
+            "Sliding mode (law 2): switching gain k >= 0 of u = -k sat(s / boundary_layer)",
+        ),
+        Access::reals(|c: &mut ControllerConfig| c.law.sliding_mode.gain.as_mut_slice()),
+    );
+    d.parameter(
+        dof(
+            "boundary_layer",
+            Parameter,
+            Tunable,
+            PoseQuantity::Rate,
+            "Sliding mode (law 2): boundary layer half width phi > 0 in s, where the switching term is linear",
+        ),
+        Access::reals(|c: &mut ControllerConfig| {
+            c.law.sliding_mode.boundary_layer.as_mut_slice()
+        }),
     );
     d.finish()
 }
@@ -713,7 +793,7 @@ impl CoSimModel for ControllerFmu {
         model_info(
             MODEL_IDENTIFIER,
             "CoGiRo adaptive terminal sliding mode controller",
-            "Adaptive non-singular terminal sliding mode control with feasible-polygon tension distribution and the pick-and-place trajectory of CoGiRo (El-Ghazaly, Gouttefarde, Creuze 2014)",
+            "Adaptive non-singular terminal sliding mode control (or, by the law parameter, computed torque with PID or classical sliding mode) with feasible-polygon tension distribution and the pick-and-place trajectory of CoGiRo (El-Ghazaly, Gouttefarde, Creuze 2014)",
             interface().table(),
             DefaultExperiment { start_time: 0.0, stop_time: duration + 2.0, step_size: 1e-3, tolerance: None },
         )
@@ -834,8 +914,13 @@ impl CoSimModel for ControllerFmu {
 
     fn tunable_changed(&mut self, values: &Values) -> Result<(), ModelError> {
         self.last = None; // computed with the old gains
+        let parameters = interface().parameters(values);
         self.controller
-            .set_gains(interface().parameters(values).gains)
+            .set_tunable(
+                parameters.gains,
+                parameters.law.computed_torque,
+                parameters.law.sliding_mode,
+            )
             .map_err(|e| ModelError::new(e.to_string()))
     }
 }
