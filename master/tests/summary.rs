@@ -14,6 +14,8 @@ fn columns() -> Vec<String> {
     c.extend((1..=8).map(|i| format!("plant.tension[{i}]")));
     c.push("controller.tension_status".into());
     c.push("plant.slack_cables".into());
+    c.extend((1..=6).map(|i| format!("plant.pose[{i}]")));
+    c.extend((1..=6).map(|i| format!("controller.pose_desired[{i}]")));
     c
 }
 
@@ -26,6 +28,11 @@ fn recorder(n: usize, err: impl Fn(f64) -> f64, tension: impl Fn(f64) -> f64) ->
         row.extend([tension(t); 8]);
         row.push(if (1.0..1.25).contains(&t) { 1.0 } else { 0.0 });
         row.push(if (2.95..3.05).contains(&t) { 1.0 } else { 0.0 });
+        // The true pose x = x_d + e, x_d a moving target.
+        let desired = [0.5 * t, 1.0, 2.0, 0.0, 0.0, 0.1];
+        let e = [err(t), 0.0, 0.0, 0.0, 0.0, 0.001];
+        row.extend((0..6).map(|i| desired[i] + e[i]));
+        row.extend(desired);
         rec.push_row(&row);
     }
     rec
@@ -124,7 +131,8 @@ fn nan_is_counted_and_missing_column_is_an_error() {
     let rec = recorder(11, |t| if t > 0.45 { f64::NAN } else { 0.0 }, |_| 1.0);
     let s = Summary::from_recorder(&rec, &info()).unwrap();
     assert!(s.max_position_error_mm.is_nan());
-    assert_eq!(s.non_finite_values, 6);
+    // t = 0.5 .. 1.0: the tracking error and the true pose's x.
+    assert_eq!(s.non_finite_values, 12);
     let bad = Recorder::new(vec!["plant.pose[1]".to_owned()]);
     let e = Summary::from_recorder(&bad, &info()).unwrap_err();
     assert!(
@@ -145,11 +153,29 @@ fn reference_summary(rec: &Recorder, info: &RunInfo) -> Summary {
         .map(|i| col(&format!("plant.tension[{i}]")))
         .collect();
     let (status, slack) = (col("controller.tension_status"), col("plant.slack_cables"));
+    let cols = |base: &str, n: usize| -> Vec<usize> {
+        (1..=n).map(|i| col(&format!("{base}[{i}]"))).collect()
+    };
+    let (x, xd, fb) = (
+        cols("plant.pose", 6),
+        cols("controller.pose_desired", 6),
+        cols("controller.pose_feedback", 6),
+    );
+    let (gamma, qd) = (cols("controller.torque", 8), cols("plant.winch_speed", 8));
+    let _ = &e;
     let time = rec.time();
     let n = time.len();
     let pos_err: Vec<f64> = rec
         .rows()
-        .map(|r| (r[e[0]].powi(2) + r[e[1]].powi(2) + r[e[2]].powi(2)).sqrt())
+        .map(|r| ((0..3).map(|j| (r[x[j]] - r[xd[j]]).powi(2)).sum::<f64>()).sqrt())
+        .collect();
+    let est_err: Vec<f64> = rec
+        .rows()
+        .map(|r| ((0..3).map(|j| (r[fb[j]] - r[x[j]]).powi(2)).sum::<f64>()).sqrt())
+        .collect();
+    let power: Vec<f64> = rec
+        .rows()
+        .map(|r| (0..8).map(|i| r[gamma[i]] * r[qd[i]]).sum::<f64>().abs())
         .collect();
     let nan_max = |a: f64, b: f64| {
         if a.is_nan() || b.is_nan() {
@@ -165,6 +191,9 @@ fn reference_summary(rec: &Recorder, info: &RunInfo) -> Summary {
     let (mut at_low, mut at_high, mut at_any) = (0.0, 0.0, 0.0);
     let (mut sat, mut sing, mut slack_steps, mut non_finite) = (0, 0, 0, 0);
     let mut change_sum = 0.0;
+    let (mut est_max, mut est_sq, mut est_ang) = (0.0f64, 0.0, 0.0f64);
+    // Sample and hold: each point's power up to the next point.
+    let effort: f64 = (1..n).map(|k| power[k - 1] * (time[k] - time[k - 1])).sum();
     for (k, r) in rec.rows().enumerate() {
         if k > 0 {
             let prev = rec.row(k - 1).unwrap();
@@ -176,7 +205,12 @@ fn reference_summary(rec: &Recorder, info: &RunInfo) -> Summary {
             (max_pos, max_pos_t) = (pos_err[k], t);
         }
         sum_sq += pos_err[k] * pos_err[k];
-        let ang = (3..6).map(|j| r[e[j]].abs()).fold(0.0, nan_max);
+        let ang = (3..6)
+            .map(|j| (r[x[j]] - r[xd[j]]).abs())
+            .fold(0.0, nan_max);
+        est_max = nan_max(est_max, est_err[k]);
+        est_sq += est_err[k] * est_err[k];
+        est_ang = (3..6).fold(est_ang, |a, j| nan_max(a, (r[fb[j]] - r[x[j]]).abs()));
         if exceeds(ang, max_ang) {
             (max_ang, max_ang_t) = (ang, t);
         }
@@ -261,6 +295,10 @@ fn reference_summary(rec: &Recorder, info: &RunInfo) -> Summary {
         mean_tension_change_n: change_sum / ((n - 1) * 8) as f64,
         non_finite_values: non_finite,
         load_changes,
+        max_estimate_error_mm: Some(est_max * 1e3),
+        rms_estimate_error_mm: Some((est_sq / n as f64).sqrt() * 1e3),
+        max_estimate_orientation_error_deg: Some(est_ang.to_degrees()),
+        control_effort_j: Some(effort),
     }
 }
 
@@ -291,12 +329,28 @@ fn synthetic_point(k: usize, nan_after: f64) -> Point {
         tracking_error[4] = f64::NAN;
         tension[3] = f64::INFINITY;
     }
+    let nan = time > nan_after;
+    // x_d moves; the true pose is x_d + e; the estimate is off by a wobble.
+    let pose_desired = [0.3 * time, 1.0 - 0.1 * time, 2.0, 0.01, 0.0, -0.02 * time];
+    let mut pose: [f64; 6] = std::array::from_fn(|i| pose_desired[i] + tracking_error[i]);
+    if nan {
+        pose[1] = f64::NAN;
+        pose[4] = f64::NAN;
+    }
+    let pose_feedback: [f64; 6] =
+        std::array::from_fn(|i| pose[i] + 1e-4 * (time * (1.0 + i as f64)).sin());
+    let torque: [f64; 8] = std::array::from_fn(|i| 40.0 + 10.0 * (time + i as f64).cos());
+    let speed: [f64; 8] = std::array::from_fn(|i| (time * 0.7 - i as f64).sin());
     Point {
         time,
         tracking_error,
         tension,
         tension_status: [0.0, 0.0, 1.0, 0.0, 2.0][k % 5],
         slack_cables: if k % 11 == 0 { 2.0 } else { 0.0 },
+        pose,
+        pose_desired,
+        pose_feedback: Some(pose_feedback),
+        torque_and_speed: Some((torque, speed)),
     }
 }
 
@@ -310,7 +364,7 @@ fn synthetic_point(k: usize, nan_after: f64) -> Point {
 fn online_builder_equals_whole_series_reference() {
     // Columns: the inputs in reverse order, with two extra columns in between.
     let mut columns: Vec<String> = INPUTS.iter().rev().map(|c| c.to_string()).collect();
-    columns.insert(3, "plant.pose[1]".into());
+    columns.insert(3, "plant.cable_length[1]".into());
     columns.push("controller.chi_hat[1]".into());
     let cases = [
         // (attach, release, stop, NaN after, payload)
@@ -346,6 +400,11 @@ fn online_builder_equals_whole_series_reference() {
                 .iter()
                 .chain(&p.tension)
                 .chain(&[p.tension_status, p.slack_cables])
+                .chain(&p.pose)
+                .chain(&p.pose_desired)
+                .chain(p.pose_feedback.as_ref().unwrap())
+                .chain(&p.torque_and_speed.unwrap().0)
+                .chain(&p.torque_and_speed.unwrap().1)
                 .copied()
                 .collect();
             let others = [
@@ -384,7 +443,7 @@ fn online_builder_equals_whole_series_reference() {
             assert!(online.max_orientation_error_deg.is_nan(), "{label}");
             // inf - inf: the infinite tension makes the change per step NaN.
             assert!(online.mean_tension_change_n.is_nan(), "{label}");
-            assert!(online.non_finite_values >= 4 * (n - (nan_after / 0.01) as usize - 1));
+            assert!(online.non_finite_values >= 6 * (n - (nan_after / 0.01) as usize - 1));
         } else {
             assert!(online.max_position_error_mm > 1.0, "{label}");
             assert!(online.mean_tension_change_n > 0.0, "{label}");
@@ -400,4 +459,51 @@ fn online_builder_equals_whole_series_reference() {
             assert!(online.load_changes.is_empty());
         }
     }
+}
+
+/// Control effort and estimate error against a hand computation: every
+/// winch at Gamma = -3 N m turning at 0.5 rad/s (|Gamma . q'| = 8 x 1.5 =
+/// 12 W) for 10 s is 120 J; an estimate off by (3, 4, 0) mm and 0.01 rad is
+/// 5 mm and 0.573 deg; a series without those columns gives none.
+#[test]
+fn control_effort_and_estimate_error_by_hand() {
+    let columns: Vec<String> = INPUTS.iter().map(|c| c.to_string()).collect();
+    let mut rec = Recorder::new(columns);
+    for k in 0..=100 {
+        let t = k as f64 * 0.1;
+        let mut row = vec![t];
+        row.extend([0.0; 6]); // tracking error
+        row.extend([1000.0; 8]);
+        row.extend([0.0, 0.0]);
+        let pose = [t, 0.0, 1.0, 0.0, 0.0, 0.0];
+        row.extend(pose); // true pose
+        row.extend(pose); // desired: no true error
+        row.extend([t + 3e-3, 4e-3, 1.0, 0.0, 0.01, 0.0]); // estimate
+        row.extend([-3.0; 8]);
+        row.extend([0.5; 8]);
+        rec.push_row(&row);
+    }
+    let s = Summary::from_recorder(&rec, &info()).unwrap();
+    assert_eq!(s.max_position_error_mm, 0.0);
+    assert!((s.control_effort_j.unwrap() - 120.0).abs() < 1e-9, "{s}");
+    assert!((s.max_estimate_error_mm.unwrap() - 5.0).abs() < 1e-9);
+    assert!((s.rms_estimate_error_mm.unwrap() - 5.0).abs() < 1e-9);
+    assert!((s.max_estimate_orientation_error_deg.unwrap() - 0.01f64.to_degrees()).abs() < 1e-12);
+    let text = s.to_string();
+    assert!(
+        text.contains("control effort             120.0 J"),
+        "{text}"
+    );
+    assert!(
+        text.contains("pose estimate error        max 5000.000 µm"),
+        "{text}"
+    );
+    let json: serde_json::Value = serde_json::from_str(&s.to_json()).unwrap();
+    assert!((json["control_effort_j"].as_f64().unwrap() - 120.0).abs() < 1e-9);
+    assert!((json["max_estimate_error_mm"].as_f64().unwrap() - 5.0).abs() < 1e-9);
+    // Without the optional columns: none, and no such lines.
+    let s = Summary::from_recorder(&recorder(11, |_| 0.0, |_| 1.0), &info()).unwrap();
+    assert_eq!((s.control_effort_j, s.max_estimate_error_mm), (None, None));
+    assert!(!s.to_string().contains("control effort"));
+    assert!(s.to_json().contains("\"control_effort_j\": null"));
 }

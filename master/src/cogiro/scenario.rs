@@ -348,7 +348,7 @@ pub fn run_traced(
     let mut rows_seen = 0;
     let ran = sys.run(stop, s.step, |sys, p| {
         let (inputs, traced) = sys.monitored().split_at(INPUTS.len());
-        let inputs = inputs.try_into().expect("the 16 summary inputs");
+        let inputs = inputs.try_into().expect("the 50 summary inputs");
         summary.push(&Point::from_inputs(sys.time(), inputs));
         if sys.rows_recorded() > rows_seen {
             rows_seen = sys.rows_recorded();

@@ -4,10 +4,20 @@
 //! feeds the recorder's rows to the same builder).
 //!
 //! Definitions (every communication point counts, time first):
-//! - **position error** `|e_p|`: Euclidean norm of `controller.tracking_error[1..3]`
-//!   (x, y, z of e = x - x_d) at each point; max and RMS over all points \[mm\];
-//! - **orientation error**: the largest `|controller.tracking_error[4..6]|` (the
-//!   three angle errors) over all points \[deg\];
+//! - **position error** `|e_p|`: the error of the TRUE pose, Euclidean norm of
+//!   `plant.pose[1..3] - controller.pose_desired[1..3]` at each point; max and
+//!   RMS over all points \[mm\] (with the pose fed back as it is, the
+//!   controller's `tracking_error` is this very difference; with encoder
+//!   feedback or sensors the controller sees its estimate instead);
+//! - **orientation error**: the largest `|plant.pose[4..6] -
+//!   controller.pose_desired[4..6]|` (the three angle errors) over all points \[deg\];
+//! - **estimate error**: the same two figures of `controller.pose_feedback -
+//!   plant.pose`, the error of the pose the control law uses (zero when the
+//!   plant's pose is fed back unchanged; encoder feedback and sensors make it
+//!   nonzero);
+//! - **control effort**: the integral over the run of |Gamma . q'|, the
+//!   absolute mechanical power of the eight winches (`controller.torque` dot
+//!   `plant.winch_speed`), each point's value held up to the next \[J\];
 //! - **tension range**: min and max of every `plant.tension[i]` over all points \[N\];
 //! - **time at the limits**: each point stands for the interval up to the next one
 //!   (sample and hold); the time at the lower (upper) limit is the total length of
@@ -22,6 +32,9 @@
 //!   error in that window and the recovery time: time from the change to the first
 //!   point after which the error stays below 1 mm up to the end of the window
 //!   (0 if it never exceeds 1 mm; none if it is still above at the window's end);
+//! - **optional inputs**: a recorded series without `controller.pose_feedback`
+//!   (or without `controller.torque` and `plant.winch_speed`) gives no estimate
+//!   error (no control effort): `None`, `null` in the JSON;
 //! - **non-finite values**: NaN or infinite values among the values read: the
 //!   inputs of every point ([`INPUTS`] and the time) plus the other columns of
 //!   every recorded row (so, when every point is recorded, all the values of
@@ -130,11 +143,23 @@ pub struct Summary {
     pub non_finite_values: usize,
     /// Case B: attach and release (empty without payload).
     pub load_changes: Vec<LoadChange>,
+    /// Max and RMS position error of the controller's pose estimate,
+    /// `|pose_feedback[1..3] - plant.pose[1..3]|` \[mm\], its max orientation
+    /// error \[deg\]; `None` without the `controller.pose_feedback` input.
+    pub max_estimate_error_mm: Option<f64>,
+    pub rms_estimate_error_mm: Option<f64>,
+    pub max_estimate_orientation_error_deg: Option<f64>,
+    /// Integral of |Gamma . q'| over the run \[J\]; `None` without the
+    /// torque and winch speed inputs.
+    pub control_effort_j: Option<f64>,
 }
 
 /// The summary inputs, in the order of [`Point::from_inputs`]: what is read at
-/// every communication point.
-pub const INPUTS: [&str; 16] = [
+/// every communication point. The first [`REQUIRED_INPUTS`] must be there;
+/// the estimate group (`controller.pose_feedback`) and the effort group
+/// (`controller.torque`, `plant.winch_speed`) are optional in a recorded
+/// series ([`Summary::from_recorder`]).
+pub const INPUTS: [&str; 50] = [
     "controller.tracking_error[1]",
     "controller.tracking_error[2]",
     "controller.tracking_error[3]",
@@ -151,7 +176,49 @@ pub const INPUTS: [&str; 16] = [
     "plant.tension[8]",
     "controller.tension_status",
     "plant.slack_cables",
+    "plant.pose[1]",
+    "plant.pose[2]",
+    "plant.pose[3]",
+    "plant.pose[4]",
+    "plant.pose[5]",
+    "plant.pose[6]",
+    "controller.pose_desired[1]",
+    "controller.pose_desired[2]",
+    "controller.pose_desired[3]",
+    "controller.pose_desired[4]",
+    "controller.pose_desired[5]",
+    "controller.pose_desired[6]",
+    "controller.pose_feedback[1]",
+    "controller.pose_feedback[2]",
+    "controller.pose_feedback[3]",
+    "controller.pose_feedback[4]",
+    "controller.pose_feedback[5]",
+    "controller.pose_feedback[6]",
+    "controller.torque[1]",
+    "controller.torque[2]",
+    "controller.torque[3]",
+    "controller.torque[4]",
+    "controller.torque[5]",
+    "controller.torque[6]",
+    "controller.torque[7]",
+    "controller.torque[8]",
+    "plant.winch_speed[1]",
+    "plant.winch_speed[2]",
+    "plant.winch_speed[3]",
+    "plant.winch_speed[4]",
+    "plant.winch_speed[5]",
+    "plant.winch_speed[6]",
+    "plant.winch_speed[7]",
+    "plant.winch_speed[8]",
 ];
+
+/// How many of the [`INPUTS`] a recorded series must hold (tracking errors,
+/// tensions, status, slack, true and desired pose).
+pub const REQUIRED_INPUTS: usize = 28;
+/// Where the optional groups start in [`INPUTS`]: `controller.pose_feedback`
+/// (6 values), then `controller.torque` and `plant.winch_speed` (8 + 8).
+const ESTIMATE_INPUTS: std::ops::Range<usize> = 28..34;
+const EFFORT_INPUTS: std::ops::Range<usize> = 34..50;
 
 /// What the summary takes of one communication point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -167,21 +234,34 @@ pub struct Point {
     pub tension_status: f64,
     /// `plant.slack_cables` (number of slack cables).
     pub slack_cables: f64,
+    /// `plant.pose[1..6]`: the true pose (m, rad).
+    pub pose: [f64; 6],
+    /// `controller.pose_desired[1..6]` x_d (m, rad).
+    pub pose_desired: [f64; 6],
+    /// `controller.pose_feedback[1..6]`: the pose the control law uses (m, rad).
+    pub pose_feedback: Option<[f64; 6]>,
+    /// `controller.torque[1..8]` Gamma \[N m\] and `plant.winch_speed[1..8]`
+    /// q' \[rad/s\].
+    pub torque_and_speed: Option<([f64; 8], [f64; 8])>,
 }
 
 impl Point {
     /// The point at `time` from the values of [`INPUTS`], in that order.
-    pub fn from_inputs(time: f64, inputs: &[f64; 16]) -> Point {
-        let mut tracking_error = [0.0; 6];
-        tracking_error.copy_from_slice(&inputs[..6]);
-        let mut tension = [0.0; 8];
-        tension.copy_from_slice(&inputs[6..14]);
+    pub fn from_inputs(time: f64, inputs: &[f64; 50]) -> Point {
+        let arr6 =
+            |r: std::ops::Range<usize>| -> [f64; 6] { inputs[r].try_into().expect("six values") };
+        let arr8 =
+            |r: std::ops::Range<usize>| -> [f64; 8] { inputs[r].try_into().expect("eight values") };
         Point {
             time,
-            tracking_error,
-            tension,
+            tracking_error: arr6(0..6),
+            tension: arr8(6..14),
             tension_status: inputs[14],
             slack_cables: inputs[15],
+            pose: arr6(16..22),
+            pose_desired: arr6(22..28),
+            pose_feedback: Some(arr6(ESTIMATE_INPUTS)),
+            torque_and_speed: Some((arr8(34..42), arr8(42..50))),
         }
     }
 
@@ -191,15 +271,43 @@ impl Point {
             .chain(self.tracking_error)
             .chain(self.tension)
             .chain([self.tension_status, self.slack_cables])
+            .chain(self.pose)
+            .chain(self.pose_desired)
+            .chain(self.pose_feedback.into_iter().flatten())
+            .chain(
+                self.torque_and_speed
+                    .into_iter()
+                    .flat_map(|(g, q)| g.into_iter().chain(q)),
+            )
             .filter(|v| !v.is_finite())
             .count()
     }
 
-    /// |e_p|: Euclidean norm of the position error \[m\].
+    /// |e_p|: Euclidean norm of the true position error x - x_d \[m\].
     fn position_error(&self) -> f64 {
-        let e = &self.tracking_error;
-        (e[0].powi(2) + e[1].powi(2) + e[2].powi(2)).sqrt()
+        position_norm(&self.pose, &self.pose_desired)
     }
+
+    /// Largest |angle of x - x_d| \[rad\].
+    fn orientation_error(&self) -> f64 {
+        angle_max(&self.pose, &self.pose_desired)
+    }
+
+    /// |Gamma . q'| \[W\], if the point has them.
+    fn power(&self) -> Option<f64> {
+        self.torque_and_speed
+            .map(|(g, q)| g.iter().zip(&q).map(|(g, q)| g * q).sum::<f64>().abs())
+    }
+}
+
+/// |a[0..3] - b[0..3]|.
+fn position_norm(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+/// max |a[i] - b[i]| over the three angles (NaN propagates).
+fn angle_max(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    (3..6).map(|i| (a[i] - b[i]).abs()).fold(0.0, nan_max)
 }
 
 /// `max` that propagates NaN (f64::max ignores it).
@@ -295,6 +403,18 @@ pub struct SummaryBuilder {
     change_sum: f64,
     non_finite: usize,
     windows: Vec<Window>,
+    /// Estimate error: every point had `pose_feedback` so far, max, sum of squares, max angle.
+    estimate: bool,
+    est_max: f64,
+    est_sum_sq: f64,
+    est_ang: f64,
+    /// Control effort: every point had torque and speed so far; the integral,
+    /// and the previous point's power held up to this one.
+    effort: bool,
+    effort_sum: f64,
+    power_prev: Option<f64>,
+    /// Time of the previous point (for the effort's sample and hold).
+    previous_time: Option<f64>,
 }
 
 impl SummaryBuilder {
@@ -345,6 +465,14 @@ impl SummaryBuilder {
             change_sum: 0.0,
             non_finite: 0,
             windows,
+            estimate: true,
+            est_max: 0.0,
+            est_sum_sq: 0.0,
+            est_ang: 0.0,
+            effort: true,
+            effort_sum: 0.0,
+            power_prev: None,
+            previous_time: None,
         }
     }
 
@@ -380,10 +508,7 @@ impl SummaryBuilder {
             self.max_pos_t = t;
         }
         self.sum_sq += error * error;
-        let ang = p.tracking_error[3..]
-            .iter()
-            .map(|a| a.abs())
-            .fold(0.0, nan_max);
+        let ang = p.orientation_error();
         if exceeds(ang, self.max_ang) {
             self.max_ang = ang;
             self.max_ang_t = t;
@@ -408,6 +533,25 @@ impl SummaryBuilder {
         for w in &mut self.windows {
             w.push(t, error);
         }
+        match &p.pose_feedback {
+            Some(fb) if self.estimate => {
+                let e = position_norm(fb, &p.pose);
+                self.est_max = nan_max(self.est_max, e);
+                self.est_sum_sq += e * e;
+                self.est_ang = nan_max(self.est_ang, angle_max(fb, &p.pose));
+            }
+            _ => self.estimate = false,
+        }
+        match p.power() {
+            Some(power) if self.effort => {
+                if let (Some(prev), Some(t_prev)) = (self.power_prev, self.previous_time) {
+                    self.effort_sum += prev * (t - t_prev);
+                }
+                self.power_prev = Some(power);
+            }
+            _ => self.effort = false,
+        }
+        self.previous_time = Some(t);
     }
 
     /// Count the non-finite values among `values`: values the run read besides
@@ -470,6 +614,12 @@ impl SummaryBuilder {
             mean_tension_change_n,
             non_finite_values: self.non_finite,
             load_changes,
+            max_estimate_error_mm: (self.estimate && n > 0).then_some(self.est_max * 1e3),
+            rms_estimate_error_mm: (self.estimate && n > 0)
+                .then(|| (self.est_sum_sq / n as f64).sqrt() * 1e3),
+            max_estimate_orientation_error_deg: (self.estimate && n > 0)
+                .then(|| self.est_ang.to_degrees()),
+            control_effort_j: (self.effort && n > 0).then_some(self.effort_sum),
         }
     }
 }
@@ -477,29 +627,49 @@ impl SummaryBuilder {
 /// Where the [`INPUTS`] are in a recorded row, and which columns are the others.
 #[derive(Clone, Debug)]
 pub(crate) struct RowLayout {
-    inputs: [usize; 16],
+    /// Column of each input; `None` for an optional one the row lacks.
+    inputs: [Option<usize>; 50],
     /// The other columns, time excluded.
     others: Vec<usize>,
 }
 
 impl RowLayout {
     /// The layout of rows with these `columns` (`time` first); an error names
-    /// a missing input.
+    /// a missing required input. An optional group counts only when all its
+    /// columns are there.
     pub(crate) fn of(columns: &[String]) -> Result<RowLayout> {
-        let mut inputs = [0; 16];
-        for (j, name) in inputs.iter_mut().zip(INPUTS) {
-            *j = columns.iter().position(|c| c == name).ok_or_else(|| {
+        let find = |name: &str| columns.iter().position(|c| c == name);
+        let mut inputs = [None; 50];
+        for (j, name) in inputs.iter_mut().zip(INPUTS).take(REQUIRED_INPUTS) {
+            *j = Some(find(name).ok_or_else(|| {
                 Error::InvalidArgument(format!(
                     "the summary needs the recorded column '{name}', which is missing"
                 ))
-            })?;
+            })?);
         }
-        let others = (1..columns.len()).filter(|j| !inputs.contains(j)).collect();
+        for group in [ESTIMATE_INPUTS, EFFORT_INPUTS] {
+            let found: Vec<Option<usize>> = group.clone().map(|k| find(INPUTS[k])).collect();
+            if found.iter().all(Option::is_some) {
+                for (k, j) in group.zip(found) {
+                    inputs[k] = j;
+                }
+            }
+        }
+        let others = (1..columns.len())
+            .filter(|j| !inputs.contains(&Some(*j)))
+            .collect();
         Ok(RowLayout { inputs, others })
     }
 
     pub(crate) fn point(&self, row: &[f64]) -> Point {
-        Point::from_inputs(row[0], &self.inputs.map(|j| row[j]))
+        let mut p = Point::from_inputs(row[0], &self.inputs.map(|j| j.map_or(0.0, |j| row[j])));
+        if self.inputs[ESTIMATE_INPUTS.start].is_none() {
+            p.pose_feedback = None;
+        }
+        if self.inputs[EFFORT_INPUTS.start].is_none() {
+            p.torque_and_speed = None;
+        }
+        p
     }
 
     /// The values of the other columns.
@@ -548,7 +718,7 @@ impl fmt::Display for Summary {
         }
         writeln!(
             f,
-            "  position error             max {:.4} mm (t = {:.3} s), RMS {:.4} mm",
+            "  true-pose error            max {:.4} mm (t = {:.3} s), RMS {:.4} mm",
             self.max_position_error_mm, self.max_position_error_time, self.rms_position_error_mm
         )?;
         writeln!(
@@ -577,6 +747,28 @@ impl fmt::Display for Summary {
             "  tension change per step    {:.3} N (mean over cables and steps)",
             self.mean_tension_change_n
         )?;
+        if let Some(e) = self.control_effort_j {
+            writeln!(
+                f,
+                "  control effort             {e:.1} J (integral of |Gamma . q'|)"
+            )?;
+        }
+        // The estimate's error, when the control law's pose is not the
+        // plant's (encoder feedback, sensors).
+        if let (Some(max), Some(rms), Some(ang)) = (
+            self.max_estimate_error_mm,
+            self.rms_estimate_error_mm,
+            self.max_estimate_orientation_error_deg,
+        ) {
+            if max > 0.0 || ang > 0.0 || max.is_nan() {
+                writeln!(
+                    f,
+                    "  pose estimate error        max {:.3} µm, RMS {:.3} µm, orientation max {ang:.2e} deg",
+                    max * 1e3,
+                    rms * 1e3
+                )?;
+            }
+        }
         if self.non_finite_values > 0 {
             writeln!(f, "  NON-FINITE VALUES          {}", self.non_finite_values)?;
         }
