@@ -44,6 +44,10 @@ enum Cmd {
     /// (README.md, README-python.md, docs/*.md, master/README.md); --check
     /// only compares.
     Docs(DocsArgs),
+    /// Controllers side by side: a matrix of runs (controllers x cases x
+    /// payload masses x parameter samples x plant rows) in parallel; writes
+    /// runs.csv and table.md into --out.
+    Compare(CompareArgs),
     /// List the variables of an FMU.
     Info {
         /// The .fmu file.
@@ -139,10 +143,61 @@ struct ScenarioArgs {
     /// Extra start value, as INSTANCE.VAR=VALUE (repeatable; applied after the preset).
     #[arg(long = "set", value_name = "INSTANCE.VAR=VALUE")]
     sets: Vec<String>,
+    /// Scenario preset: lines `instance.var = value` (plant., controller.,
+    /// sensors.; e.g. presets/realistic.txt), applied after the gain preset
+    /// and before --set; a sensors. line puts the sensors FMU into the loop.
+    #[arg(long, value_name = "FILE")]
+    scenario: Option<PathBuf>,
+    /// Sensors FMU (used when the scenario has a sensors. line).
+    #[arg(long, default_value = "build/fmus/cogiro_sensors.fmu")]
+    sensors: PathBuf,
     /// Instantiate the FMUs with loggingOn = false.
     #[arg(long)]
     no_fmu_logging: bool,
     /// No progress bar.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+#[derive(clap::Args)]
+struct CompareArgs {
+    /// Controller list: lines `name = preset file`.
+    #[arg(long, default_value = "presets/controllers.txt")]
+    controllers: PathBuf,
+    /// Cases, comma separated (a, b).
+    #[arg(long, default_value = "a,b", value_delimiter = ',')]
+    cases: Vec<String>,
+    /// Payload masses of Case B [kg], comma separated.
+    #[arg(long, default_value = "0,60,121,180", value_delimiter = ',')]
+    masses: Vec<f64>,
+    /// Perturbed plant samples besides the nominal one (scripts/sweep.py's model).
+    #[arg(long, default_value_t = 0)]
+    samples: usize,
+    /// Relative parameter uncertainty u of the samples.
+    #[arg(long, default_value_t = 0.2)]
+    uncertainty: f64,
+    /// Seed of the samples.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Plant option rows: scenario presets (repeatable); `rigid` is the default plant.
+    #[arg(long = "row", value_name = "FILE|rigid")]
+    rows: Vec<String>,
+    /// Parallel runs (threads; default: the available cores).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Stop time [s] (default: the end of the task + 2 s).
+    #[arg(long)]
+    stop: Option<f64>,
+    /// Folder of runs.csv and table.md.
+    #[arg(long, default_value = "results/compare")]
+    out: PathBuf,
+    /// Plant FMU.
+    #[arg(long, default_value = "build/fmus/cogiro_plant.fmu")]
+    plant: PathBuf,
+    /// Controller FMU.
+    #[arg(long, default_value = "build/fmus/cogiro_controller.fmu")]
+    controller: PathBuf,
+    /// No line per run.
     #[arg(long, short)]
     quiet: bool,
 }
@@ -218,6 +273,7 @@ pub fn main() -> ExitCode {
         Cmd::CaseA(args) => scenario(Case::A, &args),
         Cmd::CaseB(args) => scenario(Case::B, &args),
         Cmd::Docs(args) => docs(&args),
+        Cmd::Compare(args) => compare(&args),
         Cmd::Info { fmu } => info(&fmu),
     };
     match res {
@@ -301,6 +357,14 @@ fn scenario(case: Case, a: &ScenarioArgs) -> Result<(), Error> {
     s.fmu_logging = !a.no_fmu_logging;
     s.record_every = a.csv_every;
     s.coupling = a.coupling;
+    if let Some(file) = &a.scenario {
+        s.sensors_fmu = Some(scenario::workspace_path(&a.sensors.to_string_lossy()));
+        let preset = scenario::ScenarioPreset::load(file)?;
+        if !preset.uses_sensors() {
+            s.sensors_fmu = None;
+        }
+        s.apply_scenario(&preset)?;
+    }
     for set in &a.sets {
         s.sets.push(parse_assignment(set)?);
     }
@@ -401,6 +465,81 @@ fn docs(a: &DocsArgs) -> Result<(), Error> {
             "the documents' results are stale: run `cosim docs` (cargo run --release -p cogiro-cosim --bin cosim -- docs)".into(),
         ));
     }
+    Ok(())
+}
+
+fn compare(a: &CompareArgs) -> Result<(), Error> {
+    use super::compare::{self, Matrix, Row};
+    let controllers =
+        compare::load_controllers(&scenario::workspace_path(&a.controllers.to_string_lossy()))?;
+    let cases = a
+        .cases
+        .iter()
+        .map(|c| c.parse())
+        .collect::<Result<Vec<Case>, Error>>()?;
+    let mut rows = Vec::new();
+    for r in &a.rows {
+        rows.push(if r == "rigid" {
+            Row::rigid()
+        } else {
+            Row::load(&scenario::workspace_path(r))?
+        });
+    }
+    if rows.is_empty() {
+        rows.push(Row::rigid());
+    }
+    let m = Matrix {
+        controllers,
+        cases,
+        masses: a.masses.clone(),
+        uncertainty: a.uncertainty,
+        samples: a.samples,
+        seed: a.seed,
+        rows,
+        stop: a.stop,
+    };
+    let fmus = super::docs::Fmus {
+        plant: scenario::workspace_path(&a.plant.to_string_lossy()),
+        controller: scenario::workspace_path(&a.controller.to_string_lossy()),
+    };
+    let jobs = a.jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    });
+    let n = m.cells().len();
+    eprintln!("{n} runs on {jobs} thread(s)");
+    let wall = Instant::now();
+    let outcomes = compare::run_matrix(&m, &fmus, jobs, |done, total, o| {
+        if !a.quiet {
+            let c = &o.cell;
+            let what = match &o.result {
+                Ok(s) => format!("max {:.3} mm", s.max_position_error_mm),
+                Err(e) => e.clone(),
+            };
+            eprintln!(
+                "[{done}/{total}] {} {} {} {} sample {}: {what}",
+                c.controller.name,
+                c.row.name,
+                c.case,
+                c.mass.map_or("-".into(), |m| format!("{m} kg")),
+                c.sample
+            );
+        }
+    });
+    let elapsed = wall.elapsed().as_secs_f64();
+    std::fs::create_dir_all(&a.out).map_err(|e| Error::io(&a.out, e))?;
+    let csv = a.out.join("runs.csv");
+    std::fs::write(&csv, compare::csv(&outcomes, &m)).map_err(|e| Error::io(&csv, e))?;
+    let table = compare::table(&outcomes);
+    let md = a.out.join("table.md");
+    std::fs::write(&md, &table).map_err(|e| Error::io(&md, e))?;
+    print!("{table}");
+    let failed = outcomes.iter().filter(|o| o.result.is_err()).count();
+    eprintln!(
+        "{n} runs ({failed} failed) in {elapsed:.1} s on {jobs} thread(s): {:.1} runs per minute; wrote {} and {}",
+        n as f64 / elapsed * 60.0,
+        csv.display(),
+        md.display()
+    );
     Ok(())
 }
 

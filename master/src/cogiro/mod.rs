@@ -3,6 +3,7 @@
 //! scenarios (Case A, Case B), their summaries, and the `cosim` command line.
 
 pub mod cli;
+pub mod compare;
 pub mod docs;
 pub mod scenario;
 pub mod summary;
@@ -16,5 +17,15 @@ pub const CONNECTIONS: &str = include_str!("../../connections/cogiro.txt");
 /// The CoGiRo closed loop ([`CONNECTIONS`], parsed).
 pub fn connections() -> Vec<Connection> {
     parse_connections(CONNECTIONS, "master/connections/cogiro.txt")
+        .expect("built-in connection list parses")
+}
+
+/// The loop through the sensors FMU (instances plant, sensors, controller):
+/// the file `master/connections/cogiro-sensors.txt`, built in.
+pub const SENSORS_CONNECTIONS: &str = include_str!("../../connections/cogiro-sensors.txt");
+
+/// The loop through the sensors FMU ([`SENSORS_CONNECTIONS`], parsed).
+pub fn sensors_connections() -> Vec<Connection> {
+    parse_connections(SENSORS_CONNECTIONS, "master/connections/cogiro-sensors.txt")
         .expect("built-in connection list parses")
 }

@@ -157,6 +157,59 @@ pub fn workspace_path(rel: &str) -> PathBuf {
     }
 }
 
+/// A scenario preset: start values of several instances, one
+/// `instance.var = value` per line (`#` comments), e.g.
+/// `plant.cable_model = 1`, `controller.feedback = 1`,
+/// `sensors.delay_steps = 1`. A `sensors.` line puts the sensors FMU into
+/// the loop (see [`Scenario::sensors`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScenarioPreset {
+    /// File name (or other label) used in error messages.
+    pub source: String,
+    pub entries: Vec<(VarRef, String)>,
+}
+
+impl ScenarioPreset {
+    /// Parse the text; an error names the line and says what it expected.
+    pub fn parse(text: &str, source: &str) -> Result<ScenarioPreset> {
+        let preset = Preset::parse(text, source)?;
+        let mut entries = Vec::new();
+        for e in &preset.entries {
+            let target = VarRef::parse(&e.name)
+                .filter(|r| !r.instance.is_empty() && !r.var.is_empty())
+                .ok_or_else(|| {
+                    Error::InvalidArgument(format!(
+                        "{source}: '{}' does not name its instance: a scenario preset's lines are 'instance.var = value' (plant., controller., sensors.)",
+                        e.name
+                    ))
+                })?;
+            if !["plant", "controller", "sensors"].contains(&target.instance.as_str()) {
+                return Err(Error::InvalidArgument(format!(
+                    "{source}: unknown instance '{}' in '{}' (plant, controller or sensors)",
+                    target.instance, e.name
+                )));
+            }
+            entries.push((target, e.value.trim().to_owned()));
+        }
+        Ok(ScenarioPreset {
+            source: source.to_owned(),
+            entries,
+        })
+    }
+
+    /// Read and parse a file.
+    pub fn load(path: impl AsRef<Path>) -> Result<ScenarioPreset> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        ScenarioPreset::parse(&text, &path.display().to_string())
+    }
+
+    /// Whether it sets a parameter of the sensors FMU.
+    pub fn uses_sensors(&self) -> bool {
+        self.entries.iter().any(|(r, _)| r.instance == "sensors")
+    }
+}
+
 /// One scenario run: case, gains, step, stop time and the two FMUs.
 #[derive(Clone, Debug)]
 pub struct Scenario {
@@ -185,6 +238,10 @@ pub struct Scenario {
     pub stream_csv: Option<PathBuf>,
     /// The coupling scheme (default Gauss-Seidel).
     pub coupling: Coupling,
+    /// The sensors FMU between plant and controller (instance `sensors`,
+    /// master/connections/cogiro-sensors.txt); `None` (the default): the
+    /// two-FMU loop.
+    pub sensors_fmu: Option<PathBuf>,
 }
 
 impl Scenario {
@@ -203,7 +260,19 @@ impl Scenario {
             record_every: 10,
             stream_csv: None,
             coupling: Coupling::default(),
+            sensors_fmu: None,
         }
+    }
+
+    /// Applies a scenario preset: its values join [`Scenario::sets`] (in its
+    /// order, before the `--set` values given after it); a `sensors.` line
+    /// puts the sensors FMU (`build/fmus/cogiro_sensors.fmu`) into the loop.
+    pub fn apply_scenario(&mut self, preset: &ScenarioPreset) -> Result<()> {
+        if preset.uses_sensors() && self.sensors_fmu.is_none() {
+            self.sensors_fmu = Some(workspace_path("build/fmus/cogiro_sensors.fmu"));
+        }
+        self.sets.extend(preset.entries.iter().cloned());
+        Ok(())
     }
 
     /// `<case>-<preset>`, the stem of the result files; `<case>-<preset>-jacobi`
@@ -277,8 +346,15 @@ pub fn build(s: &Scenario) -> Result<System> {
     };
     let mut sys = System::new();
     sys.add_fmu_with("plant", &s.plant_fmu, opts)?;
+    if let Some(sensors) = &s.sensors_fmu {
+        sys.add_fmu_with("sensors", sensors, opts)?;
+    }
     sys.add_fmu_with("controller", &s.controller_fmu, opts)?;
-    sys.add_connections(&super::connections())?;
+    if s.sensors_fmu.is_some() {
+        sys.add_connections(&super::sensors_connections())?;
+    } else {
+        sys.add_connections(&super::connections())?;
+    }
     sys.set_coupling(s.coupling)?;
     sys.set_start("plant", "payload_enabled", s.case.payload())?;
     sys.apply_preset("controller", &Preset::load(s.preset.path())?)?;
