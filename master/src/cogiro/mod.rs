@@ -4,6 +4,7 @@
 //! scenarios (Case A, Case B), their summaries, and the `cosim` command line.
 
 pub mod cli;
+pub mod compare;
 pub mod docs;
 pub mod scenario;
 pub mod summary;
@@ -55,4 +56,14 @@ pub fn connect_loop(sys: &mut System) -> Result<()> {
     } else {
         connections()
     })
+}
+
+/// The loop through the sensors FMU (instances plant, sensors, controller):
+/// the file `master/connections/cogiro-sensors.txt`, built in.
+pub const SENSORS_CONNECTIONS: &str = include_str!("../../connections/cogiro-sensors.txt");
+
+/// The loop through the sensors FMU ([`SENSORS_CONNECTIONS`], parsed).
+pub fn sensors_connections() -> Vec<Connection> {
+    parse_connections(SENSORS_CONNECTIONS, "master/connections/cogiro-sensors.txt")
+        .expect("built-in connection list parses")
 }
