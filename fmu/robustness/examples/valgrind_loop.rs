@@ -1,10 +1,15 @@
 //! Driver of `scripts/valgrind.sh`: the code paths a master uses, through
-//! both FMU shared libraries (build/fmus or $COGIRO_FMU_DIR):
+//! the shared libraries of every FMU of fmu/fmus.txt (build/fmus or
+//! $COGIRO_FMU_DIR):
 //!
-//! 1. a closed loop of `seconds` (default 2 s) at 1 ms through both FMUs
-//!    (the fmi importer's safe API), with a tuned gain, an FMU state saved,
-//!    serialized and deserialized in the middle, and a stretch re-run from
-//!    the restored state that must give the same bits;
+//! 1. a closed loop of `seconds` (default 2 s) at 1 ms through the plant and
+//!    the controller (the fmi importer's safe API), with a tuned gain, every
+//!    FMU state saved and serialized in the middle, and a stretch re-run from
+//!    the deserialized states that must give the same bits; the same for
+//!    `seconds` of the three-FMU loop plant -> sensors -> controller of the
+//!    realistic robot (elastic cables, encoder feedback with stretch
+//!    compensation, quantised, noisy and delayed encoders), and for 0.5 s of
+//!    it with sagging cables;
 //! 2. FMU state cycles on each FMU through the raw C functions: get (new and
 //!    in place), serialized size, serialize, deserialize, set, free (also
 //!    NULL), with steps in between;
@@ -16,7 +21,6 @@
 //! Usage: valgrind_loop \[seconds\]
 
 use fmi::fmi2::instance::Common;
-use fmi::traits::FmiStatus;
 use fmu_robustness::*;
 
 /// Step of the closed loop \[s\].
@@ -25,47 +29,49 @@ const H: f64 = 1e-3;
 const STATE_CYCLES: usize = 20;
 /// Instantiate / reset / free cycles per FMU.
 const LIFE_CYCLES: usize = 6;
+/// Simulated time of the sagging-cable loop \[s\]: the catenary solver's
+/// paths (Newton, warm start, its state) in a fraction of the elastic run's
+/// time, as each step solves eight catenaries.
+const SAGGING_SECONDS: f64 = 0.5;
 
-fn closed_loop(seconds: f64) -> (usize, Sample) {
-    let (p, c) = (Fmu::plant(), Fmu::controller());
-    let n = (seconds / H).round() as usize;
-    let gain = vec![(c.vr("K1[1]"), c.start("K1[1]") * 1.1)];
-    let mut lp = ClosedLoop::new(&p, &c, &Vec::new(), &gain, "valgrind");
+/// Steps `lp` for `n` steps of [`H`], with every instance's FMU state saved
+/// and serialized half-way, deserialized, and a stretch re-run from it
+/// compared bit for bit; terminates the instances. Returns the last sample.
+fn run_checked(mut lp: ClosedLoop, n: usize) -> Sample {
     let first = lp.run(H, n / 2);
-    let sp = lp.plant.get_fmu_state().expect("get plant state");
-    let sc = lp.ctrl.get_fmu_state().expect("get controller state");
-    let bp = lp.plant.serialize_fmu_state(&sp).expect("serialize plant");
-    let bc = lp
-        .ctrl
-        .serialize_fmu_state(&sc)
-        .expect("serialize controller");
-    let dp = lp
-        .plant
-        .deserialize_fmu_state(&bp)
-        .expect("deserialize plant");
-    let dc = lp
-        .ctrl
-        .deserialize_fmu_state(&bc)
-        .expect("deserialize controller");
-    let t = lp.time;
+    let saved = lp.save();
     let second = lp.run(H, n - n / 2);
-    // Re-run a stretch from the restored state: the same bits.
+    // Re-run a stretch from the deserialized states: the same bits.
     let stretch = (n - n / 2).min(100);
-    assert!(lp.plant.set_fmu_state(&dp).ok().is_ok(), "set plant state");
-    assert!(
-        lp.ctrl.set_fmu_state(&dc).ok().is_ok(),
-        "set controller state"
-    );
-    lp.time = t;
+    lp.restore_serialized(&saved);
     let again = lp.run(H, stretch);
     assert!(
         same_bits(&second[..stretch], &again[..stretch]),
         "the restored run differs"
     );
-    lp.plant.terminate().expect("terminate plant");
-    lp.ctrl.terminate().expect("terminate controller");
-    let last = second.last().or(first.last()).expect("samples").clone();
-    (n, last)
+    for i in lp.instances() {
+        i.terminate().expect("terminate");
+    }
+    second.last().or(first.last()).expect("samples").clone()
+}
+
+fn closed_loop(seconds: f64) -> (usize, Sample) {
+    let (p, c) = (Fmu::plant(), Fmu::controller());
+    let n = (seconds / H).round() as usize;
+    let gain = vec![(c.vr("K1[1]"), c.start("K1[1]") * 1.1)];
+    let lp = ClosedLoop::new(&p, &c, &Vec::new(), &gain, "valgrind");
+    (n, run_checked(lp, n))
+}
+
+/// The three-FMU loop of the realistic robot (`realistic`: encoder
+/// feedback with stretch compensation, sensors on with a delay line) on
+/// cables `cable_model`.
+fn realistic_loop(seconds: f64, cable_model: i32) -> (usize, Sample) {
+    let (p, s, c) = (Fmu::plant(), Fmu::load(SENSORS), Fmu::controller());
+    let n = (seconds / H).round() as usize;
+    let (pp, sp, cp) = realistic(&p, &s, &c, cable_model);
+    let lp = ClosedLoop::with((&p, &pp), Some((&s, &sp)), (&c, &cp), "valgrind3");
+    (n, run_checked(lp, n))
 }
 
 fn state_cycles(fmu: &Fmu) {
@@ -149,13 +155,22 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(2.0);
     let (n, last) = closed_loop(seconds);
-    for fmu in [Fmu::plant(), Fmu::controller()] {
-        state_cycles(&fmu);
-        life_cycles(&fmu);
+    let (n3, last3) = realistic_loop(seconds, 1);
+    let (n_sag, last_sag) = realistic_loop(SAGGING_SECONDS.min(seconds), 2);
+    let fmus = Fmu::all();
+    for fmu in &fmus {
+        state_cycles(fmu);
+        life_cycles(fmu);
     }
     println!(
-        "valgrind_loop: {n} closed-loop steps of {H} s, final z = {:.6} m, torque[1] = {:.3} N.m; \
-         {STATE_CYCLES} FMU state cycles and {LIFE_CYCLES} instantiate/free cycles per FMU",
-        last.pose[2], last.torque[0]
+        "valgrind_loop: {n} closed-loop steps of {H} s (plant -> controller), final z = {:.6} m, torque[1] = {:.3} N.m; \
+         {n3} steps of the three-FMU loop with elastic cables, encoder feedback and sensors, final z = {:.6} m; \
+         {n_sag} steps of it with sagging cables, final z = {:.6} m; \
+         {STATE_CYCLES} FMU state cycles and {LIFE_CYCLES} instantiate/free cycles per FMU ({})",
+        last.pose[2],
+        last.torque[0],
+        last3.pose[2],
+        last_sag.pose[2],
+        fmus.iter().map(|f| f.id.as_str()).collect::<Vec<_>>().join(", ")
     );
 }

@@ -21,7 +21,7 @@ use fmi::fmi2::binding::{self, Fmi2Binding};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::schema::{Causality, ScalarVariableElement, Variability};
-use fmi::traits::FmiImport;
+use fmi::traits::{FmiImport, FmiStatus};
 use fmi2_test_logger::{fmi2_test_logger, Capture, Record};
 
 /// The FMU in the plant's role of the closed-loop tests (in `fmu/fmus.txt`).
@@ -525,23 +525,39 @@ impl Drop for RawInstance<'_> {
 
 // ---------------------------------------------------------------------- closed loop
 
+/// The signals the controller reads, in exchange order: the pose, its rate,
+/// the winch angles and the winch speeds (names and sizes on the plant and
+/// the controller; the sensors FMU has the same inputs and `measured_*`
+/// outputs).
+const SIGNALS: [(&str, usize); 4] = [
+    ("pose", 6),
+    ("velocity", 6),
+    ("winch_angle", 8),
+    ("winch_speed", 8),
+];
+
+/// The value references of [`SIGNALS`] on `fmu`, with `prefix` on the names.
+fn signals(fmu: &Fmu, prefix: &str) -> SignalVrs {
+    SIGNALS.map(|(name, n)| fmu.array(&format!("{prefix}{name}"), n))
+}
+
+/// The value references of [`SIGNALS`] on one FMU.
+pub type SignalVrs = [Vec<u32>; 4];
+
 /// Value references a closed loop needs.
 #[derive(Clone, Debug)]
 pub struct LoopVrs {
     pub plant_torque: Vec<u32>,
-    pub plant_pose: Vec<u32>,
-    pub plant_velocity: Vec<u32>,
-    pub plant_tension: Vec<u32>,
-    pub ctrl_pose: Vec<u32>,
-    pub ctrl_velocity: Vec<u32>,
     pub ctrl_torque: Vec<u32>,
-    pub ctrl_chi_hat: Vec<u32>,
-    pub plant_winch_angle: Vec<u32>,
-    pub plant_winch_speed: Vec<u32>,
-    pub ctrl_winch_angle: Vec<u32>,
-    pub ctrl_winch_speed: Vec<u32>,
-    /// Every output of the plant, then of the controller, by type.
-    pub outputs: [Outputs; 2],
+    /// [`SIGNALS`] on the plant (outputs) and on the controller (inputs).
+    pub plant_signals: SignalVrs,
+    pub ctrl_signals: SignalVrs,
+    /// [`SIGNALS`] on the sensors FMU: its inputs, then its `measured_*`
+    /// outputs (a three-FMU loop only).
+    pub sensors: Option<(SignalVrs, SignalVrs)>,
+    /// Every output of the plant, then of the controller, then of the
+    /// sensors (if any), by type.
+    pub outputs: Vec<Outputs>,
 }
 
 /// The output variables of one FMU, by type, in modelDescription order.
@@ -602,27 +618,142 @@ impl Outputs {
 }
 
 impl LoopVrs {
+    /// A plant -> controller loop.
     pub fn new(plant: &Fmu, ctrl: &Fmu) -> LoopVrs {
+        Self::with_sensors(plant, None, ctrl)
+    }
+
+    /// A plant -> sensors -> controller loop when `sensors` is given.
+    pub fn with_sensors(plant: &Fmu, sensors: Option<&Fmu>, ctrl: &Fmu) -> LoopVrs {
+        let mut outputs = vec![Outputs::of(plant), Outputs::of(ctrl)];
+        outputs.extend(sensors.map(Outputs::of));
         LoopVrs {
             plant_torque: plant.array("torque", 8),
-            plant_pose: plant.array("pose", 6),
-            plant_velocity: plant.array("velocity", 6),
-            plant_tension: plant.array("tension", 8),
-            ctrl_pose: ctrl.array("pose", 6),
-            ctrl_velocity: ctrl.array("velocity", 6),
             ctrl_torque: ctrl.array("torque", 8),
-            ctrl_chi_hat: ctrl.array("chi_hat", 34),
-            outputs: [Outputs::of(plant), Outputs::of(ctrl)],
-            plant_winch_angle: plant.array("winch_angle", 8),
-            plant_winch_speed: plant.array("winch_speed", 8),
-            ctrl_winch_angle: ctrl.array("winch_angle", 8),
-            ctrl_winch_speed: ctrl.array("winch_speed", 8),
+            plant_signals: signals(plant, ""),
+            ctrl_signals: signals(ctrl, ""),
+            sensors: sensors.map(|s| (signals(s, ""), signals(s, "measured_"))),
+            outputs,
         }
     }
 }
 
 /// Real parameter values to set before initialization: (vr, value).
 pub type Starts = Vec<(u32, f64)>;
+
+/// The parameters of one instance, set in initialization mode: (vr, value).
+#[derive(Clone, Debug, Default)]
+pub struct Params {
+    pub reals: Starts,
+    pub integers: Vec<(u32, i32)>,
+    pub booleans: Vec<(u32, bool)>,
+}
+
+impl Params {
+    /// Real parameters only.
+    pub fn reals(reals: &Starts) -> Params {
+        Params {
+            reals: reals.clone(),
+            ..Params::default()
+        }
+    }
+
+    /// The parameters of `fmu` by name.
+    pub fn named(
+        fmu: &Fmu,
+        reals: &[(&str, f64)],
+        integers: &[(&str, i32)],
+        booleans: &[(&str, bool)],
+    ) -> Params {
+        Params {
+            reals: reals.iter().map(|&(n, v)| (fmu.vr(n), v)).collect(),
+            integers: integers.iter().map(|&(n, v)| (fmu.vr(n), v)).collect(),
+            booleans: booleans.iter().map(|&(n, v)| (fmu.vr(n), v)).collect(),
+        }
+    }
+}
+
+impl Params {
+    /// The parameters a preset file of the masters (`presets/*.txt`:
+    /// `name = value` lines, `#` comments; an array's name sets each of
+    /// its elements) gives `fmu`, by the type of each variable.
+    pub fn from_preset(fmu: &Fmu, path: &Path) -> Params {
+        let text = std::fs::read_to_string(path)
+            .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+        let mut p = Params::default();
+        for line in text.lines() {
+            let line = line.split('#').next().unwrap_or("").trim();
+            let Some((name, value)) = line.split_once('=') else {
+                continue;
+            };
+            let (name, value) = (name.trim(), value.trim());
+            let elements: Vec<&VarDesc> = match fmu.by_name.get(name) {
+                Some(&i) => vec![&fmu.vars[i]],
+                None => {
+                    let prefix = format!("{name}[");
+                    fmu.vars
+                        .iter()
+                        .filter(|v| v.name.starts_with(&prefix))
+                        .collect()
+                }
+            };
+            assert!(
+                !elements.is_empty(),
+                "{}: {} names no variable of {}",
+                path.display(),
+                name,
+                fmu.id
+            );
+            let bad = |e: &dyn std::fmt::Display| -> ! {
+                panic!("{}: {name} = {value}: {e}", path.display())
+            };
+            for v in elements {
+                match v.kind {
+                    Kind::Real => p
+                        .reals
+                        .push((v.vr, value.parse().unwrap_or_else(|e| bad(&e)))),
+                    Kind::Integer => p
+                        .integers
+                        .push((v.vr, value.parse().unwrap_or_else(|e| bad(&e)))),
+                    Kind::Boolean => p.booleans.push((v.vr, matches!(value, "true" | "1"))),
+                    Kind::String => bad(&"a String parameter"),
+                }
+            }
+        }
+        p
+    }
+
+    /// These parameters and then `more` (a later value wins).
+    pub fn and(mut self, more: Params) -> Params {
+        self.reals.extend(more.reals);
+        self.integers.extend(more.integers);
+        self.booleans.extend(more.booleans);
+        self
+    }
+}
+
+/// The realistic robot of issue 18 as a three-FMU loop's parameters
+/// (plant, sensors, controller): cables `cable_model` (1 elastic, 2
+/// sagging), the controller on encoder feedback with stretch compensation
+/// and the tuned gains (`presets/tuned.txt`), the imperfect sensors of
+/// `presets/sensors.txt` (quantisation, noise, one step of delay).
+pub fn realistic(
+    plant: &Fmu,
+    sensors: &Fmu,
+    ctrl: &Fmu,
+    cable_model: i32,
+) -> (Params, Params, Params) {
+    let presets = workspace_root().join("presets");
+    let p = Params::named(plant, &[], &[("cable_model", cable_model)], &[]);
+    let s = Params::from_preset(sensors, &presets.join("sensors.txt"));
+    let c = Params::from_preset(ctrl, &presets.join("tuned.txt")).and(Params::named(
+        ctrl,
+        &[],
+        &[("feedback", 1)],
+        &[("stretch_compensation", true)],
+    ));
+    (p, s, c)
+}
 
 fn ok(r: Result<fmi::fmi2::Fmi2Res, fmi::fmi2::Fmi2Error>, what: &str) {
     if let Err(e) = r {
@@ -632,7 +763,7 @@ fn ok(r: Result<fmi::fmi2::Fmi2Res, fmi::fmi2::Fmi2Error>, what: &str) {
 
 /// Set up, set the parameters and initialize one instance (safe API).
 pub fn initialize(inst: &mut InstanceCS, starts: &Starts, t0: f64) {
-    initialize_with_integers(inst, starts, &[], t0);
+    initialize_with(inst, &Params::reals(starts), t0);
 }
 
 /// [`initialize`] with Integer parameters too: (vr, value).
@@ -642,16 +773,31 @@ pub fn initialize_with_integers(
     integers: &[(u32, i32)],
     t0: f64,
 ) {
+    let p = Params {
+        integers: integers.to_vec(),
+        ..Params::reals(starts)
+    };
+    initialize_with(inst, &p, t0);
+}
+
+/// [`initialize`] with parameters of every type.
+pub fn initialize_with(inst: &mut InstanceCS, params: &Params, t0: f64) {
     ok(inst.setup_experiment(None, t0, None), "fmi2SetupExperiment");
     ok(
         inst.enter_initialization_mode(),
         "fmi2EnterInitializationMode",
     );
-    for &(vr, v) in starts {
+    for &(vr, v) in &params.reals {
         ok(inst.set_real(&[vr], &[v]), "fmi2SetReal (parameter)");
     }
-    for &(vr, v) in integers {
+    for &(vr, v) in &params.integers {
         ok(inst.set_integer(&[vr], &[v]), "fmi2SetInteger (parameter)");
+    }
+    for &(vr, v) in &params.booleans {
+        ok(
+            inst.set_boolean(&[vr], &[v as i32]),
+            "fmi2SetBoolean (parameter)",
+        );
     }
     ok(
         inst.exit_initialization_mode(),
@@ -659,25 +805,36 @@ pub fn initialize_with_integers(
     );
 }
 
-/// A plant and a controller instance coupled in a closed loop (Jacobi on the
-/// states, Gauss-Seidel on the controller's feedthrough: the plant's pose and
-/// velocity have no feedthrough, the controller's torques have).
+/// Copies the Reals `from` of `a` to the Reals `to` of `b`.
+fn copy_reals(a: &mut InstanceCS, from: &[u32], b: &mut InstanceCS, to: &[u32], what: &str) {
+    let mut x = vec![0.0; from.len()];
+    ok(a.get_real(from, &mut x), what);
+    ok(b.set_real(to, &x), what);
+}
+
+/// A plant and a controller instance coupled in a closed loop, with a
+/// sensors instance between them if there is one (Jacobi on the states,
+/// Gauss-Seidel on the feedthrough: the plant's outputs have none, the
+/// sensors' measurements without delay and the controller's torques have).
 pub struct ClosedLoop {
     pub plant: InstanceCS,
     pub ctrl: InstanceCS,
+    /// The sensors FMU between plant and controller (three-FMU loop).
+    pub sensors: Option<InstanceCS>,
     pub vrs: LoopVrs,
     pub time: f64,
 }
 
 /// What one communication point of a closed loop records (bit patterns
-/// compared): the exchanged pose and torque, and every output of both FMUs
-/// read after the exchange (so that the feedthrough outputs are those of the
-/// new inputs).
+/// compared): the exchanged (true) pose and torque, and every output of
+/// every FMU read after the exchange (so that the feedthrough outputs are
+/// those of the new inputs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sample {
     pub pose: Vec<f64>,
     pub torque: Vec<f64>,
-    /// [`Outputs::read`] of the plant, then of the controller.
+    /// [`Outputs::read`] of the plant, then of the controller, then of the
+    /// sensors.
     pub outputs: Vec<u64>,
 }
 
@@ -701,42 +858,69 @@ impl ClosedLoop {
         ctrl_integers: &[(u32, i32)],
         name: &str,
     ) -> ClosedLoop {
-        let mut p = plant.instantiate(&format!("{name}_plant"));
-        let mut c = ctrl.instantiate(&format!("{name}_controller"));
-        initialize(&mut p, plant_starts, 0.0);
-        initialize_with_integers(&mut c, ctrl_starts, ctrl_integers, 0.0);
+        let c = Params {
+            integers: ctrl_integers.to_vec(),
+            ..Params::reals(ctrl_starts)
+        };
+        Self::with(
+            (plant, &Params::reals(plant_starts)),
+            None,
+            (ctrl, &c),
+            name,
+        )
+    }
+
+    /// A loop of fresh instances initialized with these parameters: plant
+    /// -> controller, or plant -> sensors -> controller.
+    pub fn with(
+        plant: (&Fmu, &Params),
+        sensors: Option<(&Fmu, &Params)>,
+        ctrl: (&Fmu, &Params),
+        name: &str,
+    ) -> ClosedLoop {
+        let mut p = plant.0.instantiate(&format!("{name}_plant"));
+        let mut c = ctrl.0.instantiate(&format!("{name}_controller"));
+        initialize_with(&mut p, plant.1, 0.0);
+        initialize_with(&mut c, ctrl.1, 0.0);
+        let s = sensors.map(|(f, params)| {
+            let mut s = f.instantiate(&format!("{name}_sensors"));
+            initialize_with(&mut s, params, 0.0);
+            s
+        });
         ClosedLoop {
             plant: p,
             ctrl: c,
-            vrs: LoopVrs::new(plant, ctrl),
+            sensors: s,
+            vrs: LoopVrs::with_sensors(plant.0, sensors.map(|s| s.0), ctrl.0),
             time: 0.0,
         }
     }
 
-    /// Exchange the values at the current time: plant state -> controller ->
-    /// torques -> plant. Returns the sample.
+    /// Exchange the values at the current time: plant state (-> sensors)
+    /// -> controller -> torques -> plant. Returns the sample.
     pub fn exchange(&mut self) -> Sample {
         let v = &self.vrs;
         let mut pose = vec![0.0; 6];
-        let mut vel = vec![0.0; 6];
-        ok(self.plant.get_real(&v.plant_pose, &mut pose), "plant pose");
         ok(
-            self.plant.get_real(&v.plant_velocity, &mut vel),
-            "plant velocity",
+            self.plant.get_real(&v.plant_signals[0], &mut pose),
+            "plant pose",
         );
-        ok(self.ctrl.set_real(&v.ctrl_pose, &pose), "controller pose");
-        ok(
-            self.ctrl.set_real(&v.ctrl_velocity, &vel),
-            "controller velocity",
-        );
-        // The winch encoders (the controller reads them with feedback = 1).
-        for (from, to, what) in [
-            (&v.plant_winch_angle, &v.ctrl_winch_angle, "winch angle"),
-            (&v.plant_winch_speed, &v.ctrl_winch_speed, "winch speed"),
-        ] {
-            let mut q = vec![0.0; 8];
-            ok(self.plant.get_real(from, &mut q), what);
-            ok(self.ctrl.set_real(to, &q), what);
+        // The pose and rate (feedback = 0) or the winch encoders
+        // (feedback = 1): the controller is given all four.
+        for (k, (what, _)) in SIGNALS.iter().enumerate() {
+            match (&mut self.sensors, &v.sensors) {
+                (Some(s), Some((inputs, measured))) => {
+                    copy_reals(&mut self.plant, &v.plant_signals[k], s, &inputs[k], what);
+                    copy_reals(s, &measured[k], &mut self.ctrl, &v.ctrl_signals[k], what);
+                }
+                _ => copy_reals(
+                    &mut self.plant,
+                    &v.plant_signals[k],
+                    &mut self.ctrl,
+                    &v.ctrl_signals[k],
+                    what,
+                ),
+            }
         }
         let mut torque = vec![0.0; 8];
         ok(
@@ -749,6 +933,9 @@ impl ClosedLoop {
         );
         let mut outputs = v.outputs[0].read(&mut self.plant);
         outputs.extend(v.outputs[1].read(&mut self.ctrl));
+        if let (Some(s), Some(o)) = (&mut self.sensors, v.outputs.get(2)) {
+            outputs.extend(o.read(s));
+        }
         Sample {
             pose,
             torque,
@@ -760,6 +947,9 @@ impl ClosedLoop {
     pub fn step(&mut self, h: f64) -> Sample {
         let s = self.exchange();
         ok(self.plant.do_step(self.time, h, true), "plant fmi2DoStep");
+        if let Some(sensors) = &mut self.sensors {
+            ok(sensors.do_step(self.time, h, true), "sensors fmi2DoStep");
+        }
         ok(
             self.ctrl.do_step(self.time, h, true),
             "controller fmi2DoStep",
@@ -768,12 +958,70 @@ impl ClosedLoop {
         s
     }
 
+    /// Every instance: the plant, the controller, then the sensors.
+    pub fn instances(&mut self) -> Vec<&mut InstanceCS> {
+        let mut all = vec![&mut self.plant, &mut self.ctrl];
+        all.extend(self.sensors.as_mut());
+        all
+    }
+
+    /// Every instance's FMU state ([`ClosedLoop::instances`] order) and its
+    /// serialized bytes, with the time they belong to.
+    pub fn save(&mut self) -> SavedLoop {
+        let time = self.time;
+        let (states, bytes) = self
+            .instances()
+            .into_iter()
+            .map(|i| {
+                let st = i.get_fmu_state().expect("fmi2GetFMUstate");
+                let b = i.serialize_fmu_state(&st).expect("fmi2SerializeFMUstate");
+                (st, b)
+            })
+            .unzip();
+        SavedLoop {
+            states,
+            bytes,
+            time,
+        }
+    }
+
+    /// Sets every instance to `saved`'s states (in place).
+    pub fn restore(&mut self, saved: &SavedLoop) {
+        for (i, st) in self.instances().into_iter().zip(&saved.states) {
+            i.set_fmu_state(st).ok().expect("fmi2SetFMUstate");
+        }
+        self.time = saved.time;
+    }
+
+    /// Deserializes `saved`'s bytes into these instances (any state: a
+    /// fresh instance too), checks that they serialize back to the same
+    /// bytes, and sets them.
+    pub fn restore_serialized(&mut self, saved: &SavedLoop) {
+        for (i, b) in self.instances().into_iter().zip(&saved.bytes) {
+            let st = i.deserialize_fmu_state(b).expect("fmi2DeSerializeFMUstate");
+            assert_eq!(
+                &i.serialize_fmu_state(&st).expect("fmi2SerializeFMUstate"),
+                b,
+                "serialize(deserialize(b)) != b"
+            );
+            i.set_fmu_state(&st).ok().expect("fmi2SetFMUstate");
+        }
+        self.time = saved.time;
+    }
+
     /// `n` steps of `h`, recorded, plus the final exchange.
     pub fn run(&mut self, h: f64, n: usize) -> Vec<Sample> {
         let mut out: Vec<Sample> = (0..n).map(|_| self.step(h)).collect();
         out.push(self.exchange());
         out
     }
+}
+
+/// The FMU states of a loop's instances ([`ClosedLoop::save`]).
+pub struct SavedLoop {
+    pub states: Vec<fmi::fmi2::instance::FmuState>,
+    pub bytes: Vec<Vec<u8>>,
+    pub time: f64,
 }
 
 /// A whole closed loop from fresh instances.

@@ -124,6 +124,7 @@ fn fmu_state_get_set_serialize_round_trip_bit_for_bit() {
     let mut fresh = ClosedLoop {
         plant: p.instantiate("fresh_plant"),
         ctrl: c.instantiate("fresh_controller"),
+        sensors: None,
         vrs: LoopVrs::new(&p, &c),
         time: t_saved,
     };
@@ -499,4 +500,102 @@ fn encoder_feedback_follows_the_pose_and_its_state_round_trips() {
         same_bits(&reference, &again),
         "the encoder feedback's FMU state does not reproduce the run"
     );
+}
+
+/// The realistic robot through the three-FMU loop (plant -> sensors ->
+/// controller, `realistic`): elastic and sagging cables, encoder feedback
+/// with stretch compensation, quantised, noisy and one step late encoders.
+/// Every instance's FMU state, restored in place and deserialized into fresh
+/// instances, reproduces the run bit for bit (every output of the three
+/// FMUs at every point); the sensors' state holds their delay line: with
+/// the plant and the controller restored but not the sensors, the run
+/// differs (the measurement the delay holds back is the wandered one).
+#[test]
+fn realistic_three_fmu_loop_state_round_trips_bit_for_bit() {
+    const H: f64 = 1e-3;
+    let (p, s, c) = (plant(), sensors(), controller());
+    for cable_model in [1, 2] {
+        let (pp, sp, cp) = realistic(&p, &s, &c, cable_model);
+        let build = |name: &str| ClosedLoop::with((&p, &pp), Some((&s, &sp)), (&c, &cp), name);
+        let mut lp = build("realistic");
+        lp.run(H, 20);
+        let saved = lp.save();
+        let reference = lp.run(H, 30);
+        let outputs = |f: &Fmu| f.vars.iter().filter(|v| v.is_output()).count();
+        assert_eq!(
+            reference[0].outputs.len(),
+            outputs(&p) + outputs(&c) + outputs(&s)
+        );
+        // The loop is the one meant: the measured winch angle is a whole
+        // count (2^18 per revolution, presets/sensors.txt) and differs from
+        // the true one; the forward kinematics converges.
+        let q = lp.sensors.as_mut().map(|i| {
+            let mut x = [0.0; 2];
+            i.get_real(
+                &[s.vr("winch_angle[1]"), s.vr("measured_winch_angle[1]")],
+                &mut x,
+            )
+            .unwrap();
+            x
+        });
+        let [q_true, q_measured] = q.unwrap();
+        let counts = q_measured / (2.0 * std::f64::consts::PI) * 262144.0;
+        assert!((counts - counts.round()).abs() < 1e-6, "{counts} counts");
+        assert_ne!(q_true.to_bits(), q_measured.to_bits());
+        let mut fk = [0];
+        lp.ctrl
+            .get_integer(&[c.vr("forward_kinematics_status")], &mut fk)
+            .unwrap();
+        assert_eq!(
+            fk[0], 0,
+            "cable_model {cable_model}: forward kinematics status"
+        );
+
+        lp.restore(&saved);
+        assert!(
+            same_bits(&reference, &lp.run(H, 30)),
+            "cable_model {cable_model}: set FMU state does not reproduce the run"
+        );
+        let mut fresh = ClosedLoop {
+            plant: p.instantiate("fresh_plant"),
+            ctrl: c.instantiate("fresh_controller"),
+            sensors: Some(s.instantiate("fresh_sensors")),
+            vrs: LoopVrs::with_sensors(&p, Some(&s), &c),
+            time: 0.0,
+        };
+        fresh.restore_serialized(&saved);
+        assert!(
+            same_bits(&reference, &fresh.run(H, 30)),
+            "cable_model {cable_model}: deserialized FMU states do not reproduce the run"
+        );
+        // The plant and the controller restored, the sensors given the state
+        // of a loop started 1 cm away at the same time: the delay line holds
+        // that loop's last measurement, and the run differs.
+        let dx = Params::named(
+            &p,
+            &[("pose_start[1]", p.start("pose_start[1]") + 0.01)],
+            &[],
+            &[],
+        );
+        let mut other = ClosedLoop::with(
+            (&p, &pp.clone().and(dx)),
+            Some((&s, &sp)),
+            (&c, &cp),
+            "other",
+        );
+        other.run(H, 20);
+        let other_saved = other.save();
+        lp.plant.set_fmu_state(&saved.states[0]).ok().unwrap();
+        lp.ctrl.set_fmu_state(&saved.states[1]).ok().unwrap();
+        let sensors = lp.sensors.as_mut().unwrap();
+        let st = sensors
+            .deserialize_fmu_state(&other_saved.bytes[2])
+            .unwrap();
+        sensors.set_fmu_state(&st).ok().unwrap();
+        lp.time = saved.time;
+        assert!(
+            !same_bits(&reference, &lp.run(H, 30)),
+            "cable_model {cable_model}: the sensors' FMU state changes nothing"
+        );
+    }
 }

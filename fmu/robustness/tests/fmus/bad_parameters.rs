@@ -55,6 +55,8 @@ pub const PLANT_CASES: &[Case] = &[
     ("EA[3]", f64::NAN, &[]),
     ("cable_damping[2]", -1.0, &[">= 0"]),
     ("cable_damping[8]", f64::INFINITY, &[]),
+    ("cable_linear_mass[3]", -0.1, &[">= 0"]),
+    ("cable_linear_mass[6]", f64::NAN, &[]),
 ];
 
 pub const CONTROLLER_CASES: &[Case] = &[
@@ -121,8 +123,30 @@ pub fn describe(cases: &[Case]) -> String {
         .join(", ")
 }
 
+/// Integer or Boolean parameters set before the cases: (name, value).
+type Context = &'static [(&'static str, i32)];
+
 /// Runs every case; returns the failures.
 fn check(fmu: &Fmu, cases: &[Case]) -> Vec<String> {
+    check_in(fmu, cases, &[])
+}
+
+/// Sets the Integer or Boolean parameters `context` (name, value) of `i`.
+fn set_context(fmu: &Fmu, i: &RawInstance, context: &[(&str, i32)]) {
+    for &(name, v) in context {
+        let vr = fmu.vr(name);
+        let s = match fmu.var(name).kind {
+            Kind::Boolean => i.set_booleans(&[vr], &[v]),
+            _ => i.set_integers(&[vr], &[v]),
+        };
+        assert_eq!(s, Status::Ok, "{name} = {v}");
+    }
+}
+
+/// [`check`] with the Integer or Boolean parameters `context` set before
+/// each case (and again after fmi2Reset): the checks hold in every
+/// configuration (elastic or sagging cables, encoder feedback, sensors on).
+fn check_in(fmu: &Fmu, cases: &[Case], context: &[(&str, i32)]) -> Vec<String> {
     let b = fmu.binding();
     // Outputs of a good instance right after initialization (reference).
     let outputs: Vec<u32> = fmu
@@ -131,12 +155,24 @@ fn check(fmu: &Fmu, cases: &[Case]) -> Vec<String> {
         .filter(|v| v.is_output() && v.kind == Kind::Real)
         .map(|v| v.vr)
         .collect();
-    let good = RawInstance::ready(fmu, &b).reals(&outputs);
+    let good = {
+        let i = RawInstance::new(fmu, &b);
+        assert_eq!(i.setup(0.0), Status::Ok);
+        assert_eq!(i.enter_init(), Status::Ok);
+        set_context(fmu, &i, context);
+        assert!(
+            i.exit_init().is_success(),
+            "{context:?}: {:?}",
+            i.messages()
+        );
+        i.reals(&outputs)
+    };
     let mut failures = Vec::new();
     for &(name, value, words) in cases {
         let i = RawInstance::new(fmu, &b);
         assert_eq!(i.setup(0.0), Status::Ok);
         assert_eq!(i.enter_init(), Status::Ok);
+        set_context(fmu, &i, context);
         let vr = fmu.vr(name);
         let (setter, set) = match fmu.var(name).kind {
             Kind::Integer => ("fmi2SetInteger", i.set_integers(&[vr], &[value as i32])),
@@ -184,6 +220,7 @@ fn check(fmu: &Fmu, cases: &[Case]) -> Vec<String> {
             assert_eq!(i.reset(), Status::Ok);
             assert_eq!(i.setup(0.0), Status::Ok);
             assert_eq!(i.enter_init(), Status::Ok);
+            set_context(fmu, &i, context);
         }
         assert!(i.exit_init().is_success(), "{name}: {:?}", i.messages());
         let after = i.reals(&outputs);
@@ -234,6 +271,45 @@ fn bad_sensors_parameters_are_refused_with_a_message() {
         describe(SENSORS_CASES)
     );
     let f = check(&fmu, SENSORS_CASES);
+    assert!(f.is_empty(), "{} failure(s):\n{}", f.len(), f.join("\n"));
+}
+
+/// The same cases in the configurations of issue 18: the plant with
+/// elastic and with sagging cables, the controller on encoder feedback with
+/// stretch compensation, the sensors with quantisation and a delay.
+#[test]
+fn bad_parameters_are_refused_in_every_configuration() {
+    let configurations: [(Fmu, &[Case], Context); 5] = [
+        (plant(), PLANT_CASES, &[("cable_model", 1)]),
+        (plant(), PLANT_CASES, &[("cable_model", 2)]),
+        (
+            controller(),
+            CONTROLLER_CASES,
+            &[("feedback", 1), ("stretch_compensation", 1)],
+        ),
+        (
+            sensors(),
+            SENSORS_CASES,
+            &[("counts_per_revolution", 262144), ("delay_steps", 3)],
+        ),
+        (sensors(), SENSORS_CASES, &[("quantisation", 1)]),
+    ];
+    let mut f = Vec::new();
+    for (fmu, cases, context) in &configurations {
+        // A case on a context variable itself stands as it is (its value
+        // is the one checked).
+        let cases: Vec<Case> = cases
+            .iter()
+            .filter(|c| context.iter().all(|(n, _)| *n != c.0))
+            .copied()
+            .collect();
+        eprintln!(
+            "{} with {context:?}: {} bad parameters",
+            fmu.id,
+            cases.len()
+        );
+        f.extend(check_in(fmu, &cases, context));
+    }
     assert!(f.is_empty(), "{} failure(s):\n{}", f.len(), f.join("\n"));
 }
 
@@ -409,21 +485,32 @@ fn bad_cable_models_are_refused_and_the_elastic_one_steps() {
             "cable_model {choice}: {msgs}"
         );
     }
-    // Elastic cables at the start torques: the platform stays put.
-    let i = RawInstance::new(&fmu, &b);
-    assert_eq!(i.setup(0.0), Status::Ok);
-    assert_eq!(i.enter_init(), Status::Ok);
-    assert_eq!(i.set_integers(&[cable_model], &[1]), Status::Ok);
-    assert!(i.exit_init().is_success(), "{:?}", i.messages());
-    let pose: Vec<u32> = (1..=6).map(|k| fmu.vr(&format!("pose[{k}]"))).collect();
-    let before = i.reals(&pose);
-    for k in 0..100 {
-        assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), Status::Ok);
+    // Elastic and sagging cables step, pre-stretched (and sagging under
+    // their weight). At the torque inputs' start values (the holding
+    // torques of massless cables) the elastic platform stays put; the
+    // sagging one moves off, as those torques do not hold the cables'
+    // weight (docs/model.md section 12), so it is not held to that.
+    for choice in [1, 2] {
+        let i = RawInstance::new(&fmu, &b);
+        assert_eq!(i.setup(0.0), Status::Ok);
+        assert_eq!(i.enter_init(), Status::Ok);
+        assert_eq!(i.set_integers(&[cable_model], &[choice]), Status::Ok);
+        assert!(i.exit_init().is_success(), "{:?}", i.messages());
+        let pose: Vec<u32> = (1..=6).map(|k| fmu.vr(&format!("pose[{k}]"))).collect();
+        let before = i.reals(&pose);
+        for k in 0..100 {
+            assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), Status::Ok);
+        }
+        let after = i.reals(&pose);
+        for (a, b) in after.iter().zip(&before) {
+            assert!(
+                choice == 2 || (a - b).abs() < 1e-6,
+                "{choice}: {before:?} -> {after:?}"
+            );
+        }
+        let stretch = i.reals(&[fmu.vr("cable_stretch[1]")])[0];
+        assert!(stretch > 0.0, "{choice}: pre-stretched: {stretch}");
+        let sag = i.reals(&[fmu.vr("cable_sag[1]")])[0];
+        assert_eq!(sag > 0.0, choice == 2, "cable_model {choice}: sag {sag}");
     }
-    let after = i.reals(&pose);
-    for (a, b) in after.iter().zip(&before) {
-        assert!((a - b).abs() < 1e-6, "{before:?} -> {after:?}");
-    }
-    let stretch = i.reals(&[fmu.vr("cable_stretch[1]")])[0];
-    assert!(stretch > 0.0, "pre-stretched: {stretch}");
 }

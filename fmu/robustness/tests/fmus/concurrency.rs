@@ -1,5 +1,6 @@
-//! Issue #6, concurrency and determinism: traces compared with `same_bits`,
-//! every output of both FMUs at every communication point.
+//! Issues #6 and #18, concurrency and determinism: traces compared with
+//! `same_bits`, every output of every FMU of the loop at every communication
+//! point.
 
 use fmu_robustness::*;
 
@@ -25,11 +26,47 @@ fn parallel_instances_match_sequential_runs_bit_for_bit() {
     let (p, c) = (plant(), controller());
     let runs = env_usize("FMU_CONCURRENT_RUNS", 8);
     let threads = env_usize("FMU_THREADS", 4);
+    parallel_matches_sequential(runs, threads, H, STEPS, |k, name| {
+        let (ps, cs) = variant(&p, &c, k);
+        ClosedLoop::new(&p, &c, &ps, &cs, name)
+    });
+    eprintln!("concurrency: {runs} plant + {runs} controller instances on {threads} threads, {STEPS} steps each: bit-identical");
+}
+
+/// The three-FMU loop of the realistic robot (elastic cables, encoder
+/// feedback with stretch compensation, the sensors of presets/sensors.txt),
+/// each run with a noise seed and a start pose of its own: the sensors'
+/// instances are independent (a generator or delay line shared between
+/// instances would mix the runs up), in parallel as one after another.
+#[test]
+fn parallel_three_fmu_loops_match_sequential_runs_bit_for_bit() {
+    const H: f64 = 1e-3;
+    let (p, s, c) = (plant(), sensors(), controller());
+    let runs = env_usize("FMU_CONCURRENT_RUNS", 8);
+    let threads = env_usize("FMU_THREADS", 4);
+    parallel_matches_sequential(runs, threads, H, STEPS, |k, name| {
+        let (pp, sp, cp) = realistic(&p, &s, &c, 1);
+        let (dx, _) = variant(&p, &c, k);
+        let pp = pp.and(Params::reals(&dx));
+        let seed = Params::named(&s, &[], &[("noise_seed", 100 + k as i32)], &[]);
+        ClosedLoop::with((&p, &pp), Some((&s, &sp.and(seed))), (&c, &cp), name)
+    });
+    eprintln!("concurrency: {runs} three-FMU loops (elastic cables, encoder feedback, sensors on) on {threads} threads, {STEPS} steps each: bit-identical");
+}
+
+/// `runs` loops from `make(k, name)`, first one after another, then all
+/// alive at once, `threads` threads each stepping its share interleaved:
+/// the runs differ from each other and each parallel run has the bits of
+/// its sequential twin.
+fn parallel_matches_sequential(
+    runs: usize,
+    threads: usize,
+    h: f64,
+    steps: usize,
+    make: impl Fn(usize, &str) -> ClosedLoop + Sync,
+) {
     let sequential: Vec<Vec<Sample>> = (0..runs)
-        .map(|k| {
-            let (ps, cs) = variant(&p, &c, k);
-            closed_loop(&p, &c, &ps, &cs, H, STEPS)
-        })
+        .map(|k| make(k, &format!("seq{k}")).run(h, steps))
         .collect();
     for k in 1..runs {
         assert!(
@@ -37,24 +74,18 @@ fn parallel_instances_match_sequential_runs_bit_for_bit() {
             "runs 0 and {k} do not differ"
         );
     }
-    // All instances alive at once, interleaved step by step in each thread.
+    let make = &make;
     let parallel: Vec<Vec<Sample>> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..threads)
             .map(|th| {
-                let (p, c) = (&p, &c);
                 s.spawn(move || {
                     let mine: Vec<usize> = (0..runs).filter(|k| k % threads == th).collect();
-                    let mut loops: Vec<ClosedLoop> = mine
-                        .iter()
-                        .map(|&k| {
-                            let (ps, cs) = variant(p, c, k);
-                            ClosedLoop::new(p, c, &ps, &cs, &format!("run{k}"))
-                        })
-                        .collect();
+                    let mut loops: Vec<ClosedLoop> =
+                        mine.iter().map(|&k| make(k, &format!("run{k}"))).collect();
                     let mut traces = vec![Vec::new(); loops.len()];
-                    for _ in 0..STEPS {
+                    for _ in 0..steps {
                         for (l, t) in loops.iter_mut().zip(traces.iter_mut()) {
-                            t.push(l.step(H));
+                            t.push(l.step(h));
                         }
                     }
                     for (l, t) in loops.iter_mut().zip(traces.iter_mut()) {
@@ -77,7 +108,6 @@ fn parallel_instances_match_sequential_runs_bit_for_bit() {
             "run {k} differs when run in parallel"
         );
     }
-    eprintln!("concurrency: {runs} plant + {runs} controller instances on {threads} threads, {STEPS} steps each: bit-identical");
 }
 
 /// The same inputs give bit-identical outputs across runs (fresh instances,
