@@ -16,15 +16,19 @@
 #                                 the FMI Library), so one FMU cannot hold both
 #                                 x86-64 and ARM Linux binaries for them.
 # 4. Tests (unless --no-test): tests/cross/cross_master.c, a C master built for
-#    each platform (host cc, MinGW gcc, aarch64-linux-gnu-gcc), runs the closed
-#    loop of both FMUs for 1 s at 1 ms natively from build/fmus-all (linux64),
-#    under wine from build/fmus-all (win64) and under qemu-aarch64 from
-#    build/fmus-aarch64 (linux64); each trajectory is compared with the
+#    each platform (host cc, MinGW gcc, aarch64-linux-gnu-gcc), runs two closed
+#    loops for 1 s at 1 ms natively from build/fmus-all (linux64), under wine
+#    from build/fmus-all (win64) and under qemu-aarch64 from build/fmus-aarch64
+#    (linux64): the rigid default of the plant and the controller, and the
+#    realistic robot through the sensors FMU (elastic cables, encoder feedback
+#    with stretch compensation and the tuned gains, presets/sensors.txt:
+#    quantisation, seeded noise, a delay). Each trajectory is compared with the
 #    native one, and the native one with the Rust master's
 #    (tests/cross/compare.awk: "bit for bit", else the largest differences).
 #    The C master must equal the Rust master and the ARM run the native one
 #    bit for bit in every column; the Windows run under wine may differ by
-#    1e-9 in the pose (wine's msvcrt libm, not glibc's). Then `fmpy validate` on the FMUs.
+#    1e-9 in the pose (wine's msvcrt libm, not glibc's: the sensors' noise
+#    takes ln and cos too). Then `fmpy validate` on every FMU (the sensors' too).
 #
 # Usage: scripts/cross.sh [--no-test]
 # Under CI (CI=true) a tool that is missing after the install fails the run;
@@ -124,40 +128,65 @@ aarch64-linux-gnu-gcc "${flags[@]}" -o "$work/master-aarch64" "$master" -ldl
 
 step=1e-3 stop=1
 all="$work/fmus/all" arm="$work/fmus/aarch64"
-"$work/master-linux64" "$all/cogiro_plant" "$all/cogiro_controller" linux64 $step $stop \
-  "$work/linux64.csv"
-echo "cross: linux64 closed loop ($(($(wc -l <"$work/linux64.csv") - 1)) points)"
-
 # wine: its own prefix in build/, no Mono/Gecko install prompts, Windows paths.
 export WINEPREFIX="$work/wine-prefix" WINEDEBUG=-all WINEDLLOVERRIDES="mscoree,mshtml="
 win() { winepath -w "$1" 2>/dev/null; }
-wine "$work/master-win64.exe" "$(win "$all/cogiro_plant")" "$(win "$all/cogiro_controller")" \
-  win64 $step $stop "$(win "$work/win64.csv")"
-qemu-aarch64 -L /usr/aarch64-linux-gnu "$work/master-aarch64" \
-  "$arm/cogiro_plant" "$arm/cogiro_controller" linux64 $step $stop "$work/aarch64.csv"
-
-# The C master against the project's Rust master (same columns), then each
-# platform against the native run.
-cargo run -q --release -p cogiro-cosim --bin cosim -- run -q --no-fmu-logging \
-  --plant build/fmus-all/cogiro_plant.fmu --controller build/fmus-all/cogiro_controller.fmu \
-  --step $step --stop $stop --record plant.pose --record plant.velocity \
-  --record controller.torque --csv "$work/rust-master.csv" >/dev/null
 compare() {
   awk -F, -v name="$1" -v reference="$2" -v tolerance="$3" -f tests/cross/compare.awk "$4" "$5"
 }
-compare "linux64 C master" "Rust master" 0 "$work/rust-master.csv" "$work/linux64.csv"
-compare aarch64 "native linux64 run" 0 "$work/linux64.csv" "$work/aarch64.csv"
-compare win64 "native linux64 run" 1e-9 "$work/linux64.csv" "$work/win64.csv"
+# A preset file as the C master's INSTANCE.NAME=VALUE arguments.
+settings() { sed -e 's/#.*//' -e 's/[[:space:]]//g' "$2" | grep = | sed "s/^/$1./"; }
+
+# Two loops on each platform: the rigid default (plant -> controller), and
+# the realistic robot through the sensors FMU (plant -> sensors ->
+# controller: elastic cables, encoder feedback with stretch compensation and
+# the tuned gains, the imperfect encoders of presets/sensors.txt with their
+# seeded noise and one step of delay).
+realistic=(plant.cable_model=1 controller.feedback=1 controller.stretch_compensation=true
+  $(settings controller presets/tuned.txt) $(settings sensors presets/sensors.txt))
+for loop in rigid realistic; do
+  if [ "$loop" = rigid ]; then
+    extra=() extra_win=() extra_arm=()
+    rust=(--plant build/fmus-all/cogiro_plant.fmu --controller build/fmus-all/cogiro_controller.fmu)
+  else
+    extra=(--sensors "$all/cogiro_sensors" "${realistic[@]}")
+    extra_win=(--sensors "$(win "$all/cogiro_sensors")" "${realistic[@]}")
+    extra_arm=(--sensors "$arm/cogiro_sensors" "${realistic[@]}")
+    rust=(--fmu plant=build/fmus-all/cogiro_plant.fmu --fmu sensors=build/fmus-all/cogiro_sensors.fmu
+      --fmu controller=build/fmus-all/cogiro_controller.fmu
+      --connections master/connections/cogiro-sensors.txt
+      --preset controller=presets/tuned.txt --preset sensors=presets/sensors.txt
+      --set plant.cable_model=1 --set controller.feedback=1 --set controller.stretch_compensation=true)
+  fi
+  "$work/master-linux64" "$all/cogiro_plant" "$all/cogiro_controller" linux64 $step $stop \
+    "$work/$loop-linux64.csv" "${extra[@]}"
+  echo "cross: $loop: linux64 closed loop ($(($(wc -l <"$work/$loop-linux64.csv") - 1)) points)"
+  wine "$work/master-win64.exe" "$(win "$all/cogiro_plant")" "$(win "$all/cogiro_controller")" \
+    win64 $step $stop "$(win "$work/$loop-win64.csv")" "${extra_win[@]}"
+  qemu-aarch64 -L /usr/aarch64-linux-gnu "$work/master-aarch64" \
+    "$arm/cogiro_plant" "$arm/cogiro_controller" linux64 $step $stop "$work/$loop-aarch64.csv" \
+    "${extra_arm[@]}"
+  # The C master against the project's Rust master (same columns), then each
+  # platform against the native run.
+  cargo run -q --release -p cogiro-cosim --bin cosim -- run -q --no-fmu-logging "${rust[@]}" \
+    --step $step --stop $stop --record plant.pose --record plant.velocity \
+    --record controller.torque --csv "$work/$loop-rust-master.csv" >/dev/null
+  compare "$loop: linux64 C master" "Rust master" 0 "$work/$loop-rust-master.csv" "$work/$loop-linux64.csv"
+  compare "$loop: aarch64" "native linux64 run" 0 "$work/$loop-linux64.csv" "$work/$loop-aarch64.csv"
+  compare "$loop: win64" "native linux64 run" 1e-9 "$work/$loop-linux64.csv" "$work/$loop-win64.csv"
+done
 
 echo "cross: tested after ${SECONDS} s"
-if [ -x .venv/bin/fmpy ]; then
+# FMPY: another fmpy (e.g. a shared venv's), default the worktree's .venv.
+fmpy=${FMPY:-.venv/bin/fmpy}
+if [ -x "$fmpy" ]; then
   for fmu in build/fmus-all/*.fmu build/fmus-aarch64/*.fmu; do
-    report=$(.venv/bin/fmpy validate "$fmu" 2>&1) || { echo "$report" >&2; exit 1; }
+    report=$("$fmpy" validate "$fmu" 2>&1) || { echo "$report" >&2; exit 1; }
     echo "cross: fmpy validate $fmu: ${report:-clean}"
   done
 elif [ "${CI:-}" = true ]; then
-  echo "cross: .venv/bin/fmpy missing (run scripts/setup.sh)" >&2
+  echo "cross: $fmpy missing (run scripts/setup.sh)" >&2
   exit 1
 else
-  echo "SKIPPED: scripts/cross.sh: fmpy validate: .venv/bin/fmpy missing (run scripts/setup.sh)"
+  echo "SKIPPED: scripts/cross.sh: fmpy validate: $fmpy missing (run scripts/setup.sh)"
 fi

@@ -1,16 +1,21 @@
-/* The closed loop of the two CoGiRo FMUs as a C importer on another platform
+/* The closed loop of the CoGiRo FMUs as a C importer on another platform
  * runs it: built for the target (x86_64-w64-mingw32-gcc for Windows,
  * aarch64-linux-gnu-gcc for ARM Linux, the host's cc for linux64), it loads
  * <fmu dir>/binaries/<platform>/<id>.<dll|so> of the unzipped FMUs with
  * LoadLibrary / dlopen, couples them as the project's master does
- * (master/README.md, "Coupling scheme": at each t_k the plant's pose and
- * velocity go to the controller, then the controller's torque to the plant,
- * then both step from t_k; t_k = k h, as the Rust master counts time) and
- * writes the trajectory.
+ * (master/README.md, "Coupling scheme": at each t_k the plant's pose,
+ * velocity, winch angles and winch speeds go to the controller, through the
+ * sensors FMU if there is one (master/connections/cogiro-sensors.txt), then
+ * the controller's torque to the plant, then all step from t_k; t_k = k h,
+ * as the Rust master counts time) and writes the trajectory.
  *
- *   cross_master PLANT_DIR CONTROLLER_DIR PLATFORM STEP STOP OUT.csv
+ *   cross_master PLANT_DIR CONTROLLER_DIR PLATFORM STEP STOP OUT.csv \
+ *       [--sensors SENSORS_DIR] [INSTANCE.NAME=VALUE ...]
  *
  * PLATFORM is the folder under binaries/ (win64, linux64, aarch64-linux).
+ * INSTANCE is plant, controller or sensors; NAME a Real, Integer or Boolean
+ * parameter, or an array's name for each of its elements (as the masters'
+ * presets), set in initialization mode; Booleans as 0/1 or false/true.
  * Value references come from each FMU's modelDescription.xml, by name.
  * OUT.csv: time, plant pose[1..6], plant velocity[1..6], controller
  * torque[1..8], every value printed with 17 significant digits (a double's
@@ -56,11 +61,17 @@ typedef fmi2Status (*SetupExperiment)(fmi2Component, fmi2Boolean, fmi2Real, fmi2
                                       fmi2Real);
 typedef fmi2Status (*NoArgs)(fmi2Component);
 typedef fmi2Status (*GetSetReal)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Real *);
+typedef int fmi2Integer;
+typedef fmi2Status (*SetInteger)(fmi2Component, const fmi2ValueReference *, size_t,
+                                 const fmi2Integer *);
 typedef fmi2Status (*DoStep)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
 typedef void (*FreeInstance)(fmi2Component);
 
 #define N_POSE 6
 #define N_TORQUE 8
+/* The signals the controller reads: pose, velocity, winch_angle, winch_speed. */
+#define N_SIGNALS (2 * N_POSE + 2 * N_TORQUE)
+#define MAX_PARAMETERS 256
 
 typedef struct {
     const char *name; /* instance name */
@@ -69,9 +80,16 @@ typedef struct {
     SetupExperiment setup_experiment;
     NoArgs enter_initialization, exit_initialization, terminate;
     GetSetReal get_real, set_real;
+    SetInteger set_integer, set_boolean;
     DoStep do_step;
     FreeInstance free_instance;
     fmi2Component c;
+    char *xml;
+    /* Parameters to set in initialization mode (value references by type). */
+    int n_parameters;
+    fmi2ValueReference parameter_vr[MAX_PARAMETERS];
+    char parameter_type[MAX_PARAMETERS]; /* 'R', 'I' or 'B' */
+    double parameter_value[MAX_PARAMETERS];
 } Fmu;
 
 static void die(const char *what, const char *detail) {
@@ -124,17 +142,26 @@ static int attribute(const char *element, const char *key, char *out, size_t siz
     return 0;
 }
 
-/* The value reference of the Real variable `name` in model description `xml`. */
-static fmi2ValueReference value_reference(const char *xml, const char *name) {
-    char found[256], vr[32];
+/* The element of the ScalarVariable `name` in model description `xml`, NULL if none. */
+static const char *find_variable(const char *xml, const char *name) {
+    char found[256];
     for (const char *p = strstr(xml, "<ScalarVariable "); p; p = strstr(p + 1, "<ScalarVariable ")) {
-        if (attribute(p, "name", found, sizeof found) && strcmp(found, name) == 0) {
-            if (!attribute(p, "valueReference", vr, sizeof vr)) die("no valueReference for", name);
-            return (fmi2ValueReference)strtoul(vr, NULL, 10);
-        }
+        if (attribute(p, "name", found, sizeof found) && strcmp(found, name) == 0) return p;
     }
-    die("no variable named", name);
-    return 0;
+    return NULL;
+}
+
+static fmi2ValueReference reference_of(const char *element, const char *name) {
+    char vr[32];
+    if (!attribute(element, "valueReference", vr, sizeof vr)) die("no valueReference for", name);
+    return (fmi2ValueReference)strtoul(vr, NULL, 10);
+}
+
+/* The value reference of the variable `name` in model description `xml`. */
+static fmi2ValueReference value_reference(const char *xml, const char *name) {
+    const char *element = find_variable(xml, name);
+    if (!element) die("no variable named", name);
+    return reference_of(element, name);
 }
 
 /* vrs[i] = value reference of "<array>[i+1]". */
@@ -183,9 +210,56 @@ static char *load(Fmu *fmu, const char *dir, const char *platform, const char *i
     fmu->terminate = (NoArgs)symbol(library, "fmi2Terminate");
     fmu->get_real = (GetSetReal)symbol(library, "fmi2GetReal");
     fmu->set_real = (GetSetReal)symbol(library, "fmi2SetReal");
+    fmu->set_integer = (SetInteger)symbol(library, "fmi2SetInteger");
+    fmu->set_boolean = (SetInteger)symbol(library, "fmi2SetBoolean");
     fmu->do_step = (DoStep)symbol(library, "fmi2DoStep");
     fmu->free_instance = (FreeInstance)symbol(library, "fmi2FreeInstance");
+    fmu->xml = xml;
     return xml;
+}
+
+/* Adds the parameter `name` (or each element of the array `name`) = value. */
+static void add_parameter(Fmu *fmu, const char *name, const char *value) {
+    char element_name[128];
+    for (int i = 0;; i++) {
+        const char *element;
+        if (i == 0) {
+            element = find_variable(fmu->xml, name);
+            if (!element) continue;
+            snprintf(element_name, sizeof element_name, "%s", name);
+        } else {
+            snprintf(element_name, sizeof element_name, "%s[%d]", name, i);
+            element = find_variable(fmu->xml, element_name);
+            if (!element) {
+                if (i == 1) die("no parameter named", name);
+                break;
+            }
+        }
+        if (fmu->n_parameters == MAX_PARAMETERS) die("too many parameters for", fmu->name);
+        int k = fmu->n_parameters++;
+        const char *type = strchr(element, '>');
+        while (type && (*type == '>' || *type == ' ' || *type == '\n' || *type == '\r')) type++;
+        fmu->parameter_vr[k] = reference_of(element, element_name);
+        if (type && strncmp(type, "<Real", 5) == 0) {
+            fmu->parameter_type[k] = 'R';
+        } else if (type && strncmp(type, "<Integer", 8) == 0) {
+            fmu->parameter_type[k] = 'I';
+        } else if (type && strncmp(type, "<Boolean", 8) == 0) {
+            fmu->parameter_type[k] = 'B';
+        } else {
+            die("not a Real, Integer or Boolean parameter", element_name);
+        }
+        if (strcmp(value, "true") == 0) {
+            fmu->parameter_value[k] = 1.0;
+        } else if (strcmp(value, "false") == 0) {
+            fmu->parameter_value[k] = 0.0;
+        } else {
+            char *end;
+            fmu->parameter_value[k] = strtod(value, &end);
+            if (end == value || *end) die("not a number", value);
+        }
+        if (i == 0) return;
+    }
 }
 
 static void check(fmi2Status status, const Fmu *fmu, const char *call, double t) {
@@ -207,29 +281,75 @@ static void start(Fmu *fmu, const char *dir, double stop) {
     if (!fmu->c) die("fmi2Instantiate returned NULL for", fmu->name);
     check(fmu->setup_experiment(fmu->c, 0, 0.0, 0.0, 1, stop), fmu, "fmi2SetupExperiment", 0.0);
     check(fmu->enter_initialization(fmu->c), fmu, "fmi2EnterInitializationMode", 0.0);
+    for (int k = 0; k < fmu->n_parameters; k++) {
+        const fmi2ValueReference *vr = &fmu->parameter_vr[k];
+        fmi2Real real = fmu->parameter_value[k];
+        fmi2Integer integer = (fmi2Integer)real;
+        fmi2Status status = fmu->parameter_type[k] == 'R' ? fmu->set_real(fmu->c, vr, 1, &real)
+                            : fmu->parameter_type[k] == 'I' ? fmu->set_integer(fmu->c, vr, 1, &integer)
+                                                            : fmu->set_boolean(fmu->c, vr, 1, &integer);
+        check(status, fmu, "fmi2SetReal/Integer/Boolean (parameter)", 0.0);
+    }
     check(fmu->exit_initialization(fmu->c), fmu, "fmi2ExitInitializationMode", 0.0);
 }
 
+/* vrs = the value references of the signals the controller reads, on an FMU
+ * whose variables are named `prefix` + pose, velocity, winch_angle, winch_speed. */
+static void signal_references(const char *xml, const char *prefix, fmi2ValueReference *vrs) {
+    static const char *names[4] = {"pose", "velocity", "winch_angle", "winch_speed"};
+    static const int sizes[4] = {N_POSE, N_POSE, N_TORQUE, N_TORQUE};
+    char name[64];
+    for (int s = 0, at = 0; s < 4; at += sizes[s], s++) {
+        snprintf(name, sizeof name, "%s%s", prefix, names[s]);
+        array_references(xml, name, vrs + at, sizes[s]);
+    }
+}
+
 int main(int argc, char **argv) {
-    if (argc != 7) {
-        fprintf(stderr, "usage: cross_master PLANT_DIR CONTROLLER_DIR PLATFORM STEP STOP OUT.csv\n");
+    if (argc < 7) {
+        fprintf(stderr, "usage: cross_master PLANT_DIR CONTROLLER_DIR PLATFORM STEP STOP OUT.csv "
+                        "[--sensors SENSORS_DIR] [INSTANCE.NAME=VALUE ...]\n");
         return 1;
     }
     const char *platform = argv[3];
     double h = strtod(argv[4], NULL), stop = strtod(argv[5], NULL);
     if (!(h > 0) || !(stop >= h)) die("STEP must be > 0 and STOP >= STEP", NULL);
-    Fmu plant = {.name = "plant"}, controller = {.name = "controller"};
-    char *plant_xml = load(&plant, argv[1], platform, "cogiro_plant");
-    char *controller_xml = load(&controller, argv[2], platform, "cogiro_controller");
+    Fmu plant = {.name = "plant"}, controller = {.name = "controller"}, sensors = {.name = "sensors"};
+    load(&plant, argv[1], platform, "cogiro_plant");
+    load(&controller, argv[2], platform, "cogiro_controller");
+    int arg = 7, with_sensors = 0;
+    const char *sensors_dir = NULL;
+    if (argc > arg + 1 && strcmp(argv[arg], "--sensors") == 0) {
+        sensors_dir = argv[arg + 1];
+        load(&sensors, sensors_dir, platform, "cogiro_sensors");
+        with_sensors = 1;
+        arg += 2;
+    }
+    for (; arg < argc; arg++) {
+        char setting[256];
+        snprintf(setting, sizeof setting, "%s", argv[arg]);
+        char *dot = strchr(setting, '.'), *equals = strchr(setting, '=');
+        if (!dot || !equals || equals < dot) die("not INSTANCE.NAME=VALUE", argv[arg]);
+        *dot = 0;
+        *equals = 0;
+        Fmu *target = strcmp(setting, "plant") == 0        ? &plant
+                      : strcmp(setting, "controller") == 0 ? &controller
+                      : strcmp(setting, "sensors") == 0 && with_sensors ? &sensors
+                                                                         : NULL;
+        if (!target) die("no such instance", setting);
+        add_parameter(target, dot + 1, equals + 1);
+    }
 
-    fmi2ValueReference plant_pose[2 * N_POSE], plant_torque[N_TORQUE];
-    fmi2ValueReference controller_pose[2 * N_POSE], controller_torque[N_TORQUE];
-    array_references(plant_xml, "pose", plant_pose, N_POSE);
-    array_references(plant_xml, "velocity", plant_pose + N_POSE, N_POSE);
-    array_references(plant_xml, "torque", plant_torque, N_TORQUE);
-    array_references(controller_xml, "pose", controller_pose, N_POSE);
-    array_references(controller_xml, "velocity", controller_pose + N_POSE, N_POSE);
-    array_references(controller_xml, "torque", controller_torque, N_TORQUE);
+    fmi2ValueReference plant_signals[N_SIGNALS], controller_signals[N_SIGNALS], plant_torque[N_TORQUE];
+    fmi2ValueReference sensors_in[N_SIGNALS], sensors_out[N_SIGNALS], controller_torque[N_TORQUE];
+    signal_references(plant.xml, "", plant_signals);
+    signal_references(controller.xml, "", controller_signals);
+    array_references(plant.xml, "torque", plant_torque, N_TORQUE);
+    array_references(controller.xml, "torque", controller_torque, N_TORQUE);
+    if (with_sensors) {
+        signal_references(sensors.xml, "", sensors_in);
+        signal_references(sensors.xml, "measured_", sensors_out);
+    }
 
     FILE *out = fopen(argv[6], "wb"); /* "\n" on every platform */
     if (!out) die("cannot write", argv[6]);
@@ -240,8 +360,9 @@ int main(int argc, char **argv) {
     fputc('\n', out);
 
     start(&plant, argv[1], stop);
+    if (with_sensors) start(&sensors, sensors_dir, stop);
     start(&controller, argv[2], stop);
-    fmi2Real state[2 * N_POSE], torque[N_TORQUE];
+    fmi2Real state[N_SIGNALS], measured[N_SIGNALS], torque[N_TORQUE];
     /* Time as the Rust master keeps it (master/README.md): t_k = k h, and
      * each step goes from t_k to t_{k+1}, of size t_{k+1} - t_k (which
      * differs from h in the last bits at some k). */
@@ -249,10 +370,19 @@ int main(int argc, char **argv) {
     for (long k = 0;; k++) {
         double t = (double)k * h, t_next = (double)(k + 1) * h;
         /* Gauss-Seidel exchange at t_k: the plant has no feedthrough, the
-         * controller's torque depends on the pose it has just been given. */
-        check(plant.get_real(plant.c, plant_pose, 2 * N_POSE, state), &plant, "fmi2GetReal", t);
-        check(controller.set_real(controller.c, controller_pose, 2 * N_POSE, state), &controller,
-              "fmi2SetReal", t);
+         * sensors' measurements and the controller's torque depend on what
+         * they have just been given. */
+        check(plant.get_real(plant.c, plant_signals, N_SIGNALS, state), &plant, "fmi2GetReal", t);
+        if (with_sensors) {
+            check(sensors.set_real(sensors.c, sensors_in, N_SIGNALS, state), &sensors,
+                  "fmi2SetReal", t);
+            check(sensors.get_real(sensors.c, sensors_out, N_SIGNALS, measured), &sensors,
+                  "fmi2GetReal", t);
+        } else {
+            memcpy(measured, state, sizeof state);
+        }
+        check(controller.set_real(controller.c, controller_signals, N_SIGNALS, measured),
+              &controller, "fmi2SetReal", t);
         check(controller.get_real(controller.c, controller_torque, N_TORQUE, torque), &controller,
               "fmi2GetReal", t);
         check(plant.set_real(plant.c, plant_torque, N_TORQUE, torque), &plant, "fmi2SetReal", t);
@@ -262,15 +392,16 @@ int main(int argc, char **argv) {
         fputc('\n', out);
         if (k == steps) break;
         check(plant.do_step(plant.c, t, t_next - t, 1), &plant, "fmi2DoStep", t);
+        if (with_sensors)
+            check(sensors.do_step(sensors.c, t, t_next - t, 1), &sensors, "fmi2DoStep", t);
         check(controller.do_step(controller.c, t, t_next - t, 1), &controller, "fmi2DoStep", t);
     }
     if (fclose(out) != 0) die("cannot finish", argv[6]);
-    Fmu *both[2] = {&plant, &controller};
-    for (int i = 0; i < 2; i++) {
-        check(both[i]->terminate(both[i]->c), both[i], "fmi2Terminate", stop);
-        both[i]->free_instance(both[i]->c);
+    Fmu *all[3] = {&plant, &controller, &sensors};
+    for (int i = 0; i < 2 + with_sensors; i++) {
+        check(all[i]->terminate(all[i]->c), all[i], "fmi2Terminate", stop);
+        all[i]->free_instance(all[i]->c);
+        free(all[i]->xml);
     }
-    free(plant_xml);
-    free(controller_xml);
     return 0;
 }
