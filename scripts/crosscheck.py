@@ -12,6 +12,19 @@ linear between rows) over a short span, the outputs every 10 ms::
     fmu/cogiro_controller/ref/cogiro_controller_in.csv   time, pose[1..6], velocity[1..6]
     fmu/cogiro_controller/ref/cogiro_controller_ref.csv  time, every controller output
     fmu/cogiro_controller/ref/cogiro_controller_ref.opt
+    fmu/cogiro_sensors/ref/cogiro_sensors_in.csv         time, pose[1..6], velocity[1..6],
+                                                         winch_angle[1..8], winch_speed[1..8]
+    fmu/cogiro_sensors/ref/cogiro_sensors_ref.csv        time, every sensors output
+    fmu/cogiro_sensors/ref/cogiro_sensors_ref.opt
+    fmu/cogiro_plant/ref/cogiro_plant_elastic_*          the plant's inputs, elastic cables
+    fmu/cogiro_plant/ref/cogiro_plant_sagging_*          the same, sagging cables
+
+A reference may run its FMU with parameters other than the defaults: a
+preset file (``name = value`` lines, as the masters read them) named by
+:data:`MODELS` and shipped beside it (``<reference>_start.txt``) or in
+``presets/``: the sensors run with ``presets/sensors.txt`` (quantisation to
+2^18 counts/rev, seeded noise, one step of delay), the elastic and sagging
+plant references with ``cable_model`` 1 and 2.
 
 The plant starts at rest at its home pose and gets about its holding torques,
 then a 1 N m pulse on winch 1 and a 20 N downward push on the platform; the
@@ -58,7 +71,8 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.util import read_csv as fmpy_read_csv
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from cosim_fmpy import ROOT, PLANT_FMU, CONTROLLER_FMU, run_closed_loop  # noqa: E402
+from cosim_fmpy import (  # noqa: E402
+    ROOT, PLANT_FMU, CONTROLLER_FMU, SENSORS_FMU, load_preset, run_closed_loop, _Vars)
 
 REF_STOP = 0.5  # s
 REF_STEP = 1e-3  # s, the communication step
@@ -83,7 +97,20 @@ INPUTS = {
         (0.3, {"velocity": [0.0] * 6}),
         (0.5, {"pose": [0.002] + _HOME[1:5] + [0.001]}),
     ],
+    # The true signals: at rest at home, then the pose moving 2 mm and the
+    # winches turning by 0.01 to 0.08 rad (417 to 3338 counts at 2^18 counts/rev).
+    "cogiro_sensors": [
+        (0.0, {"pose": _HOME, "velocity": [0.0] * 6, "winch_angle": [0.0] * 8,
+               "winch_speed": [0.0] * 8}),
+        (0.1, {}),
+        (0.3, {"pose": [0.002] + _HOME[1:], "velocity": [0.01] + [0.0] * 5,
+               "winch_angle": [0.01, -0.02, 0.03, -0.04, 0.05, -0.06, 0.07, -0.08],
+               "winch_speed": [0.05, -0.1, 0.15, -0.2, 0.25, -0.3, 0.35, -0.4]}),
+        (0.5, {"velocity": [0.0] * 6, "winch_speed": [0.0] * 8}),
+    ],
 }
+# The elastic and sagging plants get the plant's inputs.
+INPUTS["cogiro_plant_elastic"] = INPUTS["cogiro_plant_sagging"] = INPUTS["cogiro_plant"]
 
 #: ``check`` accepts |simulated - reference| <= ATOL + RTOL * (max - min of the
 #: reference column), i.e. relative to what the column does over the run, not
@@ -100,14 +127,44 @@ ATOL = 1e-9
 #: Outputs that describe the numerics, not the behaviour: left out of the files.
 NOT_REFERENCED = ("integrator_steps", "integrator_rejected_steps")
 
+#: The references: the FMU (its model identifier ``id``, whose ``fmu/<id>/ref``
+#: holds the files), the inputs the closed loop gives it and from where, and
+#: ``start``: a preset file of parameters it runs with (None: the defaults).
 MODELS = {
-    "cogiro_plant": dict(fmu=PLANT_FMU, inputs=["torque"], src="controller"),
-    "cogiro_controller": dict(fmu=CONTROLLER_FMU, inputs=["pose", "velocity"], src="plant"),
+    "cogiro_plant": dict(id="cogiro_plant", fmu=PLANT_FMU, inputs=["torque"], src="controller",
+                         start=None),
+    "cogiro_controller": dict(id="cogiro_controller", fmu=CONTROLLER_FMU,
+                              inputs=["pose", "velocity"], src="plant", start=None),
+    "cogiro_sensors": dict(id="cogiro_sensors", fmu=SENSORS_FMU,
+                           inputs=["pose", "velocity", "winch_angle", "winch_speed"], src="plant",
+                           start=ROOT / "presets" / "sensors.txt"),
+    "cogiro_plant_elastic": dict(
+        id="cogiro_plant", fmu=PLANT_FMU, inputs=["torque"], src="controller",
+        start=ROOT / "fmu" / "cogiro_plant" / "ref" / "cogiro_plant_elastic_start.txt"),
+    "cogiro_plant_sagging": dict(
+        id="cogiro_plant", fmu=PLANT_FMU, inputs=["torque"], src="controller",
+        start=ROOT / "fmu" / "cogiro_plant" / "ref" / "cogiro_plant_sagging_start.txt"),
 }
+#: The references :func:`closed_loop_reference` takes from the two-FMU loop.
+CLOSED_LOOP_MODELS = ("cogiro_plant", "cogiro_controller")
 
 
 def ref_dir(model: str) -> Path:
-    return ROOT / "fmu" / model / "ref"
+    return ROOT / "fmu" / MODELS[model]["id"] / "ref"
+
+
+def model_start_values(model: str, md) -> dict:
+    """The parameters of reference ``model`` (its ``start`` preset), as fmpy's
+    ``start_values`` (arrays expanded, each value of its variable's type)."""
+    start = MODELS[model]["start"]
+    out = {}
+    v = _Vars(md)
+    for name, value in load_preset(start).items() if start else []:
+        for sv in v.expand(name):
+            out[sv.name] = (bool(value) if sv.type == "Boolean"
+                            else int(value) if sv.type in ("Integer", "Enumeration")
+                            else float(value))
+    return out
 
 
 def _write(path: Path, names, data):
@@ -189,7 +246,8 @@ def closed_loop_reference(out_root, stop=2.0, step=REF_STEP, every=REF_EVERY, ca
     res = run_closed_loop(PLANT_FMU, CONTROLLER_FMU, case=case, preset=None, step=step, stop=stop)
     t = res.time
     written = []
-    for model, spec in MODELS.items():
+    for model in CLOSED_LOOP_MODELS:
+        spec = MODELS[model]
         inst = "plant" if model == "cogiro_plant" else "controller"
         d = Path(out_root) / model
         in_cols = [c for c in res.columns
@@ -238,6 +296,7 @@ def simulate_alone(model: str, fmu_path=None, folder=None, fix_feedthrough=True,
                 recorder.sample(time, force=True)
             return True
 
+    start_values = {**model_start_values(model, md), **(start_values or {})}
     try:
         result = simulate_fmu(
             fmu_path,
@@ -249,7 +308,7 @@ def simulate_alone(model: str, fmu_path=None, folder=None, fix_feedthrough=True,
             fmu_instance=fmu,
             model_description=md,
             step_finished=step_finished,
-            start_values=start_values or {},
+            start_values=start_values,
             terminate=True,
         )
     finally:
