@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo imperfect sensors" guid="{7569e4d1-3b90-f71a-ea3b-1362a0bf82e5}" description="Encoder quantisation, seeded measurement noise and a delay of whole communication steps on the pose, pose rate, winch angles and winch speeds of CoGiRo; every effect off by default" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CoGiRo imperfect sensors" guid="{0ea82187-deec-62d2-d689-72d882920ee5}" description="Encoder quantisation, seeded measurement noise and a delay of whole communication steps on the pose, pose rate, winch angles and winch speeds of CoGiRo; every effect off by default" author="cogiro-fmi contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2-export (cogiro-fmi 0.1.0)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="cogiro_sensors" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -101,28 +101,28 @@
       <Real start="0.0" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="winch_angle[1]" valueReference="12" description="True winch angle q (winch 1)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real start="468.520373353" unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="winch_angle[2]" valueReference="13" description="True winch angle q (winch 2)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real start="441.589980205" unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="winch_angle[3]" valueReference="14" description="True winch angle q (winch 3)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real start="460.010984303" unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="winch_angle[4]" valueReference="15" description="True winch angle q (winch 4)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real start="450.447494371" unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="winch_angle[5]" valueReference="16" description="True winch angle q (winch 5)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real start="468.520373353" unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="winch_angle[6]" valueReference="17" description="True winch angle q (winch 6)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real start="441.589980205" unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="winch_angle[7]" valueReference="18" description="True winch angle q (winch 7)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real start="460.010984303" unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="winch_angle[8]" valueReference="19" description="True winch angle q (winch 8)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real start="450.447494371" unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="winch_speed[1]" valueReference="20" description="True winch speed q_dot (winch 1)" causality="input" variability="continuous">
       <Real start="0.0" unit="rad/s"/>

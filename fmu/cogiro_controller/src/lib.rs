@@ -11,13 +11,14 @@ use std::sync::OnceLock;
 
 use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
 use cogiro::feedback::{EncoderFeedback, Estimate, FeedbackSource};
-use cogiro::kinematics::{orientation_margin, CableState};
+use cogiro::kinematics::orientation_margin;
 use cogiro::preset::{cogiro_trajectory, controller_config, CableVector, CABLES, PARAMETERS};
 use cogiro::robot::{ForwardKinematicsError, MIN_ORIENTATION_MARGIN};
 use cogiro::tension::TensionStatus;
 use cogiro::trajectory::Trajectory;
 use cogiro_fmu_common::{
-    chi, declare_robot_model, dof, model_info, PoseQuantity, DOF_NAMES, ROBOT_MODEL,
+    chi, declare_robot_model, dof, model_info, start_winch_angles, PoseQuantity, DOF_NAMES,
+    ROBOT_MODEL,
 };
 use fmi2_export::{
     Access, Causality, CoSimModel, Declaration, DefaultExperiment, Dep, Emit, Interface, Logger,
@@ -67,23 +68,11 @@ fn forward_kinematics_code(e: &ForwardKinematicsError) -> i32 {
     }
 }
 
-/// Decimals of the start values of `winch_angle` \[rad\] (1e-9 rad, some
-/// 2e-11 m of cable): the angles at the trajectory's first pose rounded, so
-/// that round-off in the core's kinematics does not change the interface.
-pub const START_ANGLE_DECIMALS: i32 = 9;
-
-/// The start values of `winch_angle`: q = l / r at the trajectory's first
-/// pose x0, rounded to [`START_ANGLE_DECIMALS`] decimals (the encoders of
-/// rigid cables at rest at x0).
-pub fn start_winch_angles() -> CableVector {
-    let config = controller_config();
-    let cables = CableState::new(&config.model.geometry, &config.trajectory.poses[0]);
-    let scale = 10f64.powi(START_ANGLE_DECIMALS);
-    cables
-        .lengths
-        .component_div(&config.model.winches.ratio)
-        .map(|q| (q * scale).round() / scale)
-}
+/// The tunable gains of the baseline laws 1 and 2 (computed torque, sliding
+/// mode; docs/controllers.md): not in the paper's Table 6, hence not in
+/// presets/paper.txt.
+pub const BASELINE_GAINS: [&str; 6] =
+    ["Kp", "Ki", "Kd", "smc_lambda", "smc_gain", "boundary_layer"];
 
 /// The trajectory's parameters: what the desired motion depends on.
 const TRAJECTORY: [&str; 3] = ["trajectory_pose", "max_velocity", "max_acceleration"];

@@ -1,11 +1,12 @@
 //! `presets/paper.txt` states Table 6 by the controller's names: exactly its
-//! tunable parameters, each at its start value, which the declaration takes
+//! tunable parameters but the baseline laws' gains (`BASELINE_GAINS`), each
+//! at its start value, which the declaration takes
 //! from the core (`cogiro::preset::cogiro_paper_gains`). Applying the file
 //! therefore changes nothing, and the file cannot drift from the core.
 
 use std::collections::BTreeMap;
 
-use cogiro_controller::ControllerFmu;
+use cogiro_controller::{ControllerFmu, BASELINE_GAINS};
 use fmi2_export::{Causality, CoSimModel, Start, Variability};
 
 #[test]
@@ -32,6 +33,10 @@ fn the_paper_preset_is_the_default_gains() {
         .variables()
         .iter()
         .filter(|v| v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+        .filter(|v| {
+            let base = v.name.split('[').next().unwrap_or_default();
+            !BASELINE_GAINS.contains(&base)
+        })
         .map(|v| match v.start {
             Some(Start::Real(x)) => (v.name.clone(), x),
             other => panic!("{} starts at {other:?}", v.name),

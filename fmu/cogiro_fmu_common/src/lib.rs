@@ -1,17 +1,38 @@
-//! What the CoGiRo plant and controller FMUs declare alike: units, the
-//! robot model parameters, pose-like arrays with per-element units, the
-//! parameter-vector names, and a GUID derived from the variable table.
+//! What the CoGiRo FMUs declare alike: units, the robot model parameters,
+//! pose-like arrays with per-element units, the parameter-vector names, the
+//! winch encoders' start values, the model info and a GUID derived from the
+//! variable table.
 //!
 //! Safe code only; the FMU crates use these builders so that a variable
 //! common to both sides is declared once.
 #![forbid(unsafe_code)]
 
-use cogiro::preset::{RobotParameters, CABLES};
+use cogiro::kinematics::CableState;
+use cogiro::preset::{controller_config, CableVector, RobotParameters, CABLES};
 use fmi2_export::{
     Access, BaseUnit, Causality, Declaration, DefaultExperiment, ModelInfo, UnitDefinition, Var,
     Variability, VariableTable, Vars,
 };
 use nalgebra::Vector3;
+
+/// Decimals of the start values of `winch_angle` \[rad\] (1e-9 rad, some
+/// 2e-11 m of cable): the angles at the trajectory's first pose rounded, so
+/// that round-off in the core's kinematics does not change the interface.
+pub const START_ANGLE_DECIMALS: i32 = 9;
+
+/// The start values of `winch_angle`: q = l / r at the trajectory's first
+/// pose x0, rounded to [`START_ANGLE_DECIMALS`] decimals (the encoders of
+/// rigid cables at rest at x0): the start values of the winch angles the
+/// controller and the sensors read.
+pub fn start_winch_angles() -> CableVector {
+    let config = controller_config();
+    let cables = CableState::new(&config.model.geometry, &config.trajectory.poses[0]);
+    let scale = 10f64.powi(START_ANGLE_DECIMALS);
+    cables
+        .lengths
+        .component_div(&config.model.winches.ratio)
+        .map(|q| (q * scale).round() / scale)
+}
 
 /// Degrees per radian, for the `deg` display units.
 pub const DEG_PER_RAD: f64 = 57.29577951308232;
@@ -258,7 +279,7 @@ pub fn guid_of(identifier: &str, table: &VariableTable) -> String {
     )
 }
 
-/// The `ModelInfo` both FMUs share but for names, description and experiment.
+/// The `ModelInfo` the FMUs share but for names, description and experiment.
 pub fn model_info(
     identifier: &'static str,
     model_name: &str,

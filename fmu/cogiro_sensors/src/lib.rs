@@ -15,7 +15,7 @@ use cogiro::sensors::{
     Rounding, SensorConfig, Sensors, Signals, CHANNELS, MAX_DELAY_STEPS, POSE, VELOCITY,
     WINCH_ANGLE, WINCH_SPEED,
 };
-use cogiro_fmu_common::{dof, model_info, PoseQuantity};
+use cogiro_fmu_common::{dof, model_info, start_winch_angles, PoseQuantity};
 use fmi2_export::{
     Access, Causality, CoSimModel, Declaration, DefaultExperiment, Dep, Emit, Interface, Logger,
     ModelError, ModelInfo, StepOutcome, Values, Var, Variability, VariableTable, Written,
@@ -115,10 +115,12 @@ pub fn interface() -> &'static Interface<Parameters, Truth, SensorsFmu> {
     INTERFACE.get_or_init(declare)
 }
 
-/// The inputs' start values: the plant's start pose, at rest.
+/// The inputs' start values: the plant's start pose, at rest, with the
+/// winch angles of the controller's encoder inputs (the same start).
 fn start_truth() -> Truth {
     let mut s = [0.0; CHANNELS];
     s[POSE..VELOCITY].copy_from_slice(plant_config().pose_start.as_slice());
+    s[WINCH_ANGLE..WINCH_SPEED].copy_from_slice(start_winch_angles().as_slice());
     Truth(s)
 }
 
@@ -373,10 +375,6 @@ impl CoSimModel for SensorsFmu {
         }
         self.sensors.advance(&truth.0);
         Ok(StepOutcome::Ok)
-    }
-
-    fn tunable_changed(&mut self, _values: &Values) -> Result<(), ModelError> {
-        Ok(()) // no tunable parameters
     }
 }
 

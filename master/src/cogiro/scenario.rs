@@ -158,42 +158,59 @@ pub fn workspace_path(rel: &str) -> PathBuf {
 }
 
 /// A scenario preset: start values of several instances, one
-/// `instance.var = value` per line (`#` comments), e.g.
-/// `plant.cable_model = 1`, `controller.feedback = 1`,
-/// `sensors.delay_steps = 1`. A `sensors.` line puts the sensors FMU into
-/// the loop (see [`Scenario::sensors`]).
+/// `instance.var = value` per line (`#` comments; the array shorthands of a
+/// preset, `EA = 1e6` for every `EA[i]`), e.g. `plant.cable_model = 1`,
+/// `controller.feedback = 1`, `sensors.delay_steps = 1`. A `sensors.` line
+/// puts the sensors FMU into the loop (see [`Scenario::sensors_fmu`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ScenarioPreset {
     /// File name (or other label) used in error messages.
     pub source: String,
-    pub entries: Vec<(VarRef, String)>,
+    /// The entries of each instance (names without the instance), in the
+    /// order of the instances' first lines.
+    pub presets: Vec<(String, Preset)>,
 }
 
 impl ScenarioPreset {
     /// Parse the text; an error names the line and says what it expected.
     pub fn parse(text: &str, source: &str) -> Result<ScenarioPreset> {
-        let preset = Preset::parse(text, source)?;
-        let mut entries = Vec::new();
-        for e in &preset.entries {
-            let target = VarRef::parse(&e.name)
-                .filter(|r| !r.instance.is_empty() && !r.var.is_empty())
-                .ok_or_else(|| {
-                    Error::InvalidArgument(format!(
-                        "{source}: '{}' does not name its instance: a scenario preset's lines are 'instance.var = value' (plant., controller., sensors.)",
+        let all = Preset::parse(text, source)?;
+        let mut presets: Vec<(String, Preset)> = Vec::new();
+        for e in &all.entries {
+            let target = VarRef::parse(&e.name).ok_or_else(|| {
+                all.error_at(
+                    e,
+                    format!(
+                        "'{}' does not name its instance: a scenario preset's lines are 'instance.var = value' (plant., controller., sensors.)",
                         e.name
-                    ))
-                })?;
+                    ),
+                )
+            })?;
             if !["plant", "controller", "sensors"].contains(&target.instance.as_str()) {
-                return Err(Error::InvalidArgument(format!(
-                    "{source}: unknown instance '{}' in '{}' (plant, controller or sensors)",
-                    target.instance, e.name
-                )));
+                return Err(all.error_at(
+                    e,
+                    format!(
+                        "unknown instance '{}' in '{}' (plant, controller or sensors)",
+                        target.instance, e.name
+                    ),
+                ));
             }
-            entries.push((target, e.value.trim().to_owned()));
+            let mut entry = e.clone();
+            entry.name = target.var;
+            match presets.iter_mut().find(|(i, _)| *i == target.instance) {
+                Some((_, p)) => p.entries.push(entry),
+                None => presets.push((
+                    target.instance,
+                    Preset {
+                        source: source.to_owned(),
+                        entries: vec![entry],
+                    },
+                )),
+            }
         }
         Ok(ScenarioPreset {
             source: source.to_owned(),
-            entries,
+            presets,
         })
     }
 
@@ -206,7 +223,7 @@ impl ScenarioPreset {
 
     /// Whether it sets a parameter of the sensors FMU.
     pub fn uses_sensors(&self) -> bool {
-        self.entries.iter().any(|(r, _)| r.instance == "sensors")
+        self.presets.iter().any(|(i, _)| i == "sensors")
     }
 }
 
@@ -238,6 +255,8 @@ pub struct Scenario {
     pub stream_csv: Option<PathBuf>,
     /// The coupling scheme (default Gauss-Seidel).
     pub coupling: Coupling,
+    /// Scenario presets, applied after the gain preset and before `sets`.
+    pub scenarios: Vec<ScenarioPreset>,
     /// The sensors FMU between plant and controller (instance `sensors`,
     /// master/connections/cogiro-sensors.txt); `None` (the default): the
     /// two-FMU loop.
@@ -261,17 +280,18 @@ impl Scenario {
             stream_csv: None,
             coupling: Coupling::default(),
             sensors_fmu: None,
+            scenarios: Vec::new(),
         }
     }
 
-    /// Applies a scenario preset: its values join [`Scenario::sets`] (in its
-    /// order, before the `--set` values given after it); a `sensors.` line
-    /// puts the sensors FMU (`build/fmus/cogiro_sensors.fmu`) into the loop.
+    /// Adds a scenario preset ([`Scenario::scenarios`]); a `sensors.` line
+    /// puts the sensors FMU (`build/fmus/cogiro_sensors.fmu` unless one is
+    /// set) into the loop.
     pub fn apply_scenario(&mut self, preset: &ScenarioPreset) -> Result<()> {
         if preset.uses_sensors() && self.sensors_fmu.is_none() {
             self.sensors_fmu = Some(workspace_path("build/fmus/cogiro_sensors.fmu"));
         }
-        self.sets.extend(preset.entries.iter().cloned());
+        self.scenarios.push(preset.clone());
         Ok(())
     }
 
@@ -352,6 +372,17 @@ pub fn build(s: &Scenario) -> Result<System> {
     sys.add_fmu_with("controller", &s.controller_fmu, opts)?;
     sys.set_start("plant", "payload_enabled", s.case.payload())?;
     sys.apply_preset("controller", &Preset::load(s.preset.path())?)?;
+    for sc in &s.scenarios {
+        for (instance, preset) in &sc.presets {
+            if instance == "sensors" && s.sensors_fmu.is_none() {
+                return Err(Error::InvalidArgument(format!(
+                    "{}: sets sensors. parameters but the run has no sensors FMU",
+                    sc.source
+                )));
+            }
+            sys.apply_preset(instance, preset)?;
+        }
+    }
     for (target, value) in &s.sets {
         sys.set_start_text(&target.instance, &target.var, value)?;
     }

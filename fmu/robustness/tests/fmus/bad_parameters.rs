@@ -98,6 +98,22 @@ pub const CONTROLLER_CASES: &[Case] = &[
     ("EA[1]", f64::NAN, &[]),
 ];
 
+/// The control laws' parameters (issue 19), refused whichever law runs.
+pub const LAW_CASES: &[Case] = &[
+    ("law", 3.0, &["computed torque", "sliding mode"]),
+    ("law", -1.0, &["adaptive NTSM"]),
+    ("Kp[1]", 0.0, &["> 0"]),
+    ("Kd[6]", -1.0, &["> 0"]),
+    ("Ki[2]", -1.0, &[">= 0"]),
+    // Routh-Hurwitz with the defaults Kd = 90, Kp = 2700 (Kd Kp = 243000).
+    ("Ki[3]", 3.0e5, &["Kd Kp", "243000"]),
+    ("smc_lambda[2]", 0.0, &["> 0"]),
+    ("smc_gain[4]", -1.0, &[">= 0"]),
+    ("boundary_layer[5]", 0.0, &["> 0"]),
+    ("Kp[4]", f64::NAN, &[]),
+    ("boundary_layer[1]", f64::INFINITY, &[]),
+];
+
 /// Integer parameters are set with fmi2SetInteger (the values are whole).
 pub const SENSORS_CASES: &[Case] = &[
     ("counts_per_revolution", -1.0, &[">= 0"]),
@@ -258,7 +274,21 @@ fn bad_controller_parameters_are_refused_with_a_message() {
         CONTROLLER_CASES.len(),
         describe(CONTROLLER_CASES)
     );
-    let f = check(&fmu, CONTROLLER_CASES);
+    let mut f = check(&fmu, CONTROLLER_CASES);
+    f.extend(check(&fmu, LAW_CASES));
+    assert!(f.is_empty(), "{} failure(s):\n{}", f.len(), f.join("\n"));
+}
+
+/// The controller's bad parameters, the NTSM's and the laws', refused the
+/// same way when a baseline law runs (issue 19).
+#[test]
+fn bad_controller_parameters_are_refused_for_every_law() {
+    let fmu = controller();
+    let mut f = Vec::new();
+    for law in 1..=2 {
+        f.extend(check_in(&fmu, CONTROLLER_CASES, &[("law", law)]));
+        f.extend(check_in(&fmu, LAW_CASES, &[("law", law)]));
+    }
     assert!(f.is_empty(), "{} failure(s):\n{}", f.len(), f.join("\n"));
 }
 
@@ -319,12 +349,23 @@ fn bad_parameters_are_refused_in_every_configuration() {
 /// exactly as if the call had not been made.
 #[test]
 fn bad_tunable_gains_in_step_complete_are_refused_and_not_half_applied() {
+    for law in 0..=2 {
+        bad_tunable_gains_are_refused(law);
+    }
+}
+
+/// The test above with the controller's `law`.
+fn bad_tunable_gains_are_refused(law: i32) {
     let fmu = controller();
     let b = fmu.binding();
     let h = 0.01;
     let outputs = fmu.array("torque", 8);
     let run = |bad_sets: bool| -> Vec<u64> {
-        let i = RawInstance::ready(&fmu, &b);
+        let i = RawInstance::new(&fmu, &b);
+        assert_eq!(i.setup(0.0), Status::Ok);
+        assert_eq!(i.enter_init(), Status::Ok);
+        assert_eq!(i.set_integers(&[fmu.vr("law")], &[law]), Status::Ok);
+        assert!(i.exit_init().is_success(), "{:?}", i.messages());
         let mut out = Vec::new();
         for k in 0..20 {
             if bad_sets && k == 5 {
@@ -338,6 +379,13 @@ fn bad_tunable_gains_in_step_complete_are_refused_and_not_half_applied() {
                     (vec![beta, gamma], vec![old[0] * 2.0, 0.9]),
                     (vec![fmu.vr("K1[3]"), fmu.vr("K2[3]")], vec![10.0, -1.0]),
                     (vec![fmu.vr("Lambda[10]")], vec![-5.0]),
+                    (vec![fmu.vr("Kp[1]"), fmu.vr("Kd[1]")], vec![100.0, -1.0]),
+                    (vec![fmu.vr("Ki[2]")], vec![1.0e9]),
+                    (
+                        vec![fmu.vr("smc_lambda[3]"), fmu.vr("boundary_layer[3]")],
+                        vec![5.0, 0.0],
+                    ),
+                    (vec![fmu.vr("smc_gain[6]")], vec![-2.0]),
                 ] {
                     let s = i.set_reals(&vrs, &vals);
                     assert_eq!(s, Status::Discard, "tunable {vrs:?} = {vals:?}");
@@ -358,7 +406,11 @@ fn bad_tunable_gains_in_step_complete_are_refused_and_not_half_applied() {
         }
         out
     };
-    assert_eq!(run(false), run(true), "refused sets changed the run");
+    assert_eq!(
+        run(false),
+        run(true),
+        "law {law}: refused sets changed the run"
+    );
 }
 
 /// A value that is only wrong with another one: the message names both

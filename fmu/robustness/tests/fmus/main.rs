@@ -10,4 +10,5 @@ mod bad_parameters;
 mod call_sequences;
 mod concurrency;
 mod cpu_dispatch;
+mod laws;
 mod valgrind;
