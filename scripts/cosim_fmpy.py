@@ -140,9 +140,14 @@ def load_preset(preset) -> dict:
 
 def load_connections(path) -> list:
     """A connection list (master/connections/*.txt: ``a.y -> b.u`` a line,
-    ``#`` comments, arrays element-wise) as ``(a, y, b, u)`` tuples in file order."""
+    ``#`` comments, arrays element-wise) as ``(a, y, b, u)`` tuples in file order.
+    A list that is not at ``path`` is looked for beside this module, where a
+    Dask worker holds the files the sweep uploaded (scripts/sweep.py)."""
+    path = Path(path)
+    if not path.exists() and (Path(__file__).resolve().parent / path.name).exists():
+        path = Path(__file__).resolve().parent / path.name
     out = []
-    for lineno, line in enumerate(Path(path).read_text().splitlines(), 1):
+    for lineno, line in enumerate(path.read_text().splitlines(), 1):
         line = line.split("#", 1)[0].strip()
         if not line:
             continue

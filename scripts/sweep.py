@@ -204,7 +204,8 @@ def local_client(n_workers=2):
 def connect(scheduler=None, n_workers=2, wait=60.0):
     """A client of the scheduler at ``scheduler`` (waiting up to ``wait`` s for a
     worker, then uploading this module and cosim_fmpy.py to the workers), or of a
-    new local cluster of ``n_workers`` processes."""
+    new local cluster of ``n_workers`` processes. The workers get the connection
+    lists too (master/connections/*.txt), which they do not have otherwise."""
     from distributed import Client
 
     if scheduler:
@@ -216,6 +217,9 @@ def connect(scheduler=None, n_workers=2, wait=60.0):
             raise RuntimeError(f"no Dask worker joined the scheduler {scheduler} within "
                                f"{wait:g} s (start one: dask worker {scheduler})") from e
         here = Path(__file__).resolve().parent
+        # The connection lists first: cosim_fmpy reads them beside itself there.
+        for name in ("CONNECTIONS", "ENCODER_CONNECTIONS", "SENSORS_CONNECTIONS"):
+            client.upload_file(str(getattr(cosim_fmpy, name)))
         client.upload_file(str(here / "cosim_fmpy.py"))
         client.upload_file(str(here / "sweep.py"))
         return client

@@ -5,7 +5,6 @@
 //! a reset instance repeats a fresh one's run. The bad parameters and bad
 //! tunable gains of every law are in `bad_parameters.rs`.
 
-use fmi::fmi2::instance::Common;
 use fmi::traits::FmiStatus;
 use fmu_robustness::*;
 
