@@ -1,4 +1,5 @@
 """The fmpy closed loop (scripts/cosim_fmpy.py) against the Rust master."""
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -190,3 +191,31 @@ def test_jacobi_matches_rust_bit_for_bit(fmus, tmp_path):
     py = run_closed_loop(*fmus, case="b", preset="tuned", step=1e-3, stop=10.0,
                          coupling="jacobi")
     _assert_bit_identical("Case B tuned, Jacobi, 10 s", py, rs)
+
+
+@pytest.mark.parametrize("preset", ["ntsm-frozen", "computed-torque", "sliding-mode"])
+@pytest.mark.parametrize("case", ["a", "b"])
+def test_baseline_controllers_run_to_the_end_as_in_rust(fmus, tmp_path, case, preset):
+    """Each baseline of docs/controllers.md runs the whole case through the fmpy
+    master with its documented preset, and gives the Rust master's results: the
+    same number of points, the same final pose and torques to the bit, and the
+    same max position error (computed here from every point, |p - p_d|)."""
+    file = ROOT / "presets" / f"{preset}.txt"
+    py = run_closed_loop(*fmus, case=case, preset=file,
+                         record=["plant.pose", "controller.pose_desired", "controller.torque"])
+    out = tmp_path / "rust"
+    r = subprocess.run(["cargo", "run", "-q", "--release", "-p", "cogiro-cosim", "--bin", "cosim",
+                        "--", f"case-{case}", "--preset", str(file), "--out", str(out),
+                        "--csv-every", "1000000000", "-q", "--no-fmu-logging"],
+                       cwd=ROOT, capture_output=True, text=True, timeout=1800)
+    assert r.returncode == 0, r.stderr[-3000:]
+    summary = json.loads(next(out.glob("*-summary.json")).read_text())
+    rs = read_csv(next(out.glob("*.csv")))
+    assert len(py.time) == summary["points"]
+    assert py.time[-1] == rs.time[-1] == summary["stop"]
+    for name in [f"plant.pose[{i}]" for i in range(1, 7)] + [f"controller.torque[{i}]" for i in range(1, 9)]:
+        assert py[name][-1] == rs[name][-1], f"{preset}, Case {case.upper()}: final {name} differs"
+    p = np.column_stack([py[f"plant.pose[{i}]"] for i in range(1, 4)])
+    d = np.column_stack([py[f"controller.pose_desired[{i}]"] for i in range(1, 4)])
+    max_error_mm = float(np.max(np.sqrt(np.sum((p - d) ** 2, axis=1)))) * 1e3
+    assert max_error_mm == pytest.approx(summary["max_position_error_mm"], rel=1e-12, abs=0)

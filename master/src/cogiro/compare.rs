@@ -133,6 +133,28 @@ pub struct Matrix {
     pub stop: Option<f64>,
 }
 
+/// The controller list of the comparison, relative to the workspace.
+pub const CONTROLLERS: &str = "presets/controllers.txt";
+
+impl Matrix {
+    /// The comparison of docs/comparison.md: every controller of
+    /// `controllers`, Case A and Case B with each of [`PAYLOAD_MASSES`], the
+    /// nominal plant (no perturbed sample) with rigid cables, to the end of
+    /// the task + 2 s.
+    pub fn standard(controllers: Vec<Controller>) -> Matrix {
+        Matrix {
+            controllers,
+            cases: vec![Case::A, Case::B],
+            masses: PAYLOAD_MASSES.to_vec(),
+            uncertainty: 0.2,
+            samples: 0,
+            seed: 1,
+            rows: vec![Row::rigid()],
+            stop: None,
+        }
+    }
+}
+
 /// One run of the matrix.
 #[derive(Clone, Debug)]
 pub struct Cell {

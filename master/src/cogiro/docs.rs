@@ -25,6 +25,7 @@ use cogiro::kinematics::CableState;
 use cogiro::preset::{cogiro_paper_gains, cogiro_robot, cogiro_trajectory, RobotParameters};
 use nalgebra::{Matrix6, SymmetricEigen, Vector6};
 
+use super::compare;
 use super::scenario::{self, Case, GainPreset, Scenario};
 use super::summary::Summary;
 use crate::engine::{Coupling, Error, Preset, Result, VarRef};
@@ -36,6 +37,7 @@ pub const DOCUMENTS: &[&str] = &[
     "docs/tuning.md",
     "master/README.md",
     "README-python.md",
+    "docs/comparison.md",
 ];
 
 /// Solver comparisons stop counting this early: after it the closed loop is
@@ -191,6 +193,9 @@ pub struct Measurement {
     pub first_lambda_2e6: Run,
     /// The tuned preset's K1 (read from `presets/tuned.txt`).
     pub tuned_k1: [f64; 6],
+    /// The controller comparison ([`compare::Matrix::standard`] of
+    /// [`compare::CONTROLLERS`]), in the order of its cells.
+    pub comparison: Vec<compare::Outcome>,
 }
 
 impl Measurement {
@@ -269,8 +274,65 @@ impl Measurement {
                 tension_trace,
             )?,
             tuned_k1,
+            comparison: comparison(fmus)?,
         })
     }
+}
+
+/// The controllers docs/comparison.md discusses by name: the adaptive NTSM
+/// with the tuned gains, the same without adaptation, and the linear-surface
+/// sliding mode (names of presets/controllers.txt).
+const ADAPTIVE: &str = "tuned NTSM";
+const FROZEN: &str = "frozen NTSM";
+const LINEAR_SURFACE: &str = "sliding mode";
+
+/// Runs the controller comparison on every core; an error when a run
+/// failed or a controller the text names is not in the list.
+fn comparison(fmus: &Fmus) -> Result<Vec<compare::Outcome>> {
+    let list = scenario::workspace_path(compare::CONTROLLERS);
+    let controllers = compare::load_controllers(&list)?;
+    for name in [ADAPTIVE, FROZEN, LINEAR_SURFACE] {
+        if !controllers.iter().any(|c| c.name == name) {
+            return Err(Error::InvalidArgument(format!(
+                "{}: no controller '{name}' (docs/comparison.md compares it)",
+                list.display()
+            )));
+        }
+    }
+    let jobs = std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get);
+    let outcomes = compare::run_matrix(
+        &compare::Matrix::standard(controllers),
+        fmus,
+        jobs,
+        |_, _, _| {},
+    );
+    if let Some((o, e)) = outcomes
+        .iter()
+        .find_map(|o| o.result.as_ref().err().map(|e| (o, e)))
+    {
+        return Err(Error::InvalidArgument(format!(
+            "comparison run {} case {} payload {:?} kg: {e}",
+            o.cell.controller.name, o.cell.case, o.cell.mass
+        )));
+    }
+    Ok(outcomes)
+}
+
+/// The summary of the comparison run of `controller` in `case` with payload
+/// mass `mass` (`None` in Case A); [`comparison`] checked that it ran.
+fn compared<'a>(
+    outcomes: &'a [compare::Outcome],
+    controller: &str,
+    case: Case,
+    mass: Option<f64>,
+) -> &'a Summary {
+    outcomes
+        .iter()
+        .find(|o| {
+            o.cell.controller.name == controller && o.cell.case == case && o.cell.mass == mass
+        })
+        .and_then(|o| o.result.as_ref().ok())
+        .expect("the comparison ran every controller it names")
 }
 
 /// The numeric `name = value` entries of a preset file.
@@ -974,6 +1036,60 @@ pub fn render(m: &Measurement, x0: &StiffnessAtX0) -> BTreeMap<&'static str, Str
         );
     }
     b.insert("history", t);
+
+    // The controller comparison (docs/comparison.md).
+    let c = &m.comparison;
+    b.insert("comparison", compare::table(c));
+    let mut t = String::new();
+    let peak = |name: &str, mass: f64, kind: &str| {
+        peak_after(compared(c, name, Case::B, Some(mass)), kind)
+    };
+    for mass in [compare::PAPER_PAYLOAD, 180.0] {
+        let (adaptive, frozen) = (
+            compared(c, ADAPTIVE, Case::B, Some(mass)),
+            compared(c, FROZEN, Case::B, Some(mass)),
+        );
+        let _ = write!(
+            t,
+            "{}with {mass:.0} kg, the error peak after the attach is {} mm with adaptation and {} mm without ({:.1} times less), after the release {} and {} mm ({:.1} times less); over the whole run, max {} and {} mm, RMS {} and {} mm",
+            if t.is_empty() { "" } else { "; " },
+            sig(peak(ADAPTIVE, mass, "attach"), 3),
+            sig(peak(FROZEN, mass, "attach"), 3),
+            peak(FROZEN, mass, "attach") / peak(ADAPTIVE, mass, "attach"),
+            sig(peak(ADAPTIVE, mass, "release"), 3),
+            sig(peak(FROZEN, mass, "release"), 3),
+            peak(FROZEN, mass, "release") / peak(ADAPTIVE, mass, "release"),
+            sig(adaptive.max_position_error_mm, 3),
+            sig(frozen.max_position_error_mm, 3),
+            sig(adaptive.rms_position_error_mm, 3),
+            sig(frozen.rms_position_error_mm, 3),
+        );
+    }
+    b.insert("comparison-adaptation", t);
+    let mut t = String::new();
+    for (label, case, mass) in [
+        ("Case A", Case::A, None),
+        ("Case B with 121 kg", Case::B, Some(compare::PAPER_PAYLOAD)),
+    ] {
+        let (terminal, linear) = (
+            compared(c, FROZEN, case, mass),
+            compared(c, LINEAR_SURFACE, case, mass),
+        );
+        let _ = write!(
+            t,
+            "{}{label}: max error {} mm (terminal) and {} mm (linear), RMS {} and {} mm, tension change {} and {} N per step, {} and {} saturation steps",
+            if t.is_empty() { "" } else { "; " },
+            sig(terminal.max_position_error_mm, 3),
+            sig(linear.max_position_error_mm, 3),
+            sig(terminal.rms_position_error_mm, 3),
+            sig(linear.rms_position_error_mm, 3),
+            sig(terminal.mean_tension_change_n, 2),
+            sig(linear.mean_tension_change_n, 2),
+            terminal.saturation_steps,
+            linear.saturation_steps,
+        );
+    }
+    b.insert("comparison-terminal", t);
     b
 }
 
