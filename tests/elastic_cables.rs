@@ -24,18 +24,15 @@ use cogiro::dynamics::{
     WinchState,
 };
 use cogiro::kinematics::CableState;
-use cogiro::ode::{Solver, Tolerance};
-use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, PlantError};
+use cogiro::ode::Solver;
+use cogiro::plant::{Plant, PlantConfig, PlantError};
 use cogiro::preset::{plant_config, CableModel, CableVector, RobotParameters, CABLES};
 use cogiro::robot::holding_torques;
 use nalgebra::{Matrix3, Matrix6, Rotation3, SMatrix, Vector3, Vector6};
 
-fn rotation(pose: &Vector6<f64>) -> Matrix3<f64> {
-    let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), pose[3]);
-    let ry = Rotation3::from_axis_angle(&Vector3::y_axis(), pose[4]);
-    let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), pose[5]);
-    (rx * ry * rz).into_inner()
-}
+#[path = "support/cable_models.rs"]
+mod cable_models;
+use cable_models::{cable_config, rotation};
 
 fn omega(pose: &Vector6<f64>, rates: &Vector6<f64>) -> Vector3<f64> {
     let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), pose[3]);
@@ -102,19 +99,7 @@ fn gradient_hessian(
 }
 
 fn elastic_config(tolerance: f64) -> PlantConfig {
-    let mut config = plant_config();
-    config.robot.cables.model = CableModel::Elastic;
-    config.payload = PayloadSchedule {
-        enabled: false,
-        attach_time: 0.0,
-        release_time: 0.0,
-    };
-    config.tolerance = Tolerance {
-        relative: tolerance,
-        absolute: tolerance,
-    };
-    config.solver = Solver::DormandPrince;
-    config
+    cable_config(CableModel::Elastic, tolerance)
 }
 
 /// The plant's generalised cable-and-gravity force A(x) x_ddot at rest at

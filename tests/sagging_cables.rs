@@ -4,26 +4,18 @@
 //! to zero the plant becomes the elastic one; bad linear masses are refused.
 
 use cogiro::dynamics::catenary_3d;
-use cogiro::ode::{Solver, Tolerance};
-use cogiro::plant::{PayloadSchedule, Plant, PlantConfig, PlantError};
+use cogiro::plant::{Plant, PlantConfig, PlantError};
 use cogiro::preset::{plant_config, CableModel, CableVector};
 use cogiro::robot::holding_torques;
 use nalgebra::Vector6;
 
+#[path = "support/cable_models.rs"]
+mod cable_models;
+use cable_models::{cable_config, rotation};
+
 fn config(model: CableModel, mass_scale: f64) -> PlantConfig {
-    let mut config = plant_config();
-    config.robot.cables.model = model;
+    let mut config = cable_config(model, 1e-8);
     config.robot.cables.linear_mass *= mass_scale;
-    config.payload = PayloadSchedule {
-        enabled: false,
-        attach_time: 0.0,
-        release_time: 0.0,
-    };
-    config.tolerance = Tolerance {
-        relative: 1e-8,
-        absolute: 1e-8,
-    };
-    config.solver = Solver::DormandPrince;
     config
 }
 
@@ -43,9 +35,7 @@ fn the_sagging_plant_stays_put_at_the_start_and_its_exits_carry_all_the_weight()
     for i in 0..8 {
         let exit = robot.geometry.base_points[i];
         let p = config.pose_start;
-        let rot = nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::x_axis(), p[3])
-            * nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::y_axis(), p[4])
-            * nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), p[5]);
+        let rot = rotation(&p);
         let attach = p.fixed_rows::<3>(0) + rot * robot.geometry.platform_points[i];
         let c = catenary_3d(
             &exit,

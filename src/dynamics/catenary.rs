@@ -90,13 +90,26 @@ pub enum CatenaryError {
     },
 }
 
-/// (asinh a - asinh b) / (a - b), without cancellation.
-fn asinh_slope(a: f64, b: f64) -> f64 {
+/// sqrt(1 + a^2) without `hypot` (a libm call, the catenary's hot spot):
+/// |a| = |V| / H stays far below the 1e154 where a^2 would overflow.
+fn root1p(a: f64) -> f64 {
+    (1.0 + a * a).sqrt()
+}
+
+/// asinh x as ln(1 + |x| + x^2 / (1 + sqrt(1 + x^2))) (std's goes through
+/// `hypot`): accurate to a few ulp, |x| below 1e150.
+fn asinh(x: f64) -> f64 {
+    let ax = x.abs();
+    (ax + ax * ax / (1.0 + root1p(ax))).ln_1p().copysign(x)
+}
+
+/// (asinh a - asinh b) / (a - b), without cancellation; `sa`, `sb` are
+/// sqrt(1 + a^2), sqrt(1 + b^2).
+fn asinh_slope(a: f64, b: f64, sa: f64, sb: f64) -> f64 {
     let d = a - b;
     if d == 0.0 {
-        return 1.0 / a.hypot(1.0);
+        return 1.0 / sa;
     }
-    let (sa, sb) = (a.hypot(1.0), b.hypot(1.0));
     // asinh a - asinh b = asinh(a sb - b sa); for a, b of one sign the
     // argument is (a^2 - b^2) / (a sb + b sa), free of cancellation.
     let arg = if a * b > 0.0 {
@@ -104,12 +117,11 @@ fn asinh_slope(a: f64, b: f64) -> f64 {
     } else {
         a * sb - b * sa
     };
-    arg.asinh() / d
+    asinh(arg) / d
 }
 
 /// (a / sqrt(1 + a^2) - b / sqrt(1 + b^2)) / (a - b), without cancellation.
-fn ratio_slope(a: f64, b: f64) -> f64 {
-    let (sa, sb) = (a.hypot(1.0), b.hypot(1.0));
+fn ratio_slope(a: f64, b: f64, sa: f64, sb: f64) -> f64 {
     let d = a - b;
     if d == 0.0 {
         return 1.0 / (sa * sa * sa);
@@ -122,8 +134,8 @@ fn ratio_slope(a: f64, b: f64) -> f64 {
 }
 
 /// (sqrt(1 + a^2) - sqrt(1 + b^2)) / (a - b).
-fn root_slope(a: f64, b: f64) -> f64 {
-    (a + b) / (a.hypot(1.0) + b.hypot(1.0))
+fn root_slope(a: f64, b: f64, sa: f64, sb: f64) -> f64 {
+    (a + b) / (sa + sb)
 }
 
 /// The point of the cable at unstretched arc length `s` \[m\] from A, relative
@@ -137,9 +149,10 @@ pub fn cable_point(cable: &CatenaryCable, force: &EndForce, s: f64) -> (f64, f64
     let h = force.horizontal;
     let v0 = force.vertical - w * l0;
     let (a, b) = ((v0 + w * s) / h, v0 / h);
+    let (sa, sb) = (root1p(a), root1p(b));
     (
-        h * s / ea + s * asinh_slope(a, b),
-        (v0 * s + 0.5 * w * s * s) / ea + s * root_slope(a, b),
+        h * s / ea + s * asinh_slope(a, b, sa, sb),
+        (v0 * s + 0.5 * w * s * s) / ea + s * root_slope(a, b, sa, sb),
     )
 }
 
@@ -154,11 +167,11 @@ pub fn span_equations(cable: &CatenaryCable, force: &EndForce) -> ((f64, f64), [
     } = *cable;
     let (h, v) = (force.horizontal, force.vertical);
     let (a, b) = (v / h, (v - w * l0) / h);
-    let (sa, sb) = (a.hypot(1.0), b.hypot(1.0));
-    let asinh = asinh_slope(a, b);
-    let ratio = ratio_slope(a, b);
+    let (sa, sb) = (root1p(a), root1p(b));
+    let asinh = asinh_slope(a, b, sa, sb);
+    let ratio = ratio_slope(a, b, sa, sb);
     let x = h * l0 / ea + l0 * asinh;
-    let z = (v * l0 - 0.5 * w * l0 * l0) / ea + l0 * root_slope(a, b);
+    let z = (v * l0 - 0.5 * w * l0 * l0) / ea + l0 * root_slope(a, b, sa, sb);
     // With 1 / w = L0 / (H (a - b)):
     // dx/dH = L0/EA + (asinh a - asinh b)/w - (a/sa - b/sb)/w,
     // dx/dV = dz/dH = (1/sa - 1/sb)/w, dz/dV = L0/EA + (a/sa - b/sb)/w.
@@ -216,7 +229,7 @@ pub fn solve_catenary(
     {
         return Err(bad());
     }
-    let chord = span.hypot(rise);
+    let chord = (span * span + rise * rise).sqrt();
     if span <= 1e-9 * chord.max(l0) {
         return Err(CatenaryError::Vertical { span });
     }
@@ -334,13 +347,29 @@ pub struct Catenary3d {
     pub direction_at_platform: Vector3<f64>,
     /// Unit vector along the cable at A, pointing towards B.
     pub direction_at_exit: Vector3<f64>,
-    /// [`mid_span_sag`] \[m\] (0 for w = 0).
-    pub sag: f64,
+    /// The cable as solved.
+    pub cable: CatenaryCable,
+    /// Horizontal span from A to B \[m\].
+    pub span: f64,
+    /// Rise of B over A \[m\].
+    pub rise: f64,
     /// True when the cable's lowest point lies strictly between its ends
     /// (V - w L0 < 0 < V): it hangs below both of them, a slack cable as a
     /// cable-robot operator sees one; or, with w = 0, the chord is not longer
     /// than L0.
     pub slack: bool,
+}
+
+impl Catenary3d {
+    /// [`mid_span_sag`] \[m\] (0 for w = 0): a search along the cable, out
+    /// of the solve, which the forces do not need.
+    pub fn sag(&self) -> f64 {
+        if self.cable.weight == 0.0 {
+            0.0
+        } else {
+            mid_span_sag(&self.cable, &self.solution.force, self.span, self.rise)
+        }
+    }
 }
 
 /// The catenary from the exit point `exit` (A) to the attach point `attach`
@@ -373,7 +402,7 @@ pub fn catenary_3d(
         vertical: v,
     } = solution.force;
     let va = v - cable.weight * unstretched_length;
-    let at_b = h.hypot(v);
+    let at_b = (h * h + v * v).sqrt();
     let (tension_at_platform, direction_at_platform, tension_at_exit, direction_at_exit) =
         if cable.weight == 0.0 {
             // The straight cable, tension signed (negative when slack).
@@ -381,14 +410,9 @@ pub fn catenary_3d(
             let u = chord / chord.norm();
             (straight, -u, straight, u)
         } else {
-            let a = h.hypot(va);
+            let a = (h * h + va * va).sqrt();
             (at_b, -(h * e_h + v * up) / at_b, a, (h * e_h + va * up) / a)
         };
-    let sag = if cable.weight == 0.0 {
-        0.0
-    } else {
-        mid_span_sag(&cable, &solution.force, span, rise)
-    };
     Ok(Catenary3d {
         solution,
         force_on_platform: -(h * e_h + v * up),
@@ -396,7 +420,9 @@ pub fn catenary_3d(
         tension_at_exit,
         direction_at_platform,
         direction_at_exit,
-        sag,
+        cable,
+        span,
+        rise,
         slack: solution.slack || (cable.weight > 0.0 && va < 0.0 && v > 0.0),
     })
 }

@@ -29,8 +29,6 @@ pub struct SaggingForces {
     pub tensions: CableVector,
     /// Tension at the exit point A_i \[N\]: what the winch feels.
     pub exit_tensions: CableVector,
-    /// Mid-span sag below the chord \[m\].
-    pub sags: CableVector,
     /// The cables' wrench on the platform, \[force; moment about its
     /// origin\] in R_b \[N, N m\].
     pub wrench: Vector6<f64>,
@@ -42,7 +40,9 @@ pub struct SaggingForces {
 /// The sagging cables' forces at the pose whose cables are `state`, the
 /// platform origin at `position` \[m\], with the unstretched lengths
 /// `unstretched` \[m\] changing at `unstretched_rates` \[m/s\]; `guesses` are
-/// the warm starts, updated with the new solutions.
+/// the warm starts, updated with the new solutions. With `sags`, the
+/// cables' mid-span sags below their chords \[m\] are written there (a search
+/// along each cable, which the forces do not need: outputs only).
 #[allow(clippy::too_many_arguments)]
 pub fn sagging_forces(
     robot: &RobotParameters,
@@ -52,13 +52,13 @@ pub fn sagging_forces(
     unstretched: &CableVector,
     unstretched_rates: &CableVector,
     guesses: &mut CatenaryGuesses,
+    mut sags: Option<&mut CableVector>,
 ) -> Result<SaggingForces, DynamicsError> {
     let cables = state.cables;
     let c = &robot.cables;
     let mut out = SaggingForces {
         tensions: CableVector::zeros(),
         exit_tensions: CableVector::zeros(),
-        sags: CableVector::zeros(),
         wrench: Vector6::zeros(),
         slack_cables: 0,
     };
@@ -87,7 +87,9 @@ pub fn sagging_forces(
         let damping = c.damping[i] * e_dot;
         let at_platform = catenary.tension_at_platform + damping;
         let at_exit = catenary.tension_at_exit + damping;
-        out.sags[i] = catenary.sag;
+        if let Some(sags) = sags.as_deref_mut() {
+            sags[i] = catenary.sag();
+        }
         if catenary.slack {
             out.slack_cables += 1;
         }
@@ -146,6 +148,7 @@ pub fn sagging_dynamics(
         &winches.angle.component_mul(&w.ratio),
         &winches.speed.component_mul(&w.ratio),
         guesses,
+        None,
     )?;
     let rates = cables.angular_rates(state.velocity);
     let rotated = RotatedInertia::new(platform, cables);

@@ -38,13 +38,15 @@ pub(super) trait EmbeddedPair {
 
 /// Integrates y' = f(t, y) from `t0` to `t1` with the pair `P` under the
 /// integrator's tolerance, starting from its step hint and leaving there
-/// the step proposed next; counts the steps in its statistics.
+/// the step proposed next; counts the steps in its statistics. `units` as
+/// for [`Integrator::integrate_in_units`].
 pub(super) fn integrate_adaptive<P: EmbeddedPair, const N: usize, E, F>(
     f: F,
     t0: f64,
     t1: f64,
     y0: &SVector<f64, N>,
     dy0: Option<&SVector<f64, N>>,
+    units: Option<&SVector<f64, N>>,
     integrator: &mut Integrator,
 ) -> Result<SVector<f64, N>, IntegrationError<E>>
 where
@@ -82,9 +84,21 @@ where
         let y_new = trial.y;
         let error = trial.error;
         let mut sum = 0.0;
-        for i in 0..N {
-            let scale = tolerance.absolute + tolerance.relative * y[i].abs().max(y_new[i].abs());
-            sum += (error[i] / scale).powi(2);
+        match units {
+            None => {
+                for i in 0..N {
+                    let size = y[i].abs().max(y_new[i].abs());
+                    let scale = tolerance.absolute + tolerance.relative * size;
+                    sum += (error[i] / scale).powi(2);
+                }
+            }
+            Some(u) => {
+                for i in 0..N {
+                    let size = u[i] * y[i].abs().max(y_new[i].abs());
+                    let scale = tolerance.absolute + tolerance.relative * size;
+                    sum += (u[i] * error[i] / scale).powi(2);
+                }
+            }
         }
         let norm = (sum / N as f64).sqrt();
         if !norm.is_finite() {

@@ -146,14 +146,36 @@ impl Integrator {
     where
         F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
     {
+        self.integrate_in_units(f, t0, t1, y0, dy0, None)
+    }
+
+    /// [`Integrator::integrate`] with the error control measuring component
+    /// i in units of `units[i]` (the tolerance's unit per unit of the
+    /// component, e.g. the winch ratio r \[m/rad\] for a winch angle whose
+    /// error is to count as the cable length it pays out). `None`: every
+    /// component in the tolerance's units, exactly as `integrate`.
+    pub fn integrate_in_units<const N: usize, E, F>(
+        &mut self,
+        f: F,
+        t0: f64,
+        t1: f64,
+        y0: &SVector<f64, N>,
+        dy0: Option<&SVector<f64, N>>,
+        units: Option<&SVector<f64, N>>,
+    ) -> Result<SVector<f64, N>, IntegrationError<E>>
+    where
+        F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+    {
         match self.solver {
             Solver::DormandPrince => {
-                integrate_adaptive::<DormandPrince, N, E, F>(f, t0, t1, y0, dy0, self)
+                integrate_adaptive::<DormandPrince, N, E, F>(f, t0, t1, y0, dy0, units, self)
             }
             Solver::Kutta3 { max_step } => {
                 integrate_fixed(f, t0, t1, y0, dy0, max_step, &mut self.statistics)
             }
-            Solver::Kutta32 => integrate_adaptive::<Kutta32, N, E, F>(f, t0, t1, y0, dy0, self),
+            Solver::Kutta32 => {
+                integrate_adaptive::<Kutta32, N, E, F>(f, t0, t1, y0, dy0, units, self)
+            }
         }
     }
 }

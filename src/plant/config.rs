@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::{PlantError, Solver, MIN_ORIENTATION_MARGIN};
 use crate::kinematics::orientation_margin;
 use crate::ode::Tolerance;
-use crate::preset::RobotParameters;
+use crate::preset::{CableVector, RobotParameters, CABLES};
 use crate::robot::{validate_inertial, validate_shared_parameters, InvalidParameter};
 
 /// When the payload is on the platform.
@@ -60,6 +60,30 @@ pub fn kutta3_step_limit(robot: &RobotParameters) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Refuses the first entry, cable by cable and in the order given, of the
+/// per-cable parameters `checks` (name, values, whether they must be > 0
+/// rather than >= 0) that is not finite or out of range, named `name[i]`.
+fn check_per_cable(checks: &[(&str, &CableVector, bool)]) -> Result<(), InvalidParameter> {
+    for i in 0..CABLES {
+        for &(name, values, positive) in checks {
+            let v = values[i];
+            let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
+            if !ok {
+                return Err(InvalidParameter {
+                    name: format!("{name}[{}]", i + 1),
+                    value: v,
+                    reason: if positive {
+                        "must be finite and > 0".into()
+                    } else {
+                        "must be finite and >= 0".into()
+                    },
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 impl PlantConfig {
     /// Refuses a configuration the plant cannot run, naming the parameter
     /// as in the FMU interface.
@@ -69,51 +93,19 @@ impl PlantConfig {
         validate_inertial("chi_p", &robot.platform)?;
         validate_inertial("payload_chi_p", &robot.platform_with_payload)?;
         let w = &robot.winches;
-        for i in 0..w.ratio.len() {
-            for (name, v, positive) in [
-                ("Ia", w.inertia[i], true),
-                ("Fv", w.viscous[i], false),
-                ("Fc", w.coulomb[i], false),
-            ] {
-                let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
-                if !ok {
-                    return Err(InvalidParameter {
-                        name: format!("{name}[{}]", i + 1),
-                        value: v,
-                        reason: if positive {
-                            "must be > 0".into()
-                        } else {
-                            "must be >= 0".into()
-                        },
-                    }
-                    .into());
-                }
-            }
-        }
+        check_per_cable(&[
+            ("Ia", &w.inertia, true),
+            ("Fv", &w.viscous, false),
+            ("Fc", &w.coulomb, false),
+        ])?;
         // Checked whichever the cable model, so that a bad value does not
         // lie in wait for a later switch to elastic cables.
         let c = &robot.cables;
-        for i in 0..c.stiffness.len() {
-            for (name, v, positive) in [
-                ("EA", c.stiffness[i], true),
-                ("cable_damping", c.damping[i], false),
-                ("cable_linear_mass", c.linear_mass[i], false),
-            ] {
-                let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
-                if !ok {
-                    return Err(InvalidParameter {
-                        name: format!("{name}[{}]", i + 1),
-                        value: v,
-                        reason: if positive {
-                            "must be finite and > 0".into()
-                        } else {
-                            "must be finite and >= 0".into()
-                        },
-                    }
-                    .into());
-                }
-            }
-        }
+        check_per_cable(&[
+            ("EA", &c.stiffness, true),
+            ("cable_damping", &c.damping, false),
+            ("cable_linear_mass", &c.linear_mass, false),
+        ])?;
         let tol = &self.tolerance;
         for (name, v) in [
             ("tolerance", tol.relative),

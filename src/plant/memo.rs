@@ -1,10 +1,10 @@
 //! What the plant keeps between calls without being part of its value:
 //! caches that equality ignores and serialization leaves out.
 
-use nalgebra::Vector6;
+use nalgebra::{SVector, Vector6};
 
-use super::{KinematicOutputs, PlantState};
-use crate::dynamics::WinchFactors;
+use super::{KinematicOutputs, PlantState, WinchStateVector};
+use crate::dynamics::{CatenaryGuesses, WinchFactors};
 use crate::kinematics::{CableState, PreparedGeometry};
 use crate::preset::{CableVector, InertialParameters, RobotParameters};
 
@@ -65,16 +65,22 @@ pub(super) struct Kinematics {
 pub(super) struct Evaluated {
     pub time: f64,
     pub state: PlantState,
+    /// \[q; q_dot\] (zero with rigid cables).
+    pub winch_state: WinchStateVector,
     pub torque: CableVector,
     pub disturbance: Vector6<f64>,
     pub platform: InertialParameters,
-    pub derivative: PlantState,
+    /// d/dt \[x; x_dot\] (rigid cables, then zeros) or \[x; x_dot; q; q_dot\].
+    pub derivative: SVector<f64, 28>,
+    /// With sagging cables, the catenaries solved at this state (the warm
+    /// start the evaluation leaves).
+    pub guesses: CatenaryGuesses,
 }
 
 /// A cache, not part of the plant's value: ignored by equality and
 /// serialization (a restored plant simply evaluates once more).
 #[derive(Clone, Debug, Default)]
-pub(super) struct DerivativeMemo(std::cell::Cell<Option<Evaluated>>);
+pub(super) struct DerivativeMemo(pub(super) std::cell::Cell<Option<Evaluated>>);
 
 impl PartialEq for DerivativeMemo {
     fn eq(&self, _: &Self) -> bool {
@@ -95,20 +101,18 @@ impl DerivativeMemo {
         &mut self,
         time: f64,
         state: &PlantState,
+        winch_state: &WinchStateVector,
         torque: &CableVector,
         disturbance: &Vector6<f64>,
         platform: &InertialParameters,
-    ) -> Option<PlantState> {
-        self.0
-            .get_mut()
-            .as_ref()
-            .filter(|e| {
-                e.time == time
-                    && e.state == *state
-                    && e.torque == *torque
-                    && e.disturbance == *disturbance
-                    && e.platform == *platform
-            })
-            .map(|e| e.derivative)
+    ) -> Option<&Evaluated> {
+        self.0.get_mut().as_ref().filter(|e| {
+            e.time == time
+                && e.state == *state
+                && e.winch_state == *winch_state
+                && e.torque == *torque
+                && e.disturbance == *disturbance
+                && e.platform == *platform
+        })
     }
 }

@@ -1,12 +1,15 @@
 //! What the plant shows at one instant: the outputs the state alone
 //! determines, and those that also depend on the inputs.
 
-use nalgebra::Vector6;
+use nalgebra::{SVector, Vector6};
 
 use super::elastic::winch_state;
 use super::memo::{Evaluated, Kinematics};
+use super::step::cable_model_derivative;
 use super::{state_derivative, Plant, PlantError};
-use crate::dynamics::{forward_dynamics, ForwardModel, Inputs, PlatformState, WinchFactors};
+use crate::dynamics::{
+    forward_dynamics, CatenaryGuesses, ForwardModel, Inputs, PlatformState, WinchFactors,
+};
 use crate::kinematics::{winch_angles, CableState, PreparedGeometry};
 use crate::preset::{CableModel, CableVector};
 
@@ -89,7 +92,14 @@ impl Plant {
         disturbance: &Vector6<f64>,
     ) -> Result<FeedthroughOutputs, PlantError> {
         if self.config.robot.cables.model == CableModel::Sagging {
-            let d = self.sagging_now(torque, disturbance)?;
+            let (d, guesses) = self.sagging_now(torque, disturbance)?;
+            self.keep_cable_model_derivative(
+                torque,
+                disturbance,
+                &d.acceleration,
+                &d.winch_acceleration,
+                guesses,
+            );
             return Ok(FeedthroughOutputs {
                 acceleration: d.acceleration,
                 tensions: d.forces.tensions,
@@ -98,6 +108,13 @@ impl Plant {
         }
         if self.config.robot.cables.model == CableModel::Elastic {
             let d = self.elastic_now(torque, disturbance)?;
+            self.keep_cable_model_derivative(
+                torque,
+                disturbance,
+                &d.acceleration,
+                &d.winch_acceleration,
+                [None; 8],
+            );
             return Ok(FeedthroughOutputs {
                 acceleration: d.acceleration,
                 tensions: d.forces.tensions,
@@ -128,19 +145,57 @@ impl Plant {
                 disturbance,
             },
         )?;
+        let mut derivative = SVector::<f64, 28>::zeros();
+        derivative
+            .fixed_rows_mut::<12>(0)
+            .copy_from(&state_derivative(
+                &kinematic.velocity,
+                &dynamics.acceleration,
+            ));
         self.derivative_memo.keep(Evaluated {
             time: self.time,
             state: self.state,
+            winch_state: self.winch_state,
             torque: *torque,
             disturbance: *disturbance,
             platform: *platform,
-            derivative: state_derivative(&kinematic.velocity, &dynamics.acceleration),
+            derivative,
+            guesses: [None; 8],
         });
         Ok(FeedthroughOutputs {
             acceleration: dynamics.acceleration,
             tensions: dynamics.tensions,
             slack_cables: dynamics.tensions.iter().filter(|&&t| t < 0.0).count() as u32,
         })
+    }
+
+    /// Keeps d/dt \[x; x_dot; q; q_dot\] of the elastic or sagging model at
+    /// the current time and state for these inputs (with the catenaries'
+    /// solutions there): the step's first stage when it starts here.
+    fn keep_cable_model_derivative(
+        &self,
+        torque: &CableVector,
+        disturbance: &Vector6<f64>,
+        acceleration: &Vector6<f64>,
+        winch_acceleration: &CableVector,
+        guesses: CatenaryGuesses,
+    ) {
+        let winches = winch_state(&self.winch_state);
+        self.derivative_memo.keep(Evaluated {
+            time: self.time,
+            state: self.state,
+            winch_state: self.winch_state,
+            torque: *torque,
+            disturbance: *disturbance,
+            platform: *self.platform_at(self.time),
+            derivative: cable_model_derivative(
+                &self.velocity(),
+                acceleration,
+                &winches,
+                winch_acceleration,
+            ),
+            guesses,
+        });
     }
 
     /// The outputs that depend on the state alone, not on the inputs: the

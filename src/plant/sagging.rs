@@ -1,21 +1,17 @@
 //! The plant with sagging cables (`cable_model` = 2): the start, where the
 //! unstretched lengths are set so that the catenaries hold the platform at
-//! `pose_start`, and the integration of \[x; x_dot; q; q_dot\] over one step.
+//! `pose_start`, and the dynamics now (the step is `step`'s).
 
-use nalgebra::{SMatrix, SVector, Vector6};
+use nalgebra::{SMatrix, Vector6};
 
 use super::elastic::{start_winch_state, winch_state, winch_vector};
-use super::{Plant, PlantConfig, PlantError, PlantState, WinchStateVector, MIN_ORIENTATION_MARGIN};
+use super::{Plant, PlantConfig, PlantError, WinchStateVector};
 use crate::dynamics::{
     platform_force, sagging_dynamics, sagging_forces, CatenaryGuesses, ForwardModel, Inputs,
     PlatformState, SaggingDynamics,
 };
 use crate::kinematics::{CableState, PreparedGeometry};
-use crate::ode::IntegrationError;
 use crate::preset::{CableVector, CABLES};
-
-/// The integrator's state with sagging cables: \[x; x_dot; q; q_dot\].
-type SaggingState = SVector<f64, 28>;
 
 /// Newton iterations of the start equilibrium before it gives up.
 const START_ITERATIONS: usize = 20;
@@ -66,6 +62,7 @@ pub(super) fn start(config: &PlantConfig) -> Result<SaggingStart, PlantError> {
             l0,
             &CableVector::zeros(),
             guesses,
+            None,
         )?;
         Ok::<_, PlantError>((
             crate::dynamics::generalised_force(&cables, &f.wrench) - weight,
@@ -136,12 +133,13 @@ impl Plant {
     }
 
     /// The sagging dynamics at the current time and state for these inputs
-    /// (warm-started from the stored solutions, which it does not change).
+    /// (warm-started from the stored solutions, which it does not change),
+    /// and the catenaries' solutions there.
     pub(super) fn sagging_now(
         &self,
         torque: &CableVector,
         disturbance: &Vector6<f64>,
-    ) -> Result<SaggingDynamics, PlantError> {
+    ) -> Result<(SaggingDynamics, CatenaryGuesses), PlantError> {
         let model = ForwardModel {
             robot: &self.config.robot,
             factors: self.factors(),
@@ -150,7 +148,8 @@ impl Plant {
         let pose = self.pose();
         let cables = CableState::from_prepared(self.geometry(), &pose);
         let velocity = self.velocity();
-        Ok(sagging_dynamics(
+        let mut guesses = self.catenary_guesses;
+        let d = sagging_dynamics(
             &model,
             self.geometry(),
             &pose,
@@ -160,105 +159,30 @@ impl Plant {
                 torque,
                 disturbance,
             },
-            &mut self.catenary_guesses.clone(),
-        )?)
+            &mut guesses,
+        )?;
+        Ok((d, guesses))
     }
 
-    /// [`Plant::step`] with sagging cables.
-    pub(super) fn step_sagging(
-        &mut self,
-        torque: &CableVector,
-        disturbance: &Vector6<f64>,
-        h: f64,
-    ) -> Result<(), PlantError> {
-        let t_end = self.time + h;
-        let mut t = self.time;
-        let mut y = SaggingState::zeros();
-        y.fixed_rows_mut::<12>(0).copy_from(&self.state);
-        y.fixed_rows_mut::<16>(12).copy_from(&self.winch_state);
-        let mut integrator = self.integrator();
-        let mut guesses = self.catenary_guesses;
-        for cut in self.segment_ends(t_end) {
-            if cut <= t {
-                continue;
-            }
-            let platform = *self.platform_at(0.5 * (t + cut));
-            let robot = &self.config.robot;
-            let geometry = self.geometry_memo.geometry(robot);
-            let factors = self.factors_memo.factors(robot);
-            let model = ForwardModel {
-                robot,
-                factors,
-                platform: &platform,
-            };
-            let inputs = Inputs {
-                torque,
-                disturbance,
-            };
-            // Each stage warm-starts from the last solve, wherever it was.
-            let rhs = |_t: f64, y: &SaggingState| -> Result<SaggingState, PlantError> {
-                let pose = y.fixed_rows::<6>(0).into_owned();
-                let velocity = y.fixed_rows::<6>(6).into_owned();
-                let cables = CableState::from_prepared(geometry, &pose);
-                if cables.trig.ct.abs() < MIN_ORIENTATION_MARGIN {
-                    return Err(PlantError::NearSingularOrientation { theta: pose[4] });
-                }
-                let winches = winch_state(&y.fixed_rows::<16>(12).into_owned());
-                let d = sagging_dynamics(
-                    &model,
-                    geometry,
-                    &pose,
-                    &PlatformState::new(&cables, &velocity),
-                    &winches,
-                    &inputs,
-                    &mut guesses,
-                )?;
-                let mut dy = SaggingState::zeros();
-                dy.fixed_rows_mut::<6>(0).copy_from(&velocity);
-                dy.fixed_rows_mut::<6>(6).copy_from(&d.acceleration);
-                dy.fixed_rows_mut::<8>(12).copy_from(&winches.speed);
-                dy.fixed_rows_mut::<8>(20).copy_from(&d.winch_acceleration);
-                Ok(dy)
-            };
-            y = integrator
-                .integrate(rhs, t, cut, &y, None)
-                .map_err(|e| match e {
-                    IntegrationError::RightHandSide { source, .. } => source,
-                    other => PlantError::Integration(other.to_string()),
-                })?;
-            t = cut;
-        }
-        let state: PlantState = y.fixed_rows::<12>(0).into_owned();
-        self.set_state(state);
-        self.winch_state = y.fixed_rows::<16>(12).into_owned();
-        // The last stage's solutions: the next step's warm start.
-        self.catenary_guesses = guesses;
-        self.time = t_end;
-        self.step_hint = integrator.step_hint;
-        self.stats = integrator.statistics;
-        Ok(())
-    }
-
-    /// The sagging cables' forces at the current state, and the solutions.
-    pub(super) fn sagging_forces_now(
-        &self,
-    ) -> Result<(crate::dynamics::SaggingForces, CatenaryGuesses), PlantError> {
+    /// The sagging cables' mid-span sags at the current state \[m\].
+    fn sagging_sags_now(&self) -> Result<CableVector, PlantError> {
         let pose = self.pose();
         let cables = CableState::from_prepared(self.geometry(), &pose);
         let velocity = self.velocity();
         let w = winch_state(&self.winch_state);
         let r = &self.config.robot.winches.ratio;
-        let mut guesses = self.catenary_guesses;
-        let f = sagging_forces(
+        let mut sags = CableVector::zeros();
+        sagging_forces(
             &self.config.robot,
             self.geometry(),
             &pose.fixed_rows::<3>(0).into_owned(),
             &PlatformState::new(&cables, &velocity),
             &w.angle.component_mul(r),
             &w.speed.component_mul(r),
-            &mut guesses,
+            &mut self.catenary_guesses.clone(),
+            Some(&mut sags),
         )?;
-        Ok((f, guesses))
+        Ok(sags)
     }
 }
 
@@ -270,8 +194,7 @@ impl Plant {
         if self.config.robot.cables.model != crate::preset::CableModel::Sagging {
             return CableVector::zeros();
         }
-        self.sagging_forces_now()
-            .map(|(f, _)| f.sags)
+        self.sagging_sags_now()
             .unwrap_or_else(|_| CableVector::zeros())
     }
 }

@@ -5,7 +5,7 @@ use nalgebra::Vector6;
 
 use super::{PayloadSchedule, Plant, PlantConfig, PlantError, Solver};
 use crate::ode::Tolerance;
-use crate::preset::{cogiro_robot, cogiro_trajectory, CableVector};
+use crate::preset::{cogiro_robot, cogiro_trajectory, CableModel, CableVector};
 use crate::robot::{holding_torques, outside_workspace};
 
 const H: f64 = 1e-3;
@@ -60,19 +60,28 @@ fn fresh_at(plant: &Plant) -> Plant {
 
 #[test]
 fn kept_derivative_gives_the_same_step_as_none() {
-    for solver in solvers() {
-        let mut with_memo = Plant::new(config(solver, no_payload())).unwrap();
-        let (torque, _) = torques(&with_memo);
-        let mut without = with_memo.clone();
-        let disturbance = Vector6::new(1.0, -2.0, 3.0, 0.1, -0.2, 0.3);
-        with_memo.outputs(&torque, &disturbance).unwrap();
-        with_memo.step(&torque, &disturbance, H).unwrap();
-        without.step(&torque, &disturbance, H).unwrap();
-        assert_eq!(with_memo.state, without.state);
-        assert_ne!(
-            with_memo.state,
-            Plant::new(config(solver, no_payload())).unwrap().state
-        );
+    for model in [CableModel::Rigid, CableModel::Elastic, CableModel::Sagging] {
+        for solver in solvers() {
+            let mut c = config(solver, no_payload());
+            c.robot.cables.model = model;
+            let mut with_memo = Plant::new(c.clone()).unwrap();
+            let (torque, _) = torques(&with_memo);
+            let mut without = with_memo.clone();
+            let disturbance = Vector6::new(1.0, -2.0, 3.0, 0.1, -0.2, 0.3);
+            // Twice: the second step starts where the first left the
+            // catenaries' warm starts.
+            for _ in 0..2 {
+                with_memo.outputs(&torque, &disturbance).unwrap();
+                with_memo.step(&torque, &disturbance, H).unwrap();
+                without.step(&torque, &disturbance, H).unwrap();
+                assert_eq!(
+                    with_memo.snapshot(),
+                    without.snapshot(),
+                    "{model:?} {solver:?}"
+                );
+            }
+            assert_ne!(with_memo.state, Plant::new(c).unwrap().state);
+        }
     }
 }
 
@@ -250,5 +259,30 @@ fn outside_workspace_is_the_shared_test_of_the_current_pose() {
             outside_workspace(&robot.geometry, &inside.pose())
         );
         assert!(inside.time() < 1.0, "never left the frame");
+    }
+}
+
+/// The step does read the kept derivative, for every cable model: a kept
+/// derivative altered after the outputs changes the step.
+#[test]
+fn kept_derivative_is_the_first_stage() {
+    for model in [CableModel::Rigid, CableModel::Elastic, CableModel::Sagging] {
+        let mut c = config(Solver::Kutta32, no_payload());
+        c.robot.cables.model = model;
+        let mut altered = Plant::new(c).unwrap();
+        let (torque, _) = torques(&altered);
+        let mut plain = altered.clone();
+        let disturbance = Vector6::zeros();
+        altered.outputs(&torque, &disturbance).unwrap();
+        let mut kept = altered
+            .derivative_memo
+            .0
+            .get()
+            .expect("the outputs keep it");
+        kept.derivative[6] += 1e-3;
+        altered.derivative_memo.keep(kept);
+        altered.step(&torque, &disturbance, H).unwrap();
+        plain.step(&torque, &disturbance, H).unwrap();
+        assert_ne!(altered.state, plain.state, "{model:?}");
     }
 }

@@ -39,7 +39,7 @@ fn zero_mass_is_the_straight_elastic_cable_exactly() {
     );
     assert_eq!(c.solution.iterations, 0);
     assert!(!c.slack);
-    assert_eq!(c.sag, 0.0);
+    assert_eq!(c.sag(), 0.0);
     // Newton with a vanishing weight lands on the same cable.
     let tiny = catenary_3d(&a, &b, &Vector3::new(0.0, 0.0, -9.81), l0, EA, 1e-12, None).unwrap();
     assert!(
@@ -231,7 +231,7 @@ fn forces_on_the_cable_balance_its_weight_in_3d() {
     let normal = (b - a).cross(&g);
     assert!(c.force_on_platform.dot(&normal).abs() <= 1e-9 * c.tension_at_platform * normal.norm());
     assert!((c.direction_at_platform.norm() - 1.0).abs() < 1e-15);
-    assert!(!c.slack && c.sag > 0.0);
+    assert!(!c.slack && c.sag() > 0.0);
 }
 
 #[test]
@@ -262,7 +262,7 @@ fn newton_converges_fast_warm_and_cold_and_reports_its_faults() {
         deep.slack && deep.solution.force.horizontal > 0.0,
         "{deep:?}"
     );
-    assert!(deep.sag > 1.0, "{deep:?}");
+    assert!(deep.sag() > 1.0, "{deep:?}");
     assert!(matches!(
         solve_catenary(&c, 0.0, -3.0, None),
         Err(CatenaryError::Vertical { .. })
