@@ -76,43 +76,37 @@ impl Plant {
         if !torque.iter().chain(disturbance).all(|v| v.is_finite()) {
             return Err(non_finite_input(torque, disturbance));
         }
-        let integrator = match self.config.robot.cables.model {
+        match self.config.robot.cables.model {
             CableModel::Rigid => {
-                let (state, integrator) =
+                let state =
                     self.integrate_step(&mut RigidCables, self.state, torque, disturbance, h)?;
                 self.set_state(state);
-                integrator
             }
             CableModel::Elastic => {
                 let y0 = join(&self.state, &self.winch_state);
-                let (y, integrator) =
-                    self.integrate_step(&mut ElasticCables, y0, torque, disturbance, h)?;
+                let y = self.integrate_step(&mut ElasticCables, y0, torque, disturbance, h)?;
                 self.set_joined(&y);
-                integrator
             }
             CableModel::Sagging => {
                 let y0 = join(&self.state, &self.winch_state);
                 let mut cables = SaggingCables {
                     guesses: self.catenary_guesses,
                 };
-                let (y, integrator) =
-                    self.integrate_step(&mut cables, y0, torque, disturbance, h)?;
+                let y = self.integrate_step(&mut cables, y0, torque, disturbance, h)?;
                 self.set_joined(&y);
                 // The last stage's solutions: the next step's warm start.
                 self.catenary_guesses = cables.guesses;
-                integrator
             }
-        };
+        }
         self.time += h;
-        self.step_hint = integrator.step_hint;
-        self.stats = integrator.statistics;
         Ok(())
     }
 
     /// The one step loop of every cable model: integrates `y0` (the model's
     /// state at the current time) over \[t, t + h\], cut at the payload's
     /// switching instants, on a copy of the integrator; returns the state at
-    /// t + h and that integrator. Changes nothing but the memos.
+    /// t + h and keeps the integrator's step hint and counters. On error
+    /// changes nothing but the memos.
     fn integrate_step<const N: usize, M: CableStep<N>>(
         &mut self,
         cables: &mut M,
@@ -120,7 +114,7 @@ impl Plant {
         torque: &CableVector,
         disturbance: &Vector6<f64>,
         h: f64,
-    ) -> Result<(SVector<f64, N>, Integrator), PlantError> {
+    ) -> Result<SVector<f64, N>, PlantError> {
         let t_end = self.time + h;
         let mut t = self.time;
         let mut y = y0;
@@ -165,7 +159,9 @@ impl Plant {
             })?;
             t = cut;
         }
-        Ok((y, integrator))
+        self.step_hint = integrator.step_hint;
+        self.stats = integrator.statistics;
+        Ok(y)
     }
 
     /// Sets \[x; x_dot; q; q_dot\] from the elastic and sagging models' state.
@@ -211,26 +207,33 @@ trait CableStep<const N: usize> {
     fn first_stage(&mut self, evaluated: &Evaluated) -> SVector<f64, N>;
 }
 
-/// The pose, rates and cables of the state \[x; x_dot; ...\], refused near
-/// the Euler-angle singularity.
-fn platform_cables<const N: usize>(
-    geometry: &PreparedGeometry,
-    y: &SVector<f64, N>,
-) -> Result<(Vector6<f64>, Vector6<f64>, CableState), PlantError> {
-    let pose = y.fixed_rows::<6>(0).into_owned();
-    let velocity = y.fixed_rows::<6>(6).into_owned();
-    let cables = CableState::from_prepared(geometry, &pose);
-    // |cos theta| from the cables' sines and cosines (one cos less).
+/// The pose and rates of the state \[x; x_dot; ...\].
+#[inline(always)]
+fn pose_velocity<const N: usize>(y: &SVector<f64, N>) -> (Vector6<f64>, Vector6<f64>) {
+    (
+        y.fixed_rows::<6>(0).into_owned(),
+        y.fixed_rows::<6>(6).into_owned(),
+    )
+}
+
+/// Refuses the pose whose cables are `cables` near the Euler-angle
+/// singularity, from |cos theta| of the cables' sines and cosines (one cos
+/// less). The cables are built in place by each model, not returned from
+/// here: a returned `CableState` is copied.
+#[inline(always)]
+fn check_orientation(cables: &CableState, pose: &Vector6<f64>) -> Result<(), PlantError> {
     if cables.trig.ct.abs() < MIN_ORIENTATION_MARGIN {
         return Err(PlantError::NearSingularOrientation { theta: pose[4] });
     }
-    Ok((pose, velocity, cables))
+    Ok(())
 }
 
 /// Rigid cables: \[x; x_dot\].
 struct RigidCables;
 
 impl CableStep<12> for RigidCables {
+    // Inlined into the integrator's stages, as the closure it replaces was.
+    #[inline(always)]
     fn derivative(
         &mut self,
         model: &ForwardModel,
@@ -238,7 +241,9 @@ impl CableStep<12> for RigidCables {
         inputs: &Inputs,
         y: &PlantState,
     ) -> Result<PlantState, PlantError> {
-        let (_, velocity, cables) = platform_cables(geometry, y)?;
+        let (pose, velocity) = pose_velocity(y);
+        let cables = CableState::from_prepared(geometry, &pose);
+        check_orientation(&cables, &pose)?;
         let acceleration =
             forward_acceleration(model, &PlatformState::new(&cables, &velocity), inputs)?;
         Ok(state_derivative(&velocity, &acceleration))
@@ -288,7 +293,9 @@ impl CableStep<28> for ElasticCables {
         inputs: &Inputs,
         y: &CableModelState,
     ) -> Result<CableModelState, PlantError> {
-        let (_, velocity, cables) = platform_cables(geometry, y)?;
+        let (pose, velocity) = pose_velocity(y);
+        let cables = CableState::from_prepared(geometry, &pose);
+        check_orientation(&cables, &pose)?;
         let winches = winch_state(&y.fixed_rows::<16>(12).into_owned());
         let d = elastic_dynamics(
             model,
@@ -327,7 +334,9 @@ impl CableStep<28> for SaggingCables {
         inputs: &Inputs,
         y: &CableModelState,
     ) -> Result<CableModelState, PlantError> {
-        let (pose, velocity, cables) = platform_cables(geometry, y)?;
+        let (pose, velocity) = pose_velocity(y);
+        let cables = CableState::from_prepared(geometry, &pose);
+        check_orientation(&cables, &pose)?;
         let winches = winch_state(&y.fixed_rows::<16>(12).into_owned());
         let d = sagging_dynamics(
             model,
