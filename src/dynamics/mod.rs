@@ -59,6 +59,8 @@ pub use regressor::{parameter_vector, regressor, split_parameter_vector};
 pub use sagging::{
     sagging_dynamics, sagging_forces, CatenaryGuesses, SaggingDynamics, SaggingForces,
 };
+/// The fixed-size L D L^T solve, shared with the forward kinematics.
+pub(crate) use spd::solve_spd;
 pub use winch::{WinchFactors, WinchMotion};
 
 /// The 6 x 10 platform regressor Phi_p of eq. (14).

@@ -56,7 +56,7 @@ fn ldl_column<const J: usize>(
 /// solves have unit diagonals (no multiplication by 1 / L_ii per row).
 // Index loops read like the textbook algorithm here.
 #[allow(clippy::needless_range_loop)]
-pub(super) fn solve_spd(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
+pub(crate) fn solve_spd(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
     const N: usize = 6;
     let mut l = [[0.0f64; N]; N];
     let mut u = [[0.0f64; N]; N];

@@ -8,7 +8,9 @@
 //! eq. (8) at that pose. Both are pure and allocate nothing (fixed-size
 //! matrices). Tested in `tests/forward_kinematics.rs`.
 
-use nalgebra::{Matrix6, Vector6};
+use nalgebra::{Matrix6, SMatrix, Vector6};
+
+use crate::dynamics::solve_spd;
 
 use super::MIN_ORIENTATION_MARGIN;
 use crate::kinematics::{orientation_margin, CableState, PreparedGeometry};
@@ -22,6 +24,11 @@ pub const MAX_ITERATIONS: u32 = 40;
 /// (Gauss-Newton converges quadratically): about the round-off of the
 /// lengths, 1e-14 m on CoGiRo's 5-15 m cables.
 pub const STEP_TOLERANCE: f64 = 1e-11;
+
+/// A step below this in every coordinate \[m, rad\] is not taken: it
+/// would change the cable lengths (Jacobian entries of order 1) by about
+/// their round-off; the solver returns the pose it has.
+const NEGLIGIBLE_STEP: f64 = 1e-13;
 
 /// Largest |l_i(x) - l_i| \[m\] the solution may leave: lengths that no pose
 /// fits within it are refused as inconsistent. 0.1 m is far beyond what a
@@ -92,6 +99,22 @@ fn residuals(cables: &CableState, lengths: &CableVector) -> (CableVector, f64) {
     (r, r.norm_squared())
 }
 
+/// The lower triangle of J^T J (the upper is left zero: `solve_spd` reads
+/// the lower one), written out: nalgebra's `tr_mul` fills all 36 entries.
+fn normal_lower(j: &SMatrix<f64, CABLES, 6>) -> Matrix6<f64> {
+    let mut n = Matrix6::zeros();
+    for c in 0..6 {
+        for r in c..6 {
+            let mut v = 0.0;
+            for i in 0..CABLES {
+                v += j[(i, r)] * j[(i, c)];
+            }
+            n[(r, c)] = v;
+        }
+    }
+    n
+}
+
 /// A pose the cable model can be evaluated at: finite and away from the
 /// Euler-angle singularity.
 fn admissible(pose: &Vector6<f64>) -> bool {
@@ -129,13 +152,13 @@ pub fn forward_kinematics(
     let mut step = f64::INFINITY;
     for iteration in 1..=MAX_ITERATIONS {
         let j = &cables.jacobian;
-        let normal: Matrix6<f64> = j.tr_mul(j);
+        let normal = normal_lower(j);
         let gradient = j.tr_mul(&r);
         let mut system = normal;
         for k in 0..6 {
             system[(k, k)] += damping * normal[(k, k)];
         }
-        let Some(factor) = system.cholesky() else {
+        let Some(solution) = solve_spd(&system, &gradient) else {
             // J rank-deficient at this pose: damp and try again.
             damping = (damping * 10.0).max(1e-6);
             if damping > MAX_DAMPING {
@@ -143,14 +166,25 @@ pub fn forward_kinematics(
             }
             continue;
         };
-        let dx = -factor.solve(&gradient);
+        let dx = -solution;
         step = dx.amax();
+        if step < NEGLIGIBLE_STEP {
+            // Converged, and the step would change the lengths by about
+            // their round-off: the pose and its cables are kept as they are.
+            return check(geometry, pose, cables, &r, iteration);
+        }
         let trial = pose + dx;
-        let accepted = admissible(&trial).then(|| {
-            let trial_cables = CableState::from_prepared(geometry, &trial);
-            let (trial_r, trial_cost) = residuals(&trial_cables, lengths);
-            (trial_cables, trial_r, trial_cost)
-        });
+        // Admissible as `admissible` says, |cos theta| from the trial's
+        // cables (one cos less).
+        let accepted = trial
+            .iter()
+            .all(|v| v.is_finite())
+            .then(|| CableState::from_prepared(geometry, &trial))
+            .filter(|c| c.trig.ct.abs() >= MIN_ORIENTATION_MARGIN)
+            .map(|trial_cables| {
+                let (trial_r, trial_cost) = residuals(&trial_cables, lengths);
+                (trial_cables, trial_r, trial_cost)
+            });
         match accepted {
             Some((trial_cables, trial_r, trial_cost)) if trial_cost <= cost => {
                 pose = trial;
@@ -226,8 +260,5 @@ fn check(
 /// deficient (a singular pose).
 pub fn pose_rate(cables: &CableState, cable_speeds: &CableVector) -> Option<Vector6<f64>> {
     let j = &cables.jacobian;
-    let normal: Matrix6<f64> = j.tr_mul(j);
-    normal
-        .cholesky()
-        .map(|factor| factor.solve(&j.tr_mul(cable_speeds)))
+    solve_spd(&normal_lower(j), &j.tr_mul(cable_speeds))
 }
