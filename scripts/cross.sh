@@ -20,7 +20,8 @@
 #    loops for 1 s at 1 ms natively from build/fmus-all (linux64), under wine
 #    from build/fmus-all (win64) and under qemu-aarch64 from build/fmus-aarch64
 #    (linux64): the rigid default of the plant and the controller, and the
-#    realistic robot through the sensors FMU (elastic cables, encoder feedback
+#    realistic robot through the sensors FMU (elastic cables of a rope 100
+#    times stiffer than the default, encoder feedback
 #    with stretch compensation and the tuned gains, presets/sensors.txt:
 #    quantisation, seeded noise, a delay). Each trajectory is compared with the
 #    native one, and the native one with the Rust master's
@@ -141,9 +142,16 @@ settings() { sed -e 's/#.*//' -e 's/[[:space:]]//g' "$2" | grep = | sed "s/^/$1.
 # the realistic robot through the sensors FMU (plant -> sensors ->
 # controller: elastic cables, encoder feedback with stretch compensation and
 # the tuned gains, the imperfect encoders of presets/sensors.txt with their
-# seeded noise and one step of delay).
-realistic=(plant.cable_model=1 controller.feedback=1 controller.stretch_compensation=true
-  $(settings controller presets/tuned.txt) $(settings sensors presets/sensors.txt))
+# seeded noise and one step of delay). Its rope is 100 times the default's
+# stiffness and damping (the controller's EA with it): with the default rope
+# the tuned gains do not hold the loop (docs/model.md section 11), the
+# tensions saturate within the first second and the run amplifies any
+# difference of round-off, which is then all a comparison would show.
+printf 'cable_model = 1\nEA = 8.2051e7\ncable_damping = 164102\n' >"$work/plant-realistic.txt"
+{ cat presets/tuned.txt; printf 'feedback = 1\nstretch_compensation = true\nEA = 8.2051e7\n'; } \
+  >"$work/controller-realistic.txt"
+realistic=($(settings plant "$work/plant-realistic.txt") $(settings controller "$work/controller-realistic.txt")
+  $(settings sensors presets/sensors.txt))
 for loop in rigid realistic; do
   if [ "$loop" = rigid ]; then
     extra=() extra_win=() extra_arm=()
@@ -155,8 +163,8 @@ for loop in rigid realistic; do
     rust=(--fmu plant=build/fmus-all/cogiro_plant.fmu --fmu sensors=build/fmus-all/cogiro_sensors.fmu
       --fmu controller=build/fmus-all/cogiro_controller.fmu
       --connections master/connections/cogiro-sensors.txt
-      --preset controller=presets/tuned.txt --preset sensors=presets/sensors.txt
-      --set plant.cable_model=1 --set controller.feedback=1 --set controller.stretch_compensation=true)
+      --preset plant="$work/plant-realistic.txt" --preset controller="$work/controller-realistic.txt"
+      --preset sensors=presets/sensors.txt)
   fi
   "$work/master-linux64" "$all/cogiro_plant" "$all/cogiro_controller" linux64 $step $stop \
     "$work/$loop-linux64.csv" "${extra[@]}"
