@@ -367,6 +367,28 @@ fn a_thin_polygon_keeps_its_area_centroid_wherever_it_lies() {
 }
 
 #[test]
+fn a_sliver_is_taken_as_its_longest_chord() {
+    // The mirror of the test above: the right triangle (0,0) (1,0) (0,1e-10)
+    // has area 5e-11, below DEGENERATE_AREA (1e-9) times its squared
+    // diameter (about 1): a segment to within round-off, whose centroid is
+    // the midpoint of its farthest vertices, x = 1/2 (of either longest
+    // chord: (0,0)-(1,0) or (1,0)-(0,1e-10)), not the area centroid's 1/3.
+    for x0 in [0.0, 1000.0] {
+        let mut poly =
+            FeasiblePolygon::from_box(Vector2::new(x0, 0.0), Vector2::new(x0 + 1.0, 1e-10));
+        poly.clip(&Vector2::new(1.0, 1e10), x0 + 1.0);
+        assert!(
+            poly.area() > 0.0 && poly.area() < 1e-10,
+            "area {}",
+            poly.area()
+        );
+        let c = poly.centroid().unwrap();
+        assert!((c.x - (x0 + 0.5)).abs() < 1e-9, "{c} at x0 = {x0}");
+        assert!((0.0..=1e-10).contains(&c.y), "{c} at x0 = {x0}");
+    }
+}
+
+#[test]
 fn centroid_of_real_polygon_matches_monte_carlo() {
     // A strongly asymmetric wrench so the polygon is irregular.
     let pose = Vector6::new(2.5, -1.5, 1.5, 0.1, -0.2, 0.25);
