@@ -28,8 +28,9 @@
 #    (tests/cross/compare.awk: "bit for bit", else the largest differences).
 #    The C master must equal the Rust master and the ARM run the native one
 #    bit for bit in every column; the Windows run under wine may differ by
-#    1e-9 in the pose (wine's msvcrt libm, not glibc's: the sensors' noise
-#    takes ln and cos too). Then `fmpy validate` on every FMU (the sensors' too).
+#    1e-9 in the pose (wine's msvcrt libm, not glibc's), and by 1e-6 m in the
+#    realistic loop, where an ulp of the sensors' noise (ln, cos) can move an
+#    encoder reading by a count (0.54 um of cable). Then `fmpy validate` on every FMU (the sensors' too).
 #
 # Usage: scripts/cross.sh [--no-test]
 # Under CI (CI=true) a tool that is missing after the install fails the run;
@@ -181,7 +182,13 @@ for loop in rigid realistic; do
     --record controller.torque --csv "$work/$loop-rust-master.csv" >/dev/null
   compare "$loop: linux64 C master" "Rust master" 0 "$work/$loop-rust-master.csv" "$work/$loop-linux64.csv"
   compare "$loop: aarch64" "native linux64 run" 0 "$work/$loop-linux64.csv" "$work/$loop-aarch64.csv"
-  compare "$loop: win64" "native linux64 run" 1e-9 "$work/$loop-linux64.csv" "$work/$loop-win64.csv"
+  # wine's libm moves a value by an ulp; in the realistic loop the encoders
+  # then read the count next to the native run's where the noisy angle lies
+  # within that ulp of a count's edge: one count of presets/sensors.txt,
+  # 2 pi / 262144 rad, is 0.54 um of cable at r = 0.0225 m/rad.
+  win_tolerance=1e-9
+  [ "$loop" = rigid ] || win_tolerance=1e-6
+  compare "$loop: win64" "native linux64 run" $win_tolerance "$work/$loop-linux64.csv" "$work/$loop-win64.csv"
 done
 
 echo "cross: tested after ${SECONDS} s"
