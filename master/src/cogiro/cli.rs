@@ -164,22 +164,22 @@ struct ScenarioArgs {
 #[derive(clap::Args)]
 struct CompareArgs {
     /// Controller list: lines `name = preset file`.
-    #[arg(long, default_value = "presets/controllers.txt")]
+    #[arg(long, default_value = super::compare::CONTROLLERS)]
     controllers: PathBuf,
     /// Cases, comma separated (a, b).
     #[arg(long, default_value = "a,b", value_delimiter = ',')]
     cases: Vec<String>,
     /// Payload masses of Case B [kg], comma separated.
-    #[arg(long, default_value = "0,60,121,180", value_delimiter = ',')]
+    #[arg(long, default_values_t = super::compare::PAYLOAD_MASSES, value_delimiter = ',')]
     masses: Vec<f64>,
     /// Perturbed plant samples besides the nominal one (scripts/sweep.py's model).
     #[arg(long, default_value_t = 0)]
     samples: usize,
     /// Relative parameter uncertainty u of the samples.
-    #[arg(long, default_value_t = 0.2)]
+    #[arg(long, default_value_t = super::compare::UNCERTAINTY)]
     uncertainty: f64,
     /// Seed of the samples.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = super::compare::SEED)]
     seed: u64,
     /// Plant option rows: scenario presets (repeatable); `rigid` is the default plant.
     #[arg(long = "row", value_name = "FILE|rigid")]

@@ -135,6 +135,10 @@ pub struct Matrix {
 
 /// The controller list of the comparison, relative to the workspace.
 pub const CONTROLLERS: &str = "presets/controllers.txt";
+/// The relative parameter uncertainty u of the perturbed samples.
+pub const UNCERTAINTY: f64 = 0.2;
+/// The seed of the perturbed samples.
+pub const SEED: u64 = 1;
 
 impl Matrix {
     /// The comparison of docs/comparison.md: every controller of
@@ -146,9 +150,9 @@ impl Matrix {
             controllers,
             cases: vec![Case::A, Case::B],
             masses: PAYLOAD_MASSES.to_vec(),
-            uncertainty: 0.2,
+            uncertainty: UNCERTAINTY,
             samples: 0,
-            seed: 1,
+            seed: SEED,
             rows: vec![Row::rigid()],
             stop: None,
         }
