@@ -14,7 +14,7 @@
 use nalgebra::Vector6;
 
 use crate::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
-use crate::feedback::{EncoderFeedback, Estimate, FeedbackSource};
+use crate::feedback::{EncoderFeedback, Estimate};
 use crate::plant::{Plant, PlantConfig, PlantError, PlantOutputs};
 use crate::robot::ForwardKinematicsError;
 
@@ -67,14 +67,7 @@ impl ClosedLoop {
         plant.set_time(start_time);
         let controller = AdaptiveNtsm::new(controller)?;
         let config = controller.config();
-        let encoders = (config.feedback.source() == FeedbackSource::Encoders).then(|| {
-            EncoderFeedback::new(
-                &config.feedback,
-                &config.model,
-                &EncoderFeedback::platform_of(&config.chi_hat_start),
-                &config.trajectory.poses[0],
-            )
-        });
+        let encoders = EncoderFeedback::of_controller(config);
         Ok(Self {
             plant,
             controller,

@@ -166,6 +166,20 @@ impl EncoderFeedback {
         }
     }
 
+    /// The encoder feedback a controller configuration asks for (`None` with
+    /// pose feedback): started at the trajectory's first pose with the
+    /// tensions that hold the platform of `chi_hat_start` there.
+    pub fn of_controller(config: &crate::control::ControllerConfig) -> Option<Self> {
+        (config.feedback.source() == FeedbackSource::Encoders).then(|| {
+            Self::new(
+                &config.feedback,
+                &config.model,
+                &Self::platform_of(&config.chi_hat_start),
+                &config.trajectory.poses[0],
+            )
+        })
+    }
+
     /// The platform part chi_p of a full parameter vector.
     pub fn platform_of(chi: &crate::preset::ParameterVector) -> InertialParameters {
         InertialParameters(chi.fixed_rows::<PLATFORM_PARAMETERS>(0).into_owned())

@@ -10,7 +10,7 @@
 use std::sync::OnceLock;
 
 use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
-use cogiro::feedback::{EncoderFeedback, Estimate, FeedbackSource};
+use cogiro::feedback::{EncoderFeedback, Estimate};
 use cogiro::kinematics::orientation_margin;
 use cogiro::preset::{cogiro_trajectory, controller_config, CableVector, CABLES, PARAMETERS};
 use cogiro::robot::{ForwardKinematicsError, MIN_ORIENTATION_MARGIN};
@@ -796,14 +796,7 @@ impl CoSimModel for ControllerFmu {
         let controller = AdaptiveNtsm::new(interface().parameters(values))
             .map_err(|e| ModelError::new(e.to_string()))?;
         let config = controller.config();
-        let encoders = (config.feedback.source() == FeedbackSource::Encoders).then(|| {
-            EncoderFeedback::new(
-                &config.feedback,
-                &config.model,
-                &EncoderFeedback::platform_of(&config.chi_hat_start),
-                &config.trajectory.poses[0],
-            )
-        });
+        let encoders = EncoderFeedback::of_controller(config);
         Ok(Self {
             controller,
             encoders,
