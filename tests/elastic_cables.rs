@@ -264,6 +264,77 @@ fn a_load_step_settles_where_the_stiffness_says() {
     assert!(plant.velocity().amax() < 1e-4 * predicted.amax());
 }
 
+/// The payload's weight on the default rope, the winches held: at x3,
+/// where Case B attaches it, the platform sinks to K^-1 f, with K the
+/// locked-winch stiffness of the loaded platform and f the payload's
+/// generalised weight. An encoder loop sees this stretch only through its
+/// own model of the tensions (docs/tuning.md, elastic cables), so it bounds
+/// what such a loop can hold at the attach before its mass estimate
+/// catches up.
+#[test]
+fn the_payload_sinks_the_platform_by_its_weight_over_the_stiffness() {
+    // The winches held by a huge inertia, no friction; `damping`: the
+    // cable damping as a multiple of EA [s].
+    let hold_at_x3 = |damping: Option<f64>| {
+        let mut config = elastic_config(1e-9);
+        config.pose_start = cogiro::preset::cogiro_trajectory().poses[3];
+        config.robot.winches.inertia = CableVector::repeat(1e9);
+        config.robot.winches.viscous = CableVector::zeros();
+        config.robot.winches.coulomb = CableVector::zeros();
+        if let Some(tau) = damping {
+            config.robot.cables.damping = config.robot.cables.stiffness * tau;
+        }
+        config.payload = cogiro::plant::PayloadSchedule {
+            enabled: true,
+            attach_time: 1e-3,
+            release_time: f64::INFINITY,
+        };
+        config
+    };
+    let config = hold_at_x3(Some(0.02));
+    let x3 = config.pose_start;
+    let robot = config.robot.clone();
+    let mut loaded = robot.clone();
+    loaded.platform = robot.platform_with_payload.clone();
+    // The start torques hold the platform without the payload.
+    let (holding, _) = holding_torques(&robot, &robot.platform, &x3);
+    let run = |config: PlantConfig| {
+        let mut plant = Plant::new(config).unwrap();
+        let l0 = plant.kinematic_outputs().unstretched_lengths;
+        let mut peak: f64 = 0.0;
+        for _ in 0..5000 {
+            plant.step(&holding, &Vector6::zeros(), 1e-3).unwrap();
+            peak = peak.max((plant.pose() - x3).fixed_rows::<3>(0).norm());
+        }
+        (plant.pose() - x3, peak, l0)
+    };
+    // Heavily damped (20 ms), it settles where the stiffness says.
+    let (moved, _, l0) = run(config);
+    let h = 1e-4;
+    let (g_empty, _) = gradient_hessian(|x| potential(&robot, x), &x3, h);
+    let (g_loaded, _) = gradient_hessian(|x| potential(&loaded, x), &x3, h);
+    let weight = -(g_loaded - g_empty);
+    let k = expected_stiffness(&loaded, &x3, &l0);
+    let predicted = k.lu().solve(&weight).unwrap();
+    let error = (moved - predicted).amax();
+    let settled = moved.fixed_rows::<3>(0).norm();
+    // With the default rope's damping (2 ms) it overshoots on the way.
+    let (_, peak, _) = run(hold_at_x3(None));
+    eprintln!(
+        "payload at x3, winches held: weight {:.1} N; settles {:.2} mm lower, {:.2} mm in all (predicted {:?}, error {error:.2e}); with the default damping the platform's point moves by up to {:.2} mm",
+        -weight[2],
+        -moved[2] * 1e3,
+        settled * 1e3,
+        predicted.as_slice(),
+        peak * 1e3
+    );
+    // It sinks (z down) and by what the stiffness says, to the second-order
+    // error of a linear prediction; lightly damped, it overshoots.
+    assert!(predicted[2] < 0.0 && moved[2] < 0.0);
+    assert!(error < 3e-2 * predicted.amax(), "{moved} vs {predicted}");
+    assert!(peak > 1.2 * settled, "{peak} vs {settled}");
+}
+
 /// Mechanical energy with elastic cables: platform kinetic + potential +
 /// winch kinetic + elastic \[J\].
 fn energy(robot: &RobotParameters, plant: &Plant) -> f64 {
