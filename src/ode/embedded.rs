@@ -74,7 +74,16 @@ where
         Some(d) => *d,
         None => rhs(t, &y)?,
     };
+    let mut trials: u64 = 0;
     loop {
+        trials += 1;
+        if trials > super::MAX_TRIALS {
+            return Err(IntegrationError::TooManySteps {
+                time: t,
+                trials: super::MAX_TRIALS,
+                step: h,
+            });
+        }
         let remaining = t1 - t;
         // Land exactly on t1, and avoid a sliver of a last step.
         let last = h >= remaining * (1.0 - 1e-12) || remaining - h < 1e-3 * h;
@@ -158,6 +167,44 @@ mod tests {
         }
         // Above it the power matters (the bound is not needlessly low).
         assert!(factor(P::LARGE_FACTOR_NORM * 10.0) < 5.0);
+    }
+
+    /// A problem whose explicit stability limit (h < 3.3 / 1e12 s for
+    /// Dormand-Prince on y' = -1e12 y) would need some 3e11 steps over one
+    /// second is refused after MAX_TRIALS, not integrated for hours.
+    #[test]
+    fn a_call_that_needs_too_many_steps_is_refused() {
+        use super::super::{Integrator, Solver, Tolerance};
+        let mut integrator = Integrator::new(
+            Solver::DormandPrince,
+            Tolerance {
+                relative: 1e-9,
+                absolute: 1e-12,
+            },
+            f64::NAN,
+        );
+        let y0 = SVector::<f64, 1>::new(1.0);
+        let rhs = |_t: f64, y: &SVector<f64, 1>| Ok::<_, ()>(y * -1e12);
+        match integrator.integrate(rhs, 0.0, 1.0, &y0, None) {
+            Err(IntegrationError::TooManySteps { trials, time, .. }) => {
+                assert_eq!(trials, super::super::MAX_TRIALS);
+                assert!(time > 0.0 && time < 1e-3, "{time}");
+            }
+            other => panic!("{other:?}"),
+        }
+        let s = integrator.statistics;
+        assert_eq!(s.accepted + s.rejected, super::super::MAX_TRIALS);
+        // The same problem over a span it can take is integrated.
+        let mut integrator = Integrator::new(
+            Solver::DormandPrince,
+            Tolerance {
+                relative: 1e-9,
+                absolute: 1e-12,
+            },
+            f64::NAN,
+        );
+        let y = integrator.integrate(rhs, 0.0, 1e-8, &y0, None).unwrap();
+        assert!(y[0].abs() < 1e-9, "{y}");
     }
 
     #[test]

@@ -45,6 +45,11 @@ pub struct Statistics {
     pub rejected: u64,
 }
 
+/// Most steps (accepted and rejected) an error-controlled call may try:
+/// a 1 ms interval in steps of 10 ns. The plant's solvers take one or two
+/// per millisecond.
+pub const MAX_TRIALS: u64 = 100_000;
+
 /// Why an integration failed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum IntegrationError<E> {
@@ -61,6 +66,19 @@ pub enum IntegrationError<E> {
     StepSizeUnderflow {
         /// Time reached \[s\].
         time: f64,
+        /// Last step tried \[s\].
+        step: f64,
+    },
+    /// The error control asked for more than [`MAX_TRIALS`] steps in one
+    /// call: dynamics far faster than the interval (a platform falling on
+    /// slack cables, a state leaving the model's range), which would
+    /// otherwise take steps near the time axis' resolution for hours.
+    #[error("more than {trials} error-controlled steps in one call, at t = {time} (h = {step:e}): the dynamics are far faster than the interval")]
+    TooManySteps {
+        /// Time reached \[s\].
+        time: f64,
+        /// Steps tried (accepted and rejected).
+        trials: u64,
         /// Last step tried \[s\].
         step: f64,
     },
