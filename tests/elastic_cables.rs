@@ -295,7 +295,7 @@ fn the_payload_sinks_the_platform_by_its_weight_over_the_stiffness() {
     let x3 = config.pose_start;
     let robot = config.robot.clone();
     let mut loaded = robot.clone();
-    loaded.platform = robot.platform_with_payload.clone();
+    loaded.platform = robot.platform_with_payload;
     // The start torques hold the platform without the payload.
     let (holding, _) = holding_torques(&robot, &robot.platform, &x3);
     let run = |config: PlantConfig| {
