@@ -166,6 +166,9 @@ struct CompareArgs {
     /// Controller list: lines `name = preset file`.
     #[arg(long, default_value = super::compare::CONTROLLERS)]
     controllers: PathBuf,
+    /// Only these controllers of the list, by name, comma separated (default: all).
+    #[arg(long, value_delimiter = ',')]
+    only: Vec<String>,
     /// Cases, comma separated (a, b).
     #[arg(long, default_value = "a,b", value_delimiter = ',')]
     cases: Vec<String>,
@@ -181,8 +184,8 @@ struct CompareArgs {
     /// Seed of the samples.
     #[arg(long, default_value_t = super::compare::SEED)]
     seed: u64,
-    /// Plant option rows: scenario presets (repeatable); `rigid` is the default plant.
-    #[arg(long = "row", value_name = "FILE|rigid")]
+    /// Plant option rows: scenario presets (repeatable); `rigid` is the default plant, `realistic` the 18 rows of docs/realistic.md (cable model x feedback x sensors).
+    #[arg(long = "row", value_name = "FILE|rigid|realistic")]
     rows: Vec<String>,
     /// Parallel runs (threads; default: the available cores).
     #[arg(long)]
@@ -472,8 +475,12 @@ fn docs(a: &DocsArgs) -> Result<(), Error> {
 
 fn compare(a: &CompareArgs) -> Result<(), Error> {
     use super::compare::{self, Matrix, Row};
-    let controllers =
-        compare::load_controllers(&scenario::workspace_path(&a.controllers.to_string_lossy()))?;
+    let list = scenario::workspace_path(&a.controllers.to_string_lossy());
+    let mut controllers = compare::load_controllers(&list)?;
+    if !a.only.is_empty() {
+        let names: Vec<&str> = a.only.iter().map(|n| n.trim()).collect();
+        controllers = compare::select(&controllers, &names, &list)?;
+    }
     let cases = a
         .cases
         .iter()
@@ -481,11 +488,11 @@ fn compare(a: &CompareArgs) -> Result<(), Error> {
         .collect::<Result<Vec<Case>, Error>>()?;
     let mut rows = Vec::new();
     for r in &a.rows {
-        rows.push(if r == "rigid" {
-            Row::rigid()
-        } else {
-            Row::load(&scenario::workspace_path(r))?
-        });
+        match r.as_str() {
+            "rigid" => rows.push(Row::rigid()),
+            "realistic" => rows.extend(Row::realistic()?),
+            file => rows.push(Row::load(&scenario::workspace_path(file))?),
+        }
     }
     if rows.is_empty() {
         rows.push(Row::rigid());

@@ -86,6 +86,31 @@ pub fn load_controllers(path: &Path) -> Result<Vec<Controller>> {
     Ok(out)
 }
 
+/// The controllers of `controllers` named `names`, in that order; an error
+/// names one that is not there (`list` names the list in it).
+pub fn select(controllers: &[Controller], names: &[&str], list: &Path) -> Result<Vec<Controller>> {
+    names
+        .iter()
+        .map(|name| {
+            controllers
+                .iter()
+                .find(|c| c.name == *name)
+                .cloned()
+                .ok_or_else(|| {
+                    Error::InvalidArgument(format!(
+                        "{}: no controller '{name}' (listed: {})",
+                        list.display(),
+                        controllers
+                            .iter()
+                            .map(|c| c.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ))
+                })
+        })
+        .collect()
+}
+
 /// A plant option row: a name and the scenario preset it applies (none for
 /// the rigid default).
 #[derive(Clone, Debug)]
@@ -103,6 +128,39 @@ impl Row {
         }
     }
 
+    /// The rows of the realistic-robot table (docs/realistic.md, `--row
+    /// realistic`): each cable model of [`CABLE_MODELS`] x each feedback of
+    /// [`FEEDBACKS`] x sensors off / on (on: every line of [`SENSORS`] for the
+    /// sensors FMU), named "cables, feedback[, sensors]".
+    pub fn realistic() -> Result<Vec<Row>> {
+        let path = scenario::workspace_path(SENSORS);
+        let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+        let sensors: String = text
+            .lines()
+            .map(|l| l.split('#').next().unwrap_or("").trim())
+            .filter(|l| !l.is_empty())
+            .map(|l| format!("sensors.{l}\n"))
+            .collect();
+        let mut rows = Vec::new();
+        for (cables, code) in CABLE_MODELS {
+            for (feedback, lines) in FEEDBACKS {
+                for with_sensors in [false, true] {
+                    let mut name = format!("{cables}, {feedback}");
+                    let mut text = format!("plant.cable_model = {code}\n{lines}\n");
+                    if with_sensors {
+                        name.push_str(", sensors");
+                        text.push_str(&sensors);
+                    }
+                    rows.push(Row {
+                        scenario: Some(ScenarioPreset::parse(&text, &name)?),
+                        name,
+                    });
+                }
+            }
+        }
+        Ok(rows)
+    }
+
     /// A row from a scenario preset file, named after its stem.
     pub fn load(path: &Path) -> Result<Row> {
         let name = path
@@ -115,6 +173,21 @@ impl Row {
         })
     }
 }
+
+/// The cable models of [`Row::realistic`]: name and `plant.cable_model`.
+pub const CABLE_MODELS: [(&str, i32); 3] = [("rigid", 0), ("elastic", 1), ("sagging", 2)];
+/// The feedbacks of [`Row::realistic`]: name and the controller's lines.
+pub const FEEDBACKS: [(&str, &str); 3] = [
+    ("pose", "controller.feedback = 0"),
+    ("encoders", "controller.feedback = 1"),
+    (
+        "encoders + compensation",
+        "controller.feedback = 1\ncontroller.stretch_compensation = true",
+    ),
+];
+/// The sensors of [`Row::realistic`]'s rows with sensors: a preset of the
+/// sensors FMU, relative to the workspace.
+pub const SENSORS: &str = "presets/sensors.txt";
 
 /// The axes of a matrix.
 #[derive(Clone, Debug)]
@@ -156,6 +229,22 @@ impl Matrix {
             rows: vec![Row::rigid()],
             stop: None,
         }
+    }
+
+    /// The realistic-robot table of docs/realistic.md: every controller of
+    /// `controllers`, Case B with the paper's payload, the nominal plant,
+    /// every row of [`Row::realistic`], to the end of the task + 2 s.
+    pub fn realistic(controllers: Vec<Controller>) -> Result<Matrix> {
+        Ok(Matrix {
+            controllers,
+            cases: vec![Case::B],
+            masses: vec![PAPER_PAYLOAD],
+            uncertainty: UNCERTAINTY,
+            samples: 0,
+            seed: SEED,
+            rows: Row::realistic()?,
+            stop: None,
+        })
     }
 }
 
@@ -307,7 +396,9 @@ pub fn run_cell(cell: &Cell, m: &Matrix, fmus: &super::docs::Fmus) -> Outcome {
             summary.preset = cell.controller.name.clone();
             Ok(summary)
         }
-        Err(Error::Stopped { error, time, .. }) => Err(format!("failed at t = {time} s: {error}")),
+        Err(Error::Stopped { error, time, .. }) => {
+            Err(format!("failed at t = {time:.3} s: {error}"))
+        }
         Err(e) => Err(format!("failed before the first step: {e}")),
     };
     Outcome {
@@ -479,9 +570,88 @@ pub fn table(outcomes: &[Outcome]) -> String {
                 );
             }
             Err(e) => {
-                let _ = writeln!(t, " {} |{}", e.replace('|', "/"), " - |".repeat(8));
+                // The status is enough here; runs.csv keeps the whole message.
+                let short = e.split(" (last successful").next().unwrap_or(e);
+                let short = short
+                    .split(" at t = ")
+                    .take(2)
+                    .collect::<Vec<_>>()
+                    .join(" at t = ");
+                let _ = writeln!(t, " {} |{}", short.replace('|', "/"), " - |".repeat(8));
             }
         }
     }
     t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::Preset;
+
+    fn value(row: &Row, instance: &str, var: &str) -> Option<String> {
+        let sc = row.scenario.as_ref()?;
+        let (_, p) = sc.presets.iter().find(|(i, _)| i == instance)?;
+        p.entries
+            .iter()
+            .find(|e| e.name == var)
+            .map(|e| e.value.trim().to_string())
+    }
+
+    /// 3 cable models x 3 feedbacks x sensors off / on, each row setting
+    /// what its name says, the sensors rows every line of presets/sensors.txt.
+    #[test]
+    fn the_realistic_rows_are_the_product_their_names_say() {
+        let rows = Row::realistic().unwrap();
+        assert_eq!(rows.len(), 18);
+        let names: std::collections::BTreeSet<_> = rows.iter().map(|r| r.name.clone()).collect();
+        assert_eq!(names.len(), 18, "names are unique");
+        let sensors = Preset::load(scenario::workspace_path(SENSORS)).unwrap();
+        for row in &rows {
+            let code = CABLE_MODELS
+                .iter()
+                .find(|(n, _)| row.name.starts_with(&format!("{n},")))
+                .unwrap()
+                .1;
+            assert_eq!(value(row, "plant", "cable_model"), Some(code.to_string()));
+            let encoders = row.name.contains("encoders");
+            assert_eq!(
+                value(row, "controller", "feedback"),
+                Some(if encoders { "1" } else { "0" }.into()),
+                "{}",
+                row.name
+            );
+            assert_eq!(
+                value(row, "controller", "stretch_compensation").is_some(),
+                row.name.contains("compensation")
+            );
+            let with_sensors = row.name.ends_with(", sensors");
+            assert_eq!(row.scenario.as_ref().unwrap().uses_sensors(), with_sensors);
+            if with_sensors {
+                for e in &sensors.entries {
+                    assert_eq!(
+                        value(row, "sensors", &e.name),
+                        Some(e.value.trim().to_string())
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn select_keeps_the_order_asked_and_names_a_missing_controller() {
+        let list = Path::new("list.txt");
+        let c = |n: &str| Controller {
+            name: n.into(),
+            preset: PathBuf::from(format!("{n}.txt")),
+        };
+        let all = [c("a"), c("b"), c("c")];
+        let picked = select(&all, &["c", "a"], list).unwrap();
+        assert_eq!(picked, vec![c("c"), c("a")]);
+        let e = select(&all, &["a", "z"], list).unwrap_err().to_string();
+        assert!(
+            e.contains("no controller 'z'") && e.contains("a, b, c"),
+            "{e}"
+        );
+    }
 }

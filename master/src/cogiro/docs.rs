@@ -38,6 +38,7 @@ pub const DOCUMENTS: &[&str] = &[
     "master/README.md",
     "README-python.md",
     "docs/comparison.md",
+    "docs/realistic.md",
 ];
 
 /// Solver comparisons stop counting this early: after it the closed loop is
@@ -196,6 +197,12 @@ pub struct Measurement {
     /// The controller comparison ([`compare::Matrix::standard`] of
     /// [`compare::CONTROLLERS`]), in the order of its cells.
     pub comparison: Vec<compare::Outcome>,
+    /// The realistic-robot table ([`compare::Matrix::realistic`] of
+    /// [`ADAPTIVE`] and [`ELASTIC`]), failed runs included.
+    pub realistic: Vec<compare::Outcome>,
+    /// Every controller of the comparison on the realistic rows of
+    /// [`REALISTIC_COMPARISON_ROWS`], Case B with the paper's payload.
+    pub comparison_realistic: Vec<compare::Outcome>,
 }
 
 impl Measurement {
@@ -275,6 +282,8 @@ impl Measurement {
             )?,
             tuned_k1,
             comparison: comparison(fmus)?,
+            realistic: realistic(fmus)?,
+            comparison_realistic: comparison_realistic(fmus)?,
         })
     }
 }
@@ -285,6 +294,45 @@ impl Measurement {
 const ADAPTIVE: &str = "tuned NTSM";
 const FROZEN: &str = "frozen NTSM";
 const LINEAR_SURFACE: &str = "sliding mode";
+
+/// The NTSM with the gains for elastic cables (presets/elastic.txt).
+const ELASTIC: &str = "elastic NTSM";
+/// The rows of [`compare::Row::realistic`] every controller of the
+/// comparison also runs (docs/comparison.md, the realistic robot).
+const REALISTIC_COMPARISON_ROWS: [&str; 2] = [
+    "elastic, encoders + compensation, sensors",
+    "sagging, encoders + compensation, sensors",
+];
+
+/// The controllers of presets/controllers.txt named `names`, in that order.
+fn controllers_named(names: &[&str]) -> Result<Vec<compare::Controller>> {
+    let list = scenario::workspace_path(compare::CONTROLLERS);
+    compare::select(&compare::load_controllers(&list)?, names, &list)
+}
+
+fn jobs() -> usize {
+    std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+}
+
+/// Runs the realistic-robot table on every core (a failed run is a result).
+fn realistic(fmus: &Fmus) -> Result<Vec<compare::Outcome>> {
+    let m = compare::Matrix::realistic(controllers_named(&[ADAPTIVE, ELASTIC])?)?;
+    Ok(compare::run_matrix(&m, fmus, jobs(), |_, _, _| {}))
+}
+
+/// Runs every controller of the comparison on [`REALISTIC_COMPARISON_ROWS`].
+fn comparison_realistic(fmus: &Fmus) -> Result<Vec<compare::Outcome>> {
+    let controllers = compare::load_controllers(&scenario::workspace_path(compare::CONTROLLERS))?;
+    let mut m = compare::Matrix::realistic(controllers)?;
+    m.rows
+        .retain(|r| REALISTIC_COMPARISON_ROWS.contains(&r.name.as_str()));
+    if m.rows.len() != REALISTIC_COMPARISON_ROWS.len() {
+        return Err(Error::InvalidArgument(format!(
+            "the realistic rows {REALISTIC_COMPARISON_ROWS:?} are not all rows of compare::Row::realistic"
+        )));
+    }
+    Ok(compare::run_matrix(&m, fmus, jobs(), |_, _, _| {}))
+}
 
 /// Runs the controller comparison on every core; an error when a run
 /// failed or a controller the text names is not in the list.
@@ -299,11 +347,10 @@ fn comparison(fmus: &Fmus) -> Result<Vec<compare::Outcome>> {
             )));
         }
     }
-    let jobs = std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get);
     let outcomes = compare::run_matrix(
         &compare::Matrix::standard(controllers),
         fmus,
-        jobs,
+        jobs(),
         |_, _, _| {},
     );
     if let Some((o, e)) = outcomes
@@ -1090,6 +1137,13 @@ pub fn render(m: &Measurement, x0: &StiffnessAtX0) -> BTreeMap<&'static str, Str
         );
     }
     b.insert("comparison-terminal", t);
+    b.insert(
+        "comparison-realistic",
+        compare::table(&m.comparison_realistic),
+    );
+
+    // The realistic robot (docs/realistic.md).
+    b.insert("realistic", compare::table(&m.realistic));
     b
 }
 
