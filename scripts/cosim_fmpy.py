@@ -158,6 +158,35 @@ def load_connections(path) -> list:
         out.append((a.strip(), y.strip(), b.strip(), u.strip()))
     return out
 
+#: The instances a scenario preset may set (as the Rust master's ``ScenarioPreset``).
+SCENARIO_INSTANCES = ("plant", "controller", "sensors")
+
+
+def load_scenario(path) -> dict:
+    """Read a scenario preset (``instance.var = value`` per line, ``#``
+    comments; e.g. presets/realistic.txt) into ``{"plant": {...},
+    "controller": {...}, "sensors": {...}}``, as ``cosim --scenario`` reads
+    it. A line without an instance, or with another instance, is an error
+    naming the line."""
+    p = Path(path)
+    out = {i: {} for i in SCENARIO_INSTANCES}
+    for lineno, line in enumerate(p.read_text().splitlines(), 1):
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        if "=" not in line:
+            raise ValueError(f"{p}:{lineno}: expected 'instance.var = value'")
+        target, value = (x.strip() for x in line.split("=", 1))
+        inst, dot, var = target.partition(".")
+        if not dot or not var:
+            raise ValueError(f"{p}:{lineno}: '{target}' does not name its instance "
+                             f"(instance.var, with instance one of {', '.join(SCENARIO_INSTANCES)})")
+        if inst not in out:
+            raise ValueError(f"{p}:{lineno}: unknown instance '{inst}' in '{target}' "
+                             f"({', '.join(SCENARIO_INSTANCES)})")
+        out[inst][var] = _parse_value(value)
+    return out
+
 
 class _Vars:
     """Name -> ScalarVariable lookup with array expansion."""
@@ -736,6 +765,11 @@ def main(argv=None):
     ap.add_argument("--sensors", default=None, metavar="FMU",
                     help="put this sensors FMU (e.g. build/fmus/cogiro_sensors.fmu) between plant "
                     "and controller, connected by --connections")
+    ap.add_argument("--scenario", default=None, metavar="FILE",
+                    help="scenario preset: lines 'instance.var = value' (plant., controller., "
+                    "sensors.; e.g. presets/realistic.txt), applied after the gain preset and "
+                    "before --set; a sensors. line puts the sensors FMU into the loop "
+                    f"(--sensors, default {SENSORS_FMU.relative_to(ROOT)})")
     ap.add_argument("--connections", default=None, metavar="FILE",
                     help=f"connection list with --sensors (default {SENSORS_CONNECTIONS.relative_to(ROOT)})")
     ap.add_argument("--step", type=float, default=1e-3, help="communication step [s] (default 1e-3)")
@@ -754,7 +788,9 @@ def main(argv=None):
                     "(as libcosim and ecos; each FMU sees the other one step late)")
     ap.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     a = ap.parse_args(argv)
-    params = {"plant": {}, "controller": {}, "sensors": {}}
+    params = load_scenario(a.scenario) if a.scenario else {i: {} for i in SCENARIO_INSTANCES}
+    if params["sensors"] and a.sensors is None:
+        a.sensors = str(SENSORS_FMU)
     for s in a.set:
         target, value = s.split("=", 1)
         inst, var = target.split(".", 1)
