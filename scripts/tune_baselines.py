@@ -11,6 +11,7 @@ position error) last. Standard library only.
 
     python3 scripts/tune_baselines.py ct  [--omega 10,20,...]
     python3 scripts/tune_baselines.py smc [--lam 10,20,...] [--stiffness 0.25,0.5,...]
+    ... [--scenario presets/realistic.txt --bound B --by rms]   # on the realistic robot
 
 ct: a triple pole at -omega of e''' + Kd e'' + Kp e' + Ki e (Kd = 3 omega,
 Kp = 3 omega^2, Ki = omega^3), the same on every DOF (acceleration units).
@@ -33,11 +34,13 @@ K1_TUNED = [7e5, 7e5, 1.05e6, 1.05e6, 1.05e6, 7e5]
 SMC_GAIN = [2500.0, 2500.0, 2500.0, 1000.0, 1000.0, 1000.0]
 
 
-def run(case, preset, sets, delay=0):
+def run(case, preset, sets, delay=0, scenario=None):
     if delay:
         return run_delayed(case, preset, sets, delay)
     with tempfile.TemporaryDirectory() as out:
         cmd = [str(COSIM), case, "--preset", str(preset), "--out", out, "-q", "--no-fmu-logging"]
+        if scenario:
+            cmd += ["--scenario", str(scenario)]
         for name, value in sets.items():
             cmd += ["--set", f"controller.{name}={value!r}"]
         r = subprocess.run(cmd, capture_output=True, text=True)
@@ -137,6 +140,8 @@ def main():
     ap.add_argument("law", choices=["ct", "smc", "preset"])
     ap.add_argument("--preset", help="with law 'preset': the preset file run as it is")
     ap.add_argument("--delay", type=int, default=0, help="run through the sensors FMU with this many steps of delay (default 0: plant and controller alone)")
+    ap.add_argument("--scenario", help="a scenario preset for the plant and sensors, e.g. presets/realistic.txt (not with --delay)")
+    ap.add_argument("--by", choices=["max", "rms"], default="max", help="best admissible point by the max (default) or the RMS position error")
     ap.add_argument("--case", default="case-b")
     ap.add_argument("--bound", type=float, default=0.057, help="mean tension change bound [N] (default 0.057, the tuned NTSM's Case B figure)")
     ap.add_argument("--omega", default="10,20,30,40,50,60,80,100")
@@ -157,12 +162,15 @@ def main():
         points = [(f"{float(l):g}, {float(c):g}", smc_sets(float(l), float(c)))
                   for l in a.lam.split(",") for c in a.stiffness.split(",")]
         preset = ROOT / "presets" / "sliding-mode.txt"
+    if a.scenario and a.delay:
+        ap.error("--scenario and --delay: put the delay into the scenario (sensors.delay_steps)")
+    key = "max_position_error_mm" if a.by == "max" else "rms_position_error_mm"
     for label, sets in points:
-        s = run(a.case, preset, sets, a.delay)
+        s = run(a.case, preset, sets, a.delay, a.scenario)
         ok, line = row(label, s, a.bound)
         print(line, flush=True)
-        if ok and (best is None or s["max_position_error_mm"] < best[1]):
-            best = (label, s["max_position_error_mm"])
+        if ok and (best is None or s[key] < best[1]):
+            best = (label, s[key])
     print(f"\nbest admissible: {best}", file=sys.stderr)
 
 

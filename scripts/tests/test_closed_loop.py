@@ -193,7 +193,8 @@ def test_jacobi_matches_rust_bit_for_bit(fmus, tmp_path):
     _assert_bit_identical("Case B tuned, Jacobi, 10 s", py, rs)
 
 
-@pytest.mark.parametrize("preset", ["ntsm-frozen", "computed-torque", "sliding-mode"])
+@pytest.mark.parametrize("preset", ["ntsm-frozen", "computed-torque", "sliding-mode", "elastic",
+                                    "ntsm-elastic-frozen", "sliding-mode-elastic"])
 @pytest.mark.parametrize("case", ["a", "b"])
 def test_baseline_controllers_run_to_the_end_as_in_rust(fmus, tmp_path, case, preset):
     """Each baseline of docs/controllers.md runs the whole case through the fmpy

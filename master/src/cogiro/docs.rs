@@ -295,8 +295,12 @@ const ADAPTIVE: &str = "tuned NTSM";
 const FROZEN: &str = "frozen NTSM";
 const LINEAR_SURFACE: &str = "sliding mode";
 
-/// The NTSM with the gains for elastic cables (presets/elastic.txt).
+/// The NTSM with the gains for elastic cables (presets/elastic.txt), the
+/// same without adaptation, and the sliding mode tuned on the realistic
+/// robot to the elastic NTSM's admissibility (names of presets/controllers.txt).
 const ELASTIC: &str = "elastic NTSM";
+const ELASTIC_FROZEN: &str = "elastic frozen NTSM";
+const ELASTIC_LINEAR_SURFACE: &str = "elastic sliding mode";
 /// The rows of [`compare::Row::realistic`] every controller of the
 /// comparison also runs (docs/comparison.md, the realistic robot).
 const REALISTIC_COMPARISON_ROWS: [&str; 2] = [
@@ -331,7 +335,20 @@ fn comparison_realistic(fmus: &Fmus) -> Result<Vec<compare::Outcome>> {
             "the realistic rows {REALISTIC_COMPARISON_ROWS:?} are not all rows of compare::Row::realistic"
         )));
     }
-    Ok(compare::run_matrix(&m, fmus, jobs(), |_, _, _| {}))
+    controllers_named(&[ELASTIC, ELASTIC_FROZEN, ELASTIC_LINEAR_SURFACE])?;
+    let outcomes = compare::run_matrix(&m, fmus, jobs(), |_, _, _| {});
+    // The runs the documents' sentences read must have run to the end.
+    for o in &outcomes {
+        let named = [ELASTIC, ELASTIC_FROZEN, ELASTIC_LINEAR_SURFACE]
+            .contains(&o.cell.controller.name.as_str());
+        if let (true, Err(e)) = (named, &o.result) {
+            return Err(Error::InvalidArgument(format!(
+                "realistic comparison run {} on {}: {e}",
+                o.cell.controller.name, o.cell.row.name
+            )));
+        }
+    }
+    Ok(outcomes)
 }
 
 /// Runs the controller comparison on every core; an error when a run
@@ -1141,6 +1158,42 @@ pub fn render(m: &Measurement, x0: &StiffnessAtX0) -> BTreeMap<&'static str, Str
         "comparison-realistic",
         compare::table(&m.comparison_realistic),
     );
+    let r = &m.comparison_realistic;
+    let on = |name: &str, row: &str| -> &Summary {
+        r.iter()
+            .find(|o| o.cell.controller.name == name && o.cell.row.name == row)
+            .and_then(|o| o.result.as_ref().ok())
+            .expect("comparison_realistic checked that the named runs ran")
+    };
+    let mut t = String::new();
+    for row in REALISTIC_COMPARISON_ROWS {
+        let (adaptive, frozen, linear) = (
+            on(ELASTIC, row),
+            on(ELASTIC_FROZEN, row),
+            on(ELASTIC_LINEAR_SURFACE, row),
+        );
+        let _ = write!(
+            t,
+            "{}{row}: with adaptation RMS {} mm, without {} mm ({:.1} times less), max {} and {} mm (attach peak {} and {} mm); the terminal surface without adaptation against the linear one: max {} and {} mm, RMS {} and {} mm, tension change {} and {} N per step, {} and {} saturation steps",
+            if t.is_empty() { "" } else { "; " },
+            sig(adaptive.rms_position_error_mm, 3),
+            sig(frozen.rms_position_error_mm, 3),
+            frozen.rms_position_error_mm / adaptive.rms_position_error_mm,
+            sig(adaptive.max_position_error_mm, 3),
+            sig(frozen.max_position_error_mm, 3),
+            sig(peak_after(adaptive, "attach"), 3),
+            sig(peak_after(frozen, "attach"), 3),
+            sig(frozen.max_position_error_mm, 3),
+            sig(linear.max_position_error_mm, 3),
+            sig(frozen.rms_position_error_mm, 3),
+            sig(linear.rms_position_error_mm, 3),
+            sig(frozen.mean_tension_change_n, 2),
+            sig(linear.mean_tension_change_n, 2),
+            frozen.saturation_steps,
+            linear.saturation_steps,
+        );
+    }
+    b.insert("comparison-realistic-answers", t);
 
     // The realistic robot (docs/realistic.md).
     b.insert("realistic", compare::table(&m.realistic));
