@@ -11,7 +11,8 @@ from conftest import ROOT
 
 # Docs whose links are checked; the README's paths too.
 USER_DOCS = ["README.md", "CHANGELOG.md", "README-python.md", "docs/benchmarks.md",
-             "docs/model.md", "docs/tuning.md", "fmu/robustness/README.md",
+             "docs/model.md", "docs/tuning.md", "docs/realistic.md", "docs/comparison.md",
+             "docs/controllers.md", "fmu/robustness/README.md",
              "fmu/fmi2-export/README.md", "fmu/cogiro_plant/README.md",
              "fmu/cogiro_controller/README.md", "master/README.md"]
 

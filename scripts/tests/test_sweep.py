@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 import sweep
+from conftest import ROOT
 
 KW = dict(case="b", preset="tuned", step=1e-3, stop=1.5)
 
@@ -175,3 +176,53 @@ def test_sweep_with_failed_runs_exits_nonzero(fmus, cluster, tmp_path):
     assert r.returncode == 1, (r.returncode, r.stderr[-3000:])
     assert "error: 2 of 2 runs failed:" in r.stderr, r.stderr[-3000:]
     assert "run 0 (payload 0 kg): plant:" in r.stderr, r.stderr[-3000:]
+
+
+# ---------------------------------------------------------------------------
+# cosim compare on Dask (scripts/compare_dask.py): the same matrix as cosim
+# compare run here, one task per controller
+
+COMPARE_DASK = Path(__file__).resolve().parent.parent / "compare_dask.py"
+COMPARE_ARGS = ["--cases", "a,b", "--masses", "121", "--stop", "3"]
+COMPARED = "tuned NTSM,computed torque,elastic NTSM"
+
+
+def _compare_here(tmp_path):
+    out = tmp_path / "here"
+    r = subprocess.run([str(ROOT / "target" / "release" / "cosim"), "compare", "--only", COMPARED,
+                        *COMPARE_ARGS, "--out", str(out), "-q"], cwd=ROOT, capture_output=True,
+                       text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-3000:]
+    return out
+
+
+def _same_matrix(dask_out, here_out):
+    """The same runs in the same order with the same figures (all but each
+    run's wall time, the last column), and the same table."""
+    def rows(path):
+        return [line.rsplit(",", 1)[0] for line in (path / "runs.csv").read_text().splitlines()]
+
+    assert rows(dask_out) == rows(here_out)
+    assert len(rows(here_out)) == 1 + 3 * 2
+    assert (dask_out / "table.md").read_text() == (here_out / "table.md").read_text()
+
+
+def test_compare_on_a_local_cluster_equals_cosim_compare(fmus, tmp_path):
+    out = tmp_path / "dask"
+    r = subprocess.run([sys.executable, str(COMPARE_DASK), "--only", COMPARED, *COMPARE_ARGS,
+                        "--out", str(out)], cwd=ROOT, capture_output=True, text=True, timeout=600,
+                       stdin=subprocess.DEVNULL)
+    assert r.returncode == 0, r.stderr[-3000:]
+    _same_matrix(out, _compare_here(tmp_path))
+
+
+def test_compare_on_an_external_cluster_equals_cosim_compare(fmus, cluster, tmp_path):
+    """The workers run in folders that hold no copy of the repository: the
+    binary, the FMUs and the presets travel with the tasks."""
+    address, _ = cluster
+    out = tmp_path / "dask"
+    r = subprocess.run([sys.executable, str(COMPARE_DASK), "--scheduler", address, "--only", COMPARED,
+                        *COMPARE_ARGS, "--out", str(out)], cwd=tmp_path, capture_output=True,
+                       text=True, timeout=600, stdin=subprocess.DEVNULL)
+    assert r.returncode == 0, r.stderr[-3000:]
+    _same_matrix(out, _compare_here(tmp_path))
