@@ -126,16 +126,20 @@ def load_preset(preset) -> dict:
     p = Path(preset)
     if not p.exists():
         p = PRESETS / f"{preset}.txt"
-    out = {}
-    for lineno, line in enumerate(p.read_text().splitlines(), 1):
+    return {name: _parse_value(value) for _, name, value in _assignments(p, "name = value")}
+
+
+def _assignments(path: Path, form: str):
+    """(line number, name, value text) of each ``name = value`` line of a file
+    (``#`` comments, blank lines skipped); another line is an error naming it."""
+    for lineno, line in enumerate(path.read_text().splitlines(), 1):
         line = line.split("#", 1)[0].strip()
         if not line:
             continue
         if "=" not in line:
-            raise ValueError(f"{p}:{lineno}: expected 'name = value'")
+            raise ValueError(f"{path}:{lineno}: expected '{form}'")
         name, value = line.split("=", 1)
-        out[name.strip()] = _parse_value(value)
-    return out
+        yield lineno, name.strip(), value
 
 
 def load_connections(path) -> list:
@@ -170,13 +174,7 @@ def load_scenario(path) -> dict:
     naming the line."""
     p = Path(path)
     out = {i: {} for i in SCENARIO_INSTANCES}
-    for lineno, line in enumerate(p.read_text().splitlines(), 1):
-        line = line.split("#", 1)[0].strip()
-        if not line:
-            continue
-        if "=" not in line:
-            raise ValueError(f"{p}:{lineno}: expected 'instance.var = value'")
-        target, value = (x.strip() for x in line.split("=", 1))
+    for lineno, target, value in _assignments(p, "instance.var = value"):
         inst, dot, var = target.partition(".")
         if not dot or not var:
             raise ValueError(f"{p}:{lineno}: '{target}' does not name its instance "

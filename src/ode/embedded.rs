@@ -175,14 +175,17 @@ mod tests {
     #[test]
     fn a_call_that_needs_too_many_steps_is_refused() {
         use super::super::{Integrator, Solver, Tolerance};
-        let mut integrator = Integrator::new(
-            Solver::DormandPrince,
-            Tolerance {
-                relative: 1e-9,
-                absolute: 1e-12,
-            },
-            f64::NAN,
-        );
+        let integrator_for = || {
+            Integrator::new(
+                Solver::DormandPrince,
+                Tolerance {
+                    relative: 1e-9,
+                    absolute: 1e-12,
+                },
+                f64::NAN,
+            )
+        };
+        let mut integrator = integrator_for();
         let y0 = SVector::<f64, 1>::new(1.0);
         let rhs = |_t: f64, y: &SVector<f64, 1>| Ok::<_, ()>(y * -1e12);
         match integrator.integrate(rhs, 0.0, 1.0, &y0, None) {
@@ -195,14 +198,7 @@ mod tests {
         let s = integrator.statistics;
         assert_eq!(s.accepted + s.rejected, super::super::MAX_TRIALS);
         // The same problem over a span it can take is integrated.
-        let mut integrator = Integrator::new(
-            Solver::DormandPrince,
-            Tolerance {
-                relative: 1e-9,
-                absolute: 1e-12,
-            },
-            f64::NAN,
-        );
+        let mut integrator = integrator_for();
         let y = integrator.integrate(rhs, 0.0, 1e-8, &y0, None).unwrap();
         assert!(y[0].abs() < 1e-9, "{y}");
     }

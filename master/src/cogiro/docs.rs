@@ -382,6 +382,20 @@ fn comparison(fmus: &Fmus) -> Result<Vec<compare::Outcome>> {
     Ok(outcomes)
 }
 
+/// "RMS a and b mm, tension change c and d N per step, e and f saturation
+/// steps" of two runs, the first's figure first.
+fn rms_change_saturations(a: &Summary, b: &Summary) -> String {
+    format!(
+        "RMS {} and {} mm, tension change {} and {} N per step, {} and {} saturation steps",
+        sig(a.rms_position_error_mm, 3),
+        sig(b.rms_position_error_mm, 3),
+        sig(a.mean_tension_change_n, 2),
+        sig(b.mean_tension_change_n, 2),
+        a.saturation_steps,
+        b.saturation_steps,
+    )
+}
+
 /// The summary of the comparison run of `controller` in `case` with payload
 /// mass `mass` (`None` in Case A); [`comparison`] checked that it ran.
 fn compared<'a>(
@@ -1141,16 +1155,11 @@ pub fn render(m: &Measurement, x0: &StiffnessAtX0) -> BTreeMap<&'static str, Str
         );
         let _ = write!(
             t,
-            "{}{label}: max error {} mm (terminal) and {} mm (linear), RMS {} and {} mm, tension change {} and {} N per step, {} and {} saturation steps",
+            "{}{label}: max error {} mm (terminal) and {} mm (linear), {}",
             if t.is_empty() { "" } else { "; " },
             sig(terminal.max_position_error_mm, 3),
             sig(linear.max_position_error_mm, 3),
-            sig(terminal.rms_position_error_mm, 3),
-            sig(linear.rms_position_error_mm, 3),
-            sig(terminal.mean_tension_change_n, 2),
-            sig(linear.mean_tension_change_n, 2),
-            terminal.saturation_steps,
-            linear.saturation_steps,
+            rms_change_saturations(terminal, linear),
         );
     }
     b.insert("comparison-terminal", t);
@@ -1174,7 +1183,7 @@ pub fn render(m: &Measurement, x0: &StiffnessAtX0) -> BTreeMap<&'static str, Str
         );
         let _ = write!(
             t,
-            "{}{row}: with adaptation RMS {} mm, without {} mm ({:.1} times less), max {} and {} mm (attach peak {} and {} mm); the terminal surface without adaptation against the linear one: max {} and {} mm, RMS {} and {} mm, tension change {} and {} N per step, {} and {} saturation steps",
+            "{}{row}: with adaptation RMS {} mm, without {} mm ({:.1} times less), max {} and {} mm (attach peak {} and {} mm); the terminal surface without adaptation against the linear one: max {} and {} mm, {}",
             if t.is_empty() { "" } else { "; " },
             sig(adaptive.rms_position_error_mm, 3),
             sig(frozen.rms_position_error_mm, 3),
@@ -1185,12 +1194,7 @@ pub fn render(m: &Measurement, x0: &StiffnessAtX0) -> BTreeMap<&'static str, Str
             sig(peak_after(frozen, "attach"), 3),
             sig(frozen.max_position_error_mm, 3),
             sig(linear.max_position_error_mm, 3),
-            sig(frozen.rms_position_error_mm, 3),
-            sig(linear.rms_position_error_mm, 3),
-            sig(frozen.mean_tension_change_n, 2),
-            sig(linear.mean_tension_change_n, 2),
-            frozen.saturation_steps,
-            linear.saturation_steps,
+            rms_change_saturations(frozen, linear),
         );
     }
     b.insert("comparison-realistic-answers", t);
