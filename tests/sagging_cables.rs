@@ -157,3 +157,26 @@ fn bad_linear_masses_are_refused_by_name() {
         }
     }
 }
+
+/// A stiffer rope starts too: the start balances the platform as well as
+/// the catenaries resolve their forces (EA x 1e-12 per cable), not to a
+/// fixed 1e-9 of the weight that a rope ten times stiffer cannot reach; and
+/// the plant stays put.
+#[test]
+fn stiffer_sagging_ropes_start_and_stay_put() {
+    for factor in [10.0, 30.0, 100.0, 1000.0] {
+        let mut config = config(CableModel::Sagging, 1.0);
+        config.robot.cables.stiffness *= factor;
+        config.robot.cables.damping *= factor;
+        let mut plant = Plant::new(config.clone()).unwrap_or_else(|e| panic!("EA x {factor}: {e}"));
+        let torque = plant.start_torques().unwrap();
+        let start = plant.pose();
+        let mut drift: f64 = 0.0;
+        for _ in 0..200 {
+            plant.step(&torque, &Vector6::zeros(), 1e-3).unwrap();
+            drift = drift.max((plant.pose() - start).amax());
+        }
+        eprintln!("EA x {factor}: drift over 0.2 s {drift:.2e}");
+        assert!(drift < 1e-6, "EA x {factor}: drift {drift}");
+    }
+}

@@ -26,6 +26,21 @@ pub(super) struct SaggingStart {
     pub torques: CableVector,
 }
 
+/// How well the start balances the platform \[N, N m\]: to 1e-9 of its
+/// weight `weight` \[N\] (at least 1 N), or to what the catenaries resolve
+/// when that is coarser: a span residual the Newton solve leaves (up to
+/// CATENARY_TOLERANCE x max(L0, 1 m) in metres) is a force error of EA / L0
+/// per metre, so the largest EA_i x CATENARY_TOLERANCE x max(L0_i, 1) /
+/// L0_i. With the default rope the first bound holds; with a rope ten
+/// times stiffer the second (the first was then out of reach and the start
+/// failed).
+fn start_tolerance(weight: f64, stiffness: &CableVector, l0: &CableVector) -> f64 {
+    let resolution = (0..CABLES)
+        .map(|i| stiffness[i] * crate::dynamics::CATENARY_TOLERANCE * l0[i].max(1.0) / l0[i])
+        .fold(0.0, f64::max);
+    (1e-9 * weight.max(1.0)).max(resolution)
+}
+
 /// The start: from the elastic model's pre-stretch (the rigid holding
 /// tensions along the chords), Newton's method with minimum-norm steps in
 /// the eight unstretched lengths L0 until the catenaries' wrench balances
@@ -69,10 +84,10 @@ pub(super) fn start(config: &PlantConfig) -> Result<SaggingStart, PlantError> {
             f,
         ))
     };
-    let scale = weight.norm().max(1.0);
+    let tolerance = start_tolerance(weight.norm(), &robot.cables.stiffness, &l0);
     for _ in 0..START_ITERATIONS {
         let (res, forces) = residual(&l0, &mut guesses)?;
-        if res.norm() <= 1e-9 * scale {
+        if res.norm() <= tolerance {
             return Ok(SaggingStart {
                 winches: winch_vector(&crate::dynamics::WinchState {
                     angle: l0.component_div(r),
