@@ -477,6 +477,43 @@ impl AdaptiveNtsm {
         distribute_from_jacobian(&cables.jacobian, &(phi_p * chi_p), &model.tension_limits).tensions
     }
 
+    /// The update of a law that keeps `chi_hat_start` (computed torque,
+    /// sliding mode) into `out`: from the desired state at `t` and the
+    /// tracking error e = x - x_d and its rate e_dot, `law` gives the
+    /// acceleration v, the added wrench u and the sliding variable s of the
+    /// shared model-based command ([`AdaptiveNtsm::model_command`]); the
+    /// estimate rate is 0.
+    fn fixed_model_into(
+        &self,
+        t: f64,
+        pose: &Vector6<f64>,
+        velocity: &Vector6<f64>,
+        cables: &CableState,
+        out: &mut ControlOutput,
+        law: impl FnOnce(
+            &TrajectorySample,
+            &Vector6<f64>,
+            &Vector6<f64>,
+        ) -> (Vector6<f64>, Vector6<f64>, Vector6<f64>),
+    ) {
+        let desired = self.trajectory.sample(t);
+        let e = pose - desired.position;
+        let e_dot = velocity - desired.velocity;
+        let (v, u, s) = law(&desired, &e, &e_dot);
+        let ModelCommand {
+            solution, torque, ..
+        } = self.model_command(cables, velocity, &v, &u);
+        out.torque = torque;
+        out.tension_command = solution.tensions;
+        out.desired = desired;
+        out.tracking_error = e;
+        out.error_rate = e_dot;
+        out.sliding_variable = s;
+        out.chi_hat_rate = ParameterVector::zeros();
+        out.tension_status = solution.status;
+        out.wrench_residual = solution.wrench_residual;
+    }
+
     /// The model-based command of every law: the platform wrench
     /// w = Phi_p(x, x_dot, v) chi_hat_p + u distributed on the cables
     /// (-J^T t = w, t in \[t_min, t_max\]) and the torques

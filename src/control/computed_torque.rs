@@ -12,9 +12,8 @@
 
 use nalgebra::Vector6;
 
-use super::{AdaptiveNtsm, ControlOutput, ModelCommand};
+use super::{AdaptiveNtsm, ControlOutput};
 use crate::kinematics::CableState;
-use crate::preset::ParameterVector;
 
 /// The computed-torque update of `controller` at `t` into `out`: its
 /// sliding variable is 0 (the law has none) and its estimate rate 0.
@@ -27,23 +26,14 @@ pub(super) fn compute_into(
     out: &mut ControlOutput,
 ) {
     let gains = &controller.config.law.computed_torque;
-    let desired = controller.trajectory.sample(t);
-    let e = pose - desired.position;
-    let e_dot = velocity - desired.velocity;
     let z = &controller.error_integral;
-    let v = Vector6::from_fn(|i, _| {
-        desired.acceleration[i] - gains.kd[i] * e_dot[i] - gains.kp[i] * e[i] - gains.ki[i] * z[i]
+    controller.fixed_model_into(t, pose, velocity, cables, out, |desired, e, e_dot| {
+        let v = Vector6::from_fn(|i, _| {
+            desired.acceleration[i]
+                - gains.kd[i] * e_dot[i]
+                - gains.kp[i] * e[i]
+                - gains.ki[i] * z[i]
+        });
+        (v, Vector6::zeros(), Vector6::zeros())
     });
-    let ModelCommand {
-        solution, torque, ..
-    } = controller.model_command(cables, velocity, &v, &Vector6::zeros());
-    out.torque = torque;
-    out.tension_command = solution.tensions;
-    out.desired = desired;
-    out.tracking_error = e;
-    out.error_rate = e_dot;
-    out.sliding_variable = Vector6::zeros();
-    out.chi_hat_rate = ParameterVector::zeros();
-    out.tension_status = solution.status;
-    out.wrench_residual = solution.wrench_residual;
 }

@@ -15,9 +15,8 @@
 
 use nalgebra::Vector6;
 
-use super::{AdaptiveNtsm, ControlOutput, ModelCommand};
+use super::{AdaptiveNtsm, ControlOutput};
 use crate::kinematics::CableState;
-use crate::preset::ParameterVector;
 
 /// sat(y): y clamped to \[-1, 1\].
 #[inline]
@@ -36,22 +35,11 @@ pub(super) fn compute_into(
     out: &mut ControlOutput,
 ) {
     let gains = &controller.config.law.sliding_mode;
-    let desired = controller.trajectory.sample(t);
-    let e = pose - desired.position;
-    let e_dot = velocity - desired.velocity;
-    let s = Vector6::from_fn(|i, _| e_dot[i] + gains.lambda[i] * e[i]);
-    let v = Vector6::from_fn(|i, _| desired.acceleration[i] - gains.lambda[i] * e_dot[i]);
-    let u = Vector6::from_fn(|i, _| -gains.gain[i] * saturation(s[i] / gains.boundary_layer[i]));
-    let ModelCommand {
-        solution, torque, ..
-    } = controller.model_command(cables, velocity, &v, &u);
-    out.torque = torque;
-    out.tension_command = solution.tensions;
-    out.desired = desired;
-    out.tracking_error = e;
-    out.error_rate = e_dot;
-    out.sliding_variable = s;
-    out.chi_hat_rate = ParameterVector::zeros();
-    out.tension_status = solution.status;
-    out.wrench_residual = solution.wrench_residual;
+    controller.fixed_model_into(t, pose, velocity, cables, out, |desired, e, e_dot| {
+        let s = Vector6::from_fn(|i, _| e_dot[i] + gains.lambda[i] * e[i]);
+        let v = Vector6::from_fn(|i, _| desired.acceleration[i] - gains.lambda[i] * e_dot[i]);
+        let u =
+            Vector6::from_fn(|i, _| -gains.gain[i] * saturation(s[i] / gains.boundary_layer[i]));
+        (v, u, s)
+    });
 }

@@ -993,6 +993,30 @@ impl ClosedLoop {
         self.time = saved.time;
     }
 
+    /// Sets the plant (and the sensors) to `saved`'s states in place, and the
+    /// controller to a fresh instance of `ctrl` named `name` into which
+    /// `saved`'s serialized controller state is deserialized and set: the
+    /// loop continues from `saved` with a controller that never ran.
+    pub fn restore_with_fresh_controller(&mut self, ctrl: &Fmu, saved: &SavedLoop, name: &str) {
+        let mut fresh = ctrl.instantiate(name);
+        let state = fresh
+            .deserialize_fmu_state(&saved.bytes[1])
+            .expect("fmi2DeSerializeFMUstate");
+        fresh
+            .set_fmu_state(&state)
+            .ok()
+            .expect("set controller state");
+        self.ctrl = fresh;
+        for (k, i) in self.instances().into_iter().enumerate() {
+            if k != 1 {
+                i.set_fmu_state(&saved.states[k])
+                    .ok()
+                    .expect("fmi2SetFMUstate");
+            }
+        }
+        self.time = saved.time;
+    }
+
     /// Deserializes `saved`'s bytes into these instances (any state: a
     /// fresh instance too), checks that they serialize back to the same
     /// bytes, and sets them.

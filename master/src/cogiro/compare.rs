@@ -297,22 +297,25 @@ impl Matrix {
     }
 }
 
-/// splitmix64: a small, fixed, seedable generator (the draws must not
-/// depend on a crate's version).
-struct SplitMix(u64);
+/// SplitMix64 (the core's, `cogiro::sensors::splitmix64_nth`) read in
+/// sequence: a small, fixed, seedable generator (the draws must not depend
+/// on a crate's version).
+struct SplitMix {
+    seed: u64,
+    drawn: u64,
+}
 
 impl SplitMix {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+    fn new(seed: u64) -> Self {
+        Self { seed, drawn: 0 }
     }
 
     /// Uniform in \[-1, 1).
     fn symmetric(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        self.drawn += 1;
+        (cogiro::sensors::splitmix64_nth(self.seed, self.drawn) >> 11) as f64 / (1u64 << 53) as f64
+            * 2.0
+            - 1.0
     }
 }
 
@@ -328,7 +331,7 @@ pub fn plant_values(
     let chi_p = cogiro_platform().0;
     let chi_pl = cogiro_platform_with_payload().0;
     let w = cogiro_winches();
-    let mut rng = SplitMix(seed.wrapping_mul(0x1000_0001).wrapping_add(sample as u64));
+    let mut rng = SplitMix::new(seed.wrapping_mul(0x1000_0001).wrapping_add(sample as u64));
     let mut factor = |n: usize| -> Vec<f64> {
         (0..n)
             .map(|_| {
@@ -635,6 +638,18 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    /// The draws are SplitMix64's sequence: its first output from seed 0 is
+    /// 0xe220a8397b1dcdaf (Vigna's reference splitmix64.c), the second
+    /// 0x6e789e6aa1b965f4.
+    #[test]
+    fn the_samples_draw_splitmix64_in_sequence() {
+        let mut rng = SplitMix::new(0);
+        for expected in [0xe220_a839_7b1d_cdaf_u64, 0x6e78_9e6a_a1b9_65f4] {
+            let u = (expected >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+            assert_eq!(rng.symmetric(), u);
         }
     }
 

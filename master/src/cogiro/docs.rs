@@ -354,16 +354,8 @@ fn comparison_realistic(fmus: &Fmus) -> Result<Vec<compare::Outcome>> {
 /// Runs the controller comparison on every core; an error when a run
 /// failed or a controller the text names is not in the list.
 fn comparison(fmus: &Fmus) -> Result<Vec<compare::Outcome>> {
-    let list = scenario::workspace_path(compare::CONTROLLERS);
-    let controllers = compare::load_controllers(&list)?;
-    for name in [ADAPTIVE, FROZEN, LINEAR_SURFACE] {
-        if !controllers.iter().any(|c| c.name == name) {
-            return Err(Error::InvalidArgument(format!(
-                "{}: no controller '{name}' (docs/comparison.md compares it)",
-                list.display()
-            )));
-        }
-    }
+    controllers_named(&[ADAPTIVE, FROZEN, LINEAR_SURFACE])?;
+    let controllers = compare::load_controllers(&scenario::workspace_path(compare::CONTROLLERS))?;
     let outcomes = compare::run_matrix(
         &compare::Matrix::standard(controllers),
         fmus,

@@ -465,10 +465,7 @@ fn encoder_feedback_follows_the_pose_and_its_state_round_trips() {
         "encoders",
     );
     let first = lp.run(0.01, 20);
-    let sp = lp.plant.get_fmu_state().unwrap();
-    let sc = lp.ctrl.get_fmu_state().unwrap();
-    let bytes_c = lp.ctrl.serialize_fmu_state(&sc).unwrap();
-    let t_saved = lp.time;
+    let saved = lp.save();
     let reference = lp.run(0.01, 30);
     // The trace of pose feedback, to round-off (the two loops differ by the
     // forward kinematics' error, some 1e-14 m, amplified by the gains).
@@ -486,15 +483,7 @@ fn encoder_feedback_follows_the_pose_and_its_state_round_trips() {
             );
         }
     }
-    lp.plant.set_fmu_state(&sp).ok().expect("set plant state");
-    let mut fresh = c.instantiate("encoders_fresh");
-    let dc = fresh.deserialize_fmu_state(&bytes_c).unwrap();
-    lp.ctrl = fresh;
-    lp.ctrl
-        .set_fmu_state(&dc)
-        .ok()
-        .expect("set controller state");
-    lp.time = t_saved;
+    lp.restore_with_fresh_controller(&c, &saved, "encoders_fresh");
     let again = lp.run(0.01, 30);
     assert!(
         same_bits(&reference, &again),

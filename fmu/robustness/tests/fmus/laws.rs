@@ -5,7 +5,6 @@
 //! a reset instance repeats a fresh one's run. The bad parameters and bad
 //! tunable gains of every law are in `bad_parameters.rs`.
 
-use fmi::traits::FmiStatus;
 use fmu_robustness::*;
 
 use crate::common::*;
@@ -30,10 +29,7 @@ fn every_law_runs_and_its_fmu_state_round_trips() {
             &name,
         );
         let first = lp.run(0.01, STEPS);
-        let sp = lp.plant.get_fmu_state().unwrap();
-        let sc = lp.ctrl.get_fmu_state().unwrap();
-        let bytes_c = lp.ctrl.serialize_fmu_state(&sc).unwrap();
-        let t_saved = lp.time;
+        let saved = lp.save();
         let reference = lp.run(0.01, STEPS);
         assert!(
             first.iter().chain(&reference).all(|s| s
@@ -45,15 +41,7 @@ fn every_law_runs_and_its_fmu_state_round_trips() {
         );
         torques.push(reference.last().unwrap().torque.clone());
         // The state restored into a fresh instance repeats the second half.
-        lp.plant.set_fmu_state(&sp).ok().expect("set plant state");
-        let mut fresh = c.instantiate(&format!("{name}_fresh"));
-        let dc = fresh.deserialize_fmu_state(&bytes_c).unwrap();
-        lp.ctrl = fresh;
-        lp.ctrl
-            .set_fmu_state(&dc)
-            .ok()
-            .expect("set controller state");
-        lp.time = t_saved;
+        lp.restore_with_fresh_controller(&c, &saved, &format!("{name}_fresh"));
         let again = lp.run(0.01, STEPS);
         assert!(
             same_bits(&reference, &again),
