@@ -452,12 +452,14 @@ fn declare() -> Interface<PlantParameters, PlantInputs, PlantFmu> {
             .array(CABLES),
         Access::reals(|p: &mut PlantParameters| p.config.robot.cables.linear_mass.as_mut_slice()),
     );
+    // On request: a search along each of the eight catenaries, which the
+    // step does not need (a master that does not read it does not pay).
     d.emitted(
-        output(
-            "cable_sag",
-            "m",
-            "Vertical distance from the chord down to the cable at mid-span (cable_model = 2; 0 otherwise)",
-        ),
+        Var::real("cable_sag", Output, Continuous)
+            .unit("m")
+            .description("Vertical distance from the chord down to the cable at mid-span (cable_model = 2; 0 otherwise)")
+            .on_request()
+            .array(CABLES),
         Emit::computed(|m: &PlantFmu, out: &mut [f64]| {
             out.copy_from_slice(m.plant.cable_sags().as_slice())
         }),
@@ -613,6 +615,15 @@ impl CoSimModel for PlantFmu {
     ) -> Result<bool, ModelError> {
         self.write_state_outputs(values);
         Ok(true)
+    }
+
+    fn calculate_requested_outputs(
+        &mut self,
+        values: &mut Values,
+        _log: &mut Logger,
+    ) -> Result<(), ModelError> {
+        interface().write(Written::RequestedOutputs, self, values);
+        Ok(())
     }
 
     fn calculate_feedthrough_outputs(

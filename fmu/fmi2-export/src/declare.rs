@@ -231,6 +231,9 @@ pub enum Written {
     StateOutputs,
     /// The outputs with direct feedthrough.
     FeedthroughOutputs,
+    /// The outputs calculated only when a get asks for them
+    /// ([`crate::Var::on_request`]); in none of the other groups.
+    RequestedOutputs,
     /// The calculated parameters.
     CalculatedParameters,
 }
@@ -373,6 +376,7 @@ impl<P: Clone, I: Clone, M> Declaration<P, I, M> {
                         Some(v) if v.causality == Causality::CalculatedParameter => {
                             Written::CalculatedParameters
                         }
+                        Some(v) if v.on_request => Written::RequestedOutputs,
                         Some(v) if v.is_state_output() => Written::StateOutputs,
                         _ => Written::FeedthroughOutputs,
                     };
@@ -505,7 +509,9 @@ impl<P: Clone, I: Clone, M> Interface<P, I, M> {
     pub fn write(&self, which: Written, model: &M, values: &mut Values) {
         for (range, emit, kind) in &self.emitted {
             let selected = match which {
-                Written::Outputs => *kind != Written::CalculatedParameters,
+                Written::Outputs => {
+                    *kind != Written::CalculatedParameters && *kind != Written::RequestedOutputs
+                }
                 _ => *kind == which,
             };
             if selected {

@@ -35,6 +35,9 @@ pub(crate) struct Core<M> {
     /// anyway (only inputs were set since, or the model wrote them through
     /// [`CoSimModel::calculate_state_outputs`]).
     pub state_outputs_current: bool,
+    /// The outputs calculated on request ([`crate::Var::on_request`]) are
+    /// those of the present state.
+    pub requested_current: bool,
 }
 
 impl<M: CoSimModel> Core<M> {
@@ -49,6 +52,7 @@ impl<M: CoSimModel> Core<M> {
             last_successful_time: 0.0,
             dirty: true,
             state_outputs_current: false,
+            requested_current: false,
         }
     }
 }
@@ -308,6 +312,7 @@ impl<M: CoSimModel> Instance<M> {
         self.core.state = ModelState::InitializationMode;
         self.core.dirty = true;
         self.core.state_outputs_current = false;
+        self.core.requested_current = false;
         OK
     }
 
@@ -325,6 +330,7 @@ impl<M: CoSimModel> Instance<M> {
                 self.core.values = values;
                 self.core.dirty = false;
                 self.core.state_outputs_current = true;
+                self.core.requested_current = false;
                 self.core.state = ModelState::StepComplete;
                 OK
             }
@@ -339,6 +345,9 @@ impl<M: CoSimModel> Instance<M> {
         // Outputs are computed lazily: bring them up to date while the model
         // can still compute, since after this call the last values stand.
         if let Err(s) = self.refresh(Call::Terminate) {
+            return s;
+        }
+        if let Err(s) = self.refresh_requested(Call::Terminate) {
             return s;
         }
         self.core.state = ModelState::Terminated;
@@ -426,6 +435,45 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
+    /// Brings the outputs calculated on request up to date (once per state):
+    /// in initialization mode from a provisional model, as [`Self::refresh`];
+    /// after a step (also a discarded one: the model is that of the last
+    /// successful time); in the other states the last values stand.
+    fn refresh_requested(&mut self, call: Call) -> Res<()> {
+        if self.core.requested_current {
+            return Ok(());
+        }
+        let mut logger = Logger { log: &self.log };
+        let calculated = match self.core.state {
+            ModelState::InitializationMode => {
+                let values = &mut self.core.values;
+                M::initialize(values, self.core.start_time)
+                    .and_then(|mut m| m.calculate_requested_outputs(values, &mut logger))
+            }
+            ModelState::StepComplete | ModelState::StepFailed => match self.core.model.as_mut() {
+                Some(model) => {
+                    model.calculate_requested_outputs(&mut self.core.values, &mut logger)
+                }
+                None => {
+                    return Err(self.fail(&format!("{}: internal error: no model", call.name())))
+                }
+            },
+            _ => return Ok(()),
+        };
+        match calculated {
+            Ok(()) => {
+                self.core.requested_current = true;
+                Ok(())
+            }
+            Err(e) if e.fatal => Err(self.model_failed(call, &e)),
+            Err(e) => Err(self.fail(&format!(
+                "{}: cannot compute the values asked for: {}",
+                call.name(),
+                e.message
+            ))),
+        }
+    }
+
     /// Before a get of `vrs`: when they are all outputs without direct
     /// feedthrough, only those need to be current (a master reads the
     /// plant's pose before it sets the new torques); otherwise everything.
@@ -486,6 +534,18 @@ impl<M: CoSimModel> Instance<M> {
         }
         if let Err(s) = self.refresh_for(call, vrs) {
             return s;
+        }
+        if !self.core.requested_current
+            && vrs.iter().any(|&vr| {
+                self.core
+                    .values
+                    .slot(vr)
+                    .is_some_and(|slot| slot.on_request)
+            })
+        {
+            if let Err(s) = self.refresh_requested(call) {
+                return s;
+            }
         }
         let values = &self.core.values;
         // One array: a slice copy. A refusal is worded by the general path.
@@ -639,6 +699,7 @@ impl<M: CoSimModel> Instance<M> {
         // parameters (and anything before the model exists) may.
         if tunable || self.core.state != ModelState::StepComplete {
             self.core.state_outputs_current = false;
+            self.core.requested_current = false;
         }
         if let (Some(old), Some(model)) = (old, self.core.model.as_ref()) {
             let mut candidate = model.clone();
@@ -729,6 +790,7 @@ impl<M: CoSimModel> Instance<M> {
                 // Outputs are brought up to date by the next get (`refresh`).
                 self.core.dirty = true;
                 self.core.state_outputs_current = false;
+                self.core.requested_current = false;
                 self.core.time = t + h;
                 self.core.last_successful_time = t + h;
                 if let StepOutcome::Warning(why) = o {

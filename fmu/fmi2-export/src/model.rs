@@ -244,6 +244,20 @@ pub trait CoSimModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'sta
         Ok(false)
     }
 
+    /// Write the outputs declared [`crate::Var::on_request`], which no other
+    /// calculation writes: called before a get that asks for one of them,
+    /// once per state (after each step, initialization, a tunable parameter
+    /// set or a restored FMU state), and at `fmi2Terminate`. The default
+    /// writes nothing, for models without such outputs.
+    fn calculate_requested_outputs(
+        &mut self,
+        values: &mut Values,
+        log: &mut Logger,
+    ) -> Result<(), ModelError> {
+        let _ = (values, log);
+        Ok(())
+    }
+
     /// True when [`CoSimModel::do_step`] leaves the model and `values`
     /// unchanged whenever it returns `Discard` or `Err`. The layer then steps
     /// in place instead of on copies, which saves two clones per step.

@@ -20,6 +20,8 @@ pub(crate) struct Slot {
     pub parameter: bool,
     /// An output without direct feedthrough ([`crate::variables::Variable::is_state_output`]).
     pub state_output: bool,
+    /// Calculated only when a get asks for it ([`crate::variables::Variable::on_request`]).
+    pub on_request: bool,
     /// How many value references from this one on (itself included) have
     /// this type, hence consecutive slots: the longest array an accessor may
     /// read from here with one check.
@@ -60,6 +62,7 @@ impl Layout {
                         .fold(0, |mask, state| mask | state.bit()),
                     parameter: v.causality == Causality::Parameter,
                     state_output: v.is_state_output(),
+                    on_request: v.on_request,
                     run: 1,
                 };
                 *counter += 1;

@@ -148,6 +148,9 @@ pub struct Variable {
     /// variables with `initial="exact"`) this one depends on; `None` = not
     /// stated (a master must assume all of them).
     pub initial_depends_on: Option<Vec<u32>>,
+    /// Calculated only when a get asks for it ([`Var::on_request`]); not in
+    /// the model description, which has no such notion.
+    pub on_request: bool,
 }
 
 impl Variable {
@@ -261,6 +264,7 @@ pub struct Var {
     max: Option<f64>,
     depends_on: Option<Vec<u32>>,
     initial_depends_on: Option<Vec<u32>>,
+    on_request: bool,
 }
 
 impl Var {
@@ -279,6 +283,7 @@ impl Var {
             max: None,
             depends_on: None,
             initial_depends_on: None,
+            on_request: false,
         }
     }
     /// The name given.
@@ -346,6 +351,14 @@ impl Var {
     /// Outputs: no direct feedthrough from any input (`dependencies=""`).
     pub fn no_feedthrough(mut self) -> Var {
         self.depends_on = Some(Vec::new());
+        self
+    }
+    /// An output without direct feedthrough that the layer calculates only
+    /// when a get asks for it ([`crate::CoSimModel::calculate_requested_outputs`]),
+    /// not with the others after every step: a diagnostic that costs more
+    /// than a master that does not read it should pay.
+    pub fn on_request(mut self) -> Var {
+        self.on_request = true;
         self
     }
     /// Initial unknowns: the knowns of initialization (inputs, variables
@@ -466,6 +479,7 @@ impl VariableTable {
             max: var.max,
             depends_on: var.depends_on,
             initial_depends_on: var.initial_depends_on,
+            on_request: var.on_request,
         });
         vr
     }
@@ -569,6 +583,11 @@ impl VariableTable {
                 errors.push(format!(
                     "{n}: value reference {} is not its position {i}",
                     v.value_reference
+                ));
+            }
+            if v.on_request && !v.is_state_output() {
+                errors.push(format!(
+                    "{n}: only an output without direct feedthrough can be calculated on request"
                 ));
             }
             match allowed_initials(v.causality, v.variability) {
