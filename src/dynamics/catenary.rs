@@ -188,6 +188,9 @@ pub fn span_equations(cable: &CatenaryCable, force: &EndForce) -> ((f64, f64), [
 pub struct CatenarySolution {
     /// (H, V) at B.
     pub force: EndForce,
+    /// d(span, rise) / d(H, V) at `force` \[m/N\] ([`span_equations`]; the
+    /// straight cable's, along and across the chord, with w = 0).
+    pub compliance: [[f64; 2]; 2],
     /// Newton iterations it took (0 for the closed form at w = 0).
     pub iterations: u32,
     /// With w = 0 only: the chord is not longer than L0, so the cable is slack
@@ -196,6 +199,78 @@ pub struct CatenarySolution {
     /// model does). Always false with w > 0: a hanging cable carries its
     /// weight whatever its length, H > 0.
     pub slack: bool,
+}
+
+/// What a solved catenary leaves for the next solve of the same cable: its
+/// end force, the span, rise and unstretched length it was solved for, and
+/// the compliance there, from which [`CatenaryWarmStart::predict`] moves the
+/// force to a nearby configuration.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CatenaryWarmStart {
+    /// (H, V) of the solution \[N\].
+    pub force: EndForce,
+    /// Horizontal span \[m\].
+    pub span: f64,
+    /// Rise of B over A \[m\].
+    pub rise: f64,
+    /// L0 \[m\].
+    pub unstretched_length: f64,
+    /// d(span, rise) / d(H, V) at `force` \[m/N\].
+    pub compliance: [[f64; 2]; 2],
+}
+
+impl CatenaryWarmStart {
+    /// The warm start a solution of `cable` at `span`, `rise` leaves.
+    pub fn new(cable: &CatenaryCable, span: f64, rise: f64, solution: &CatenarySolution) -> Self {
+        Self {
+            force: solution.force,
+            span,
+            rise,
+            unstretched_length: cable.unstretched_length,
+            compliance: solution.compliance,
+        }
+    }
+
+    /// The first-order prediction of the end force of `cable` at `span`,
+    /// `rise` \[N\]: the change of the span equations' right-hand side,
+    /// less the span and rise the change of L0 makes at the stored force
+    /// (d/dL0 at fixed (H, V): H / EA + 1 / sqrt(1 + b^2) and
+    /// (V - w L0) / EA + b / sqrt(1 + b^2), b = (V - w L0) / H), solved with
+    /// the stored compliance. The stored force when the prediction would
+    /// not keep H > 0 or is not finite (or with w = 0, the closed form's).
+    pub fn predict(&self, cable: &CatenaryCable, span: f64, rise: f64) -> EndForce {
+        let CatenaryCable {
+            unstretched_length: l0,
+            stiffness: ea,
+            weight: w,
+        } = *cable;
+        let EndForce {
+            horizontal: h,
+            vertical: v,
+        } = self.force;
+        let c = &self.compliance;
+        let det = c[0][0] * c[1][1] - c[0][1] * c[1][0];
+        let dl = l0 - self.unstretched_length;
+        let va = v - w * self.unstretched_length;
+        let b = va / h;
+        let sb = root1p(b);
+        let dx = span - self.span - (h / ea + 1.0 / sb) * dl;
+        let dz = rise - self.rise - (va / ea + b / sb) * dl;
+        let dh = (c[1][1] * dx - c[0][1] * dz) / det;
+        let dv = (c[0][0] * dz - c[1][0] * dx) / det;
+        let predicted = EndForce {
+            horizontal: h + dh,
+            vertical: v + dv,
+        };
+        if predicted.horizontal > 0.0
+            && predicted.horizontal.is_finite()
+            && predicted.vertical.is_finite()
+        {
+            predicted
+        } else {
+            self.force
+        }
+    }
 }
 
 /// Solves the span equations for the end force (H, V) at B: `span` \[m\] the
@@ -241,6 +316,7 @@ pub fn solve_catenary(
                 horizontal: straight * span / chord,
                 vertical: straight * rise / chord,
             },
+            compliance: [[0.0; 2]; 2],
             iterations: 0,
             slack: chord <= l0,
         });
@@ -269,6 +345,7 @@ pub fn solve_catenary(
         if residual <= tolerance {
             return Ok(CatenarySolution {
                 force,
+                compliance: j,
                 iterations: iteration,
                 slack: false,
             });
@@ -374,7 +451,9 @@ impl Catenary3d {
 
 /// The catenary from the exit point `exit` (A) to the attach point `attach`
 /// (B), both in R_b \[m\], with gravity `gravity` \[m/s^2\] and linear mass
-/// `linear_mass` \[kg/m\]; `guess` as for [`solve_catenary`].
+/// `linear_mass` \[kg/m\]; `warm` the last solution of this cable, whose
+/// prediction ([`CatenaryWarmStart::predict`]) starts the solve (`None`:
+/// [`solve_catenary`]'s cold start).
 pub fn catenary_3d(
     exit: &Vector3<f64>,
     attach: &Vector3<f64>,
@@ -382,7 +461,7 @@ pub fn catenary_3d(
     unstretched_length: f64,
     stiffness: f64,
     linear_mass: f64,
-    guess: Option<EndForce>,
+    warm: Option<&CatenaryWarmStart>,
 ) -> Result<Catenary3d, CatenaryError> {
     let g = gravity.norm();
     let up = if g > 0.0 { -gravity / g } else { Vector3::z() };
@@ -395,6 +474,7 @@ pub fn catenary_3d(
         stiffness,
         weight: linear_mass * g,
     };
+    let guess = warm.map(|w| w.predict(&cable, span, rise));
     let solution = solve_catenary(&cable, span, rise, guess)?;
     let e_h = horizontal / span;
     let EndForce {

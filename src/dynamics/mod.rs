@@ -43,8 +43,8 @@ use crate::preset::{PARAMETERS, PLATFORM_PARAMETERS};
 
 pub use catenary::{
     cable_point, catenary_3d, mid_span_sag, solve_catenary, span_equations, Catenary3d,
-    CatenaryCable, CatenaryError, CatenarySolution, EndForce, CATENARY_MAX_ITERATIONS,
-    CATENARY_TOLERANCE,
+    CatenaryCable, CatenaryError, CatenarySolution, CatenaryWarmStart, EndForce,
+    CATENARY_MAX_ITERATIONS, CATENARY_TOLERANCE,
 };
 pub use elastic::{cable_forces, elastic_dynamics, CableForces, ElasticDynamics, WinchState};
 pub use forward::{

@@ -11,7 +11,7 @@
 
 use nalgebra::{Vector3, Vector6};
 
-use super::catenary::{catenary_3d, EndForce};
+use super::catenary::{catenary_3d, CatenaryWarmStart};
 use super::elastic::WinchState;
 use super::platform::{generalised_force, FrameMotion, RotatedInertia};
 use super::spd::solve_spd;
@@ -20,7 +20,7 @@ use crate::kinematics::PreparedGeometry;
 use crate::preset::{CableVector, RobotParameters, CABLES};
 
 /// The last catenary solutions, one per cable: the next solve's warm start.
-pub type CatenaryGuesses = [Option<EndForce>; CABLES];
+pub type CatenaryGuesses = [Option<CatenaryWarmStart>; CABLES];
 
 /// The sagging cables' forces at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -74,13 +74,18 @@ pub fn sagging_forces(
             l0,
             c.stiffness[i],
             c.linear_mass[i],
-            guesses[i],
+            guesses[i].as_ref(),
         )
         .map_err(|source| DynamicsError::Catenary {
             cable: i + 1,
             source,
         })?;
-        guesses[i] = Some(catenary.solution.force);
+        guesses[i] = Some(CatenaryWarmStart::new(
+            &catenary.cable,
+            catenary.span,
+            catenary.rise,
+            &catenary.solution,
+        ));
         let l = cables.lengths[i];
         let e = (l - l0) / l0;
         let e_dot = (state.cable_speeds[i] - (1.0 + e) * unstretched_rates[i]) / l0;

@@ -283,3 +283,43 @@ fn newton_converges_fast_warm_and_cold_and_reports_its_faults() {
         ));
     }
 }
+
+/// The warm start's prediction is first order: moving span, rise and L0
+/// together by d, the predicted force misses the solved one by O(d^2)
+/// (halving d quarters the miss), against the O(d) of the stored force.
+#[test]
+fn the_warm_start_predicts_to_second_order() {
+    let (span, rise) = (8.0, -4.0);
+    let l0 = l0_for(f64::hypot(span, rise), 250.0);
+    let c = cable(l0, W);
+    let solved = solve_catenary(&c, span, rise, None).unwrap();
+    let warm = CatenaryWarmStart::new(&c, span, rise, &solved);
+    let miss = |d: f64| {
+        let moved = cable(l0 + 0.3 * d, W);
+        let (s, r) = (span + d, rise - 0.5 * d);
+        let exact = solve_catenary(&moved, s, r, None).unwrap().force;
+        let predicted = warm.predict(&moved, s, r);
+        let off =
+            |f: EndForce| f64::hypot(f.horizontal - exact.horizontal, f.vertical - exact.vertical);
+        (off(predicted), off(warm.force))
+    };
+    let (p1, stored1) = miss(1e-3);
+    let (p2, _) = miss(5e-4);
+    assert!(stored1 > 1.0, "the move changes the force: {stored1} N");
+    assert!(p1 < 0.05 * stored1, "prediction {p1} N, stored {stored1} N");
+    let ratio = p1 / p2;
+    assert!(
+        (3.5..4.5).contains(&ratio),
+        "miss ratio {ratio} (p1 {p1}, p2 {p2})"
+    );
+
+    // From a small move both starts reach the same force; the prediction
+    // never needs more Newton steps than the stored force.
+    let moved = cable(l0 + 3e-7, W);
+    let (s, r) = (span + 1e-6, rise - 5e-7);
+    let from_prediction = solve_catenary(&moved, s, r, Some(warm.predict(&moved, s, r))).unwrap();
+    let from_stored = solve_catenary(&moved, s, r, Some(warm.force)).unwrap();
+    assert!(from_prediction.iterations <= from_stored.iterations);
+    let (a, b) = (from_prediction.force, from_stored.force);
+    assert!((a.horizontal - b.horizontal).abs() < 1e-6 && (a.vertical - b.vertical).abs() < 1e-6);
+}
