@@ -87,7 +87,9 @@ fn bench(c: &mut Criterion) {
         residual: 0.0,
         iterations: 0,
     };
-    encoders.accept(&behind, || CableVector::repeat(1000.0));
+    // h = 0: the warm start is the pose one step behind itself, not advanced
+    // by the rate as in the loop (where it is one iteration closer).
+    encoders.accept(&behind, &CableVector::repeat(1000.0), 0.0);
     let angle = cables.lengths.component_div(&robot.winches.ratio);
     let speed = cables
         .cable_speeds(&velocity)

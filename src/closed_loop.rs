@@ -134,9 +134,7 @@ impl ClosedLoop {
             .step(&sample.control.torque, &Vector6::zeros(), h)?;
         self.controller.advance(&sample.control, h)?;
         if let (Some(encoders), Some(measured)) = (&mut self.encoders, measured) {
-            let controller = &self.controller;
-            let next = sample.time + h;
-            encoders.accept(&measured, || controller.model_tension(next));
+            encoders.accept(&measured, &sample.control.model_tension, h);
         }
         self.steps += 1;
         Ok(())

@@ -37,7 +37,9 @@ use crate::robot::{
     outside_workspace, validate_shared_parameters, InvalidParameter,
     MIN_TRAJECTORY_ORIENTATION_MARGIN,
 };
-use crate::tension::{distribute_from_jacobian, TensionSolution, TensionStatus};
+use crate::tension::{
+    distribute_from_jacobian, distribute_with_part_from_jacobian, TensionSolution, TensionStatus,
+};
 use crate::trajectory::{Trajectory, TrajectoryError, TrajectorySample};
 
 /// Everything the controller is configured with.
@@ -99,6 +101,14 @@ pub struct ControlOutput {
     pub tension_status: TensionStatus,
     /// |W t - w| of the distribution \[N, N m\]: 0 when feasible.
     pub wrench_residual: f64,
+    /// With stretch compensation (zero otherwise): the tensions of the
+    /// model part of the command \[N\], which the compensation assumes at the
+    /// next reading ([`crate::feedback`], docs/model.md section 13): the
+    /// distribution, at the measured pose, of the wrench
+    /// Phi_p(x, x_dot, x_d_ddot) chi_hat_p that carries the estimated
+    /// platform along the trajectory's acceleration, without the feedback
+    /// terms of e, e_dot and s, which would close a loop through the gains.
+    pub model_tension: CableVector,
 }
 
 impl Default for ControlOutput {
@@ -119,6 +129,7 @@ impl Default for ControlOutput {
             chi_hat_rate: ParameterVector::zeros(),
             tension_status: TensionStatus::InvalidInput,
             wrench_residual: 0.0,
+            model_tension: CableVector::zeros(),
         }
     }
 }
@@ -166,6 +177,10 @@ pub struct AdaptiveNtsm {
     /// every update (derived once).
     #[serde(skip_serializing)]
     winch_factors: WinchFactors,
+    /// Encoder feedback with stretch compensation: every update also gives
+    /// the model tension (derived once from `config.feedback`).
+    #[serde(skip_serializing)]
+    compensates_stretch: bool,
 }
 
 /// The serialized fields of [`AdaptiveNtsm`], in its field order.
@@ -188,6 +203,7 @@ impl From<StoredNtsm> for AdaptiveNtsm {
         let geometry = PreparedGeometry::from(&config.model.geometry);
         let winch_factors = WinchFactors::new(&config.model);
         Self {
+            compensates_stretch: config.feedback.compensates_stretch(),
             config,
             trajectory,
             chi_hat,
@@ -253,6 +269,7 @@ impl AdaptiveNtsm {
         let geometry = PreparedGeometry::from(&config.model.geometry);
         let winch_factors = WinchFactors::new(&config.model);
         Ok(Self {
+            compensates_stretch: config.feedback.compensates_stretch(),
             config,
             trajectory,
             chi_hat,
@@ -351,6 +368,20 @@ impl AdaptiveNtsm {
         out: &mut ControlOutput,
     ) -> Result<(), usize> {
         let cables = CableState::from_prepared(&self.geometry, pose);
+        self.compute_in_workspace_with_cables_into(t, pose, velocity, &cables, out)
+    }
+
+    /// [`Self::compute_in_workspace_into`] with `cables` =
+    /// `CableState::from_prepared(self.geometry(), pose)` already at hand
+    /// (the forward kinematics' cables at the pose it found).
+    pub fn compute_in_workspace_with_cables_into(
+        &self,
+        t: f64,
+        pose: &Vector6<f64>,
+        velocity: &Vector6<f64>,
+        cables: &CableState,
+        out: &mut ControlOutput,
+    ) -> Result<(), usize> {
         let position = pose.fixed_rows::<3>(0).into_owned();
         match self
             .geometry
@@ -359,7 +390,7 @@ impl AdaptiveNtsm {
         {
             Some(j) => Err(j),
             None => {
-                self.compute_into(t, pose, velocity, &cables, out);
+                self.compute_into(t, pose, velocity, cables, out);
                 Ok(())
             }
         }
@@ -429,7 +460,8 @@ impl AdaptiveNtsm {
             winch,
             solution,
             torque,
-        } = self.model_command(cables, velocity, &v, &u_s);
+            model_tension,
+        } = self.model_command(cables, velocity, &desired, &v, &u_s);
         let factors = &self.winch_factors;
 
         // chi_hat_dot = -beta gamma Lambda Phi^T y with y = |e_dot|^(gamma-1) o s.
@@ -458,23 +490,7 @@ impl AdaptiveNtsm {
         out.chi_hat_rate = chi_hat_rate;
         out.tension_status = solution.status;
         out.wrench_residual = solution.wrench_residual;
-    }
-
-    /// The cable tensions \[N\] of the model part alone at the desired state
-    /// of time `t` \[s\]: the distribution, at the desired pose x_d, of the
-    /// wrench Phi_p(x_d, x_d_dot, x_d_ddot) chi_hat_p that carries the
-    /// estimated platform along the trajectory, without the feedback u_s.
-    /// It depends on the trajectory and the estimate only, never on a
-    /// measurement: the tension the stretch compensation assumes
-    /// ([`crate::feedback`], docs/model.md section 13).
-    pub fn model_tension(&self, t: f64) -> CableVector {
-        let model = &self.config.model;
-        let desired = self.trajectory.sample(t);
-        let cables = CableState::from_prepared(&self.geometry, &desired.position);
-        let rates = cables.angular_rates(&desired.velocity);
-        let phi_p = platform_regressor_with(&cables, &rates, &desired.acceleration, &model.gravity);
-        let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
-        distribute_from_jacobian(&cables.jacobian, &(phi_p * chi_p), &model.tension_limits).tensions
+        out.model_tension = model_tension;
     }
 
     /// The update of a law that keeps `chi_hat_start` (computed torque,
@@ -501,8 +517,11 @@ impl AdaptiveNtsm {
         let e_dot = velocity - desired.velocity;
         let (v, u, s) = law(&desired, &e, &e_dot);
         let ModelCommand {
-            solution, torque, ..
-        } = self.model_command(cables, velocity, &v, &u);
+            solution,
+            torque,
+            model_tension,
+            ..
+        } = self.model_command(cables, velocity, &desired, &v, &u);
         out.torque = torque;
         out.tension_command = solution.tensions;
         out.desired = desired;
@@ -512,6 +531,7 @@ impl AdaptiveNtsm {
         out.chi_hat_rate = ParameterVector::zeros();
         out.tension_status = solution.status;
         out.wrench_residual = solution.wrench_residual;
+        out.model_tension = model_tension;
     }
 
     /// The model-based command of every law: the platform wrench
@@ -519,12 +539,15 @@ impl AdaptiveNtsm {
     /// (-J^T t = w, t in \[t_min, t_max\]) and the torques
     /// Gamma = R t - Phi_a(v) chi_hat_a, so that -J^T R^-1 Gamma = Phi(x, x_dot, v) chi_hat + u
     /// when feasible; v is the desired acceleration \[m/s^2, rad/s^2\], u an
-    /// added wrench \[N, N m\].
+    /// added wrench \[N, N m\]. With stretch compensation, also the model
+    /// tension of [`AdaptiveNtsm::model_tension_of`] for the trajectory
+    /// sample `desired`.
     #[inline]
     fn model_command(
         &self,
         cables: &CableState,
         velocity: &Vector6<f64>,
+        desired: &TrajectorySample,
         v: &Vector6<f64>,
         u: &Vector6<f64>,
     ) -> ModelCommand {
@@ -553,14 +576,29 @@ impl AdaptiveNtsm {
             + fc.component_mul(&winch.friction_sign);
 
         let platform_wrench = phi_p * chi_p + u;
-        let solution =
-            distribute_from_jacobian(&cables.jacobian, &platform_wrench, &model.tension_limits);
+        let (solution, model_tension) = if self.compensates_stretch {
+            // The model part: the same state, the trajectory's acceleration,
+            // no added wrench.
+            let phi_model =
+                platform_regressor_with(cables, &rates, &desired.acceleration, &model.gravity);
+            distribute_with_part_from_jacobian(
+                &cables.jacobian,
+                &platform_wrench,
+                &(phi_model * chi_p),
+                &model.tension_limits,
+            )
+        } else {
+            let solution =
+                distribute_from_jacobian(&cables.jacobian, &platform_wrench, &model.tension_limits);
+            (solution, CableVector::zeros())
+        };
         let torque = ratio.component_mul(&solution.tensions) - winch_torque;
         ModelCommand {
             phi_p,
             winch,
             solution,
             torque,
+            model_tension,
         }
     }
 
@@ -604,6 +642,8 @@ struct ModelCommand {
     solution: TensionSolution,
     /// Gamma \[N m\].
     torque: CableVector,
+    /// [`ControlOutput::model_tension`].
+    model_tension: CableVector,
 }
 
 /// Checks the trajectory specification with the names of the FMU interface

@@ -7,11 +7,11 @@
 //! rigid cables):
 //! - the cable lengths are l = r q, or with stretch compensation
 //!   l = r q (1 + t / EA) from the controller's own cable model EA and the
-//!   tension t of the model part of the law at the desired state
-//!   ([`crate::control::AdaptiveNtsm::model_tension`]);
+//!   tension t of the model part of the last step's command
+//!   ([`crate::control::ControlOutput::model_tension`]);
 //! - the pose is the forward kinematics of l
 //!   ([`crate::robot::forward_kinematics`]), warm-started from the pose of
-//!   the last accepted step;
+//!   the last accepted step advanced by its rate over the step;
 //! - the rate is the least-squares solution of L_dot = J x_dot, with
 //!   L_dot = r q_dot (times the same 1 + t / EA when compensating; the rate
 //!   of the tension is left out).
@@ -20,14 +20,14 @@
 //! estimate it would correct, so the estimate would move by about
 //! K1 L / EA (over the cables' share) per unit of its own error, a loop
 //! through the gains of gain above 1 with the tuned K1 (docs/model.md,
-//! section 13). The model part depends on the trajectory and the estimate
-//! chi_hat only, which breaks that loop; the stretch of the feedback part
-//! is left uncompensated.
+//! section 13). The model part leaves out the minimum-norm tensions of the
+//! feedback, which breaks that loop; the stretch of the feedback part is
+//! left uncompensated.
 
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
-use crate::kinematics::PreparedGeometry;
+use crate::kinematics::{CableState, PreparedGeometry};
 use crate::preset::{CableVector, InertialParameters, RobotParameters, PLATFORM_PARAMETERS};
 use crate::robot::{
     forward_kinematics, holding_torques, pose_rate, ForwardKinematicsError, InvalidParameter,
@@ -76,6 +76,11 @@ pub struct FeedbackConfig {
 }
 
 impl FeedbackConfig {
+    /// Encoder feedback with the stretch compensation on.
+    pub fn compensates_stretch(&self) -> bool {
+        self.source() == FeedbackSource::Encoders && self.stretch_compensation
+    }
+
     /// The feedback source; the pose inputs for a code
     /// [`FeedbackConfig::validate`] refuses.
     pub fn source(&self) -> FeedbackSource {
@@ -138,9 +143,9 @@ pub struct EncoderFeedback {
     ratio: CableVector,
     /// EA \[N\] when compensating the stretch.
     compensation: Option<CableVector>,
-    /// The pose of the last accepted step: the start of the next forward
-    /// kinematics \[m, rad\].
-    previous_pose: Vector6<f64>,
+    /// The start of the next forward kinematics \[m, rad\]: the pose of the
+    /// last accepted step advanced by its rate over the step.
+    warm_start: Vector6<f64>,
     /// The tension the compensation assumes at the next reading \[N\]
     /// (read only when compensating).
     tension: CableVector,
@@ -161,7 +166,7 @@ impl EncoderFeedback {
         Self {
             ratio: model.winches.ratio,
             compensation: config.stretch_compensation.then_some(config.stiffness),
-            previous_pose: *start_pose,
+            warm_start: *start_pose,
             tension: holding.tensions,
         }
     }
@@ -185,9 +190,9 @@ impl EncoderFeedback {
         InertialParameters(chi.fixed_rows::<PLATFORM_PARAMETERS>(0).into_owned())
     }
 
-    /// The pose of the last accepted step \[m, rad\].
-    pub fn previous_pose(&self) -> &Vector6<f64> {
-        &self.previous_pose
+    /// Where the next forward kinematics starts \[m, rad\].
+    pub fn warm_start(&self) -> &Vector6<f64> {
+        &self.warm_start
     }
 
     /// The cable lengths and speeds \[m, m/s\] the winch angles `angle`
@@ -217,20 +222,33 @@ impl EncoderFeedback {
         angle: &CableVector,
         speed: &CableVector,
     ) -> Result<Estimate, ForwardKinematicsError> {
+        self.estimate_with_cables(geometry, angle, speed)
+            .map(|(estimate, _)| estimate)
+    }
+
+    /// [`EncoderFeedback::estimate`] and the cables at the pose found (for
+    /// the law, which would otherwise compute them again).
+    pub fn estimate_with_cables(
+        &self,
+        geometry: &PreparedGeometry,
+        angle: &CableVector,
+        speed: &CableVector,
+    ) -> Result<(Estimate, CableState), ForwardKinematicsError> {
         let (lengths, speeds) = self.cable_lengths(angle, speed);
-        let solution = forward_kinematics(geometry, &lengths, &self.previous_pose)?;
+        let solution = forward_kinematics(geometry, &lengths, &self.warm_start)?;
         let velocity = pose_rate(&solution.cables, &speeds).ok_or(
             ForwardKinematicsError::OutsideWorkspace {
                 coordinate: 4,
                 value: solution.pose[4],
             },
         )?;
-        Ok(Estimate {
+        let estimate = Estimate {
             pose: solution.pose,
             velocity,
             residual: solution.residual,
             iterations: solution.iterations,
-        })
+        };
+        Ok((estimate, solution.cables))
     }
 
     /// Whether the cable lengths are corrected for the stretch.
@@ -238,15 +256,16 @@ impl EncoderFeedback {
         self.compensation.is_some()
     }
 
-    /// After a step: `estimate` is the start of the next forward kinematics,
-    /// and, when compensating, `model_tension` \[N\] gives the tension to
-    /// assume at the next reading, the model part of the law at the next
-    /// time ([`crate::control::AdaptiveNtsm::model_tension`], called only
-    /// then).
-    pub fn accept(&mut self, estimate: &Estimate, model_tension: impl FnOnce() -> CableVector) {
-        self.previous_pose = estimate.pose;
+    /// After a step of `h` \[s\]: the next forward kinematics starts from
+    /// the pose of `estimate` advanced by its rate over the step (one
+    /// Gauss-Newton iteration fewer than from the pose itself), and, when
+    /// compensating, `model_tension` \[N\] is the tension to assume at the
+    /// next reading: the model part of the step's command
+    /// ([`crate::control::ControlOutput::model_tension`]).
+    pub fn accept(&mut self, estimate: &Estimate, model_tension: &CableVector, h: f64) {
+        self.warm_start = estimate.pose + estimate.velocity * h;
         if self.compensates() {
-            self.tension = model_tension();
+            self.tension = *model_tension;
         }
     }
 

@@ -1,10 +1,11 @@
 //! The closed loop of the core library with encoder feedback and stretch
 //! compensation (docs/model.md, section 13), with the tuned gains of
 //! presets/tuned.txt: the compensation assumes the tension of the model part
-//! of the law at the desired state, not the tension command, so that the
-//! estimate does not feed its own error back through K1 (with the command,
-//! a loop of gain about K1 l / EA over the cables' share, above 1 with the
-//! tuned K1: the estimate runs away).
+//! of the command (the command less the minimum-norm tensions of its
+//! feedback), not the tension command, so that the estimate does not feed
+//! its own error back through K1 (with the command, a loop of gain about
+//! K1 l / EA over the cables' share, above 1 with the tuned K1: the
+//! estimate runs away).
 //!
 //! The references are the static stretch of linear elastic cables, computed
 //! here from the cable lengths of the geometry and the tensions the loop
@@ -126,15 +127,18 @@ fn position_distance(a: &Vector6<f64>, b: &Vector6<f64>) -> f64 {
 }
 
 /// The model tension at rest is the statics of the platform: at x0 with
-/// the true estimate it is the holding tension (computed from the
-/// platform's force, `platform_force`, not from the regressor).
+/// the true estimate and no error it is the holding tension (computed from
+/// the platform's force, `platform_force`, not from the regressor), the
+/// command's too.
 #[test]
 fn the_model_tension_at_rest_is_the_holding_tension() {
     let robot = cogiro_robot();
     let x0 = cogiro_trajectory().poses[0];
     let controller = cogiro::control::AdaptiveNtsm::new(controller(true)).unwrap();
     let (_, holding) = holding_torques(&robot, &robot.platform, &x0);
-    let model = controller.model_tension(0.0);
+    let out = controller.compute(0.0, &x0, &Vector6::zeros());
+    let model = out.model_tension;
+    assert!((model - out.tension_command).norm() < 1e-9 * model.norm());
     for i in 0..8 {
         assert!(
             (model[i] - holding.tensions[i]).abs() < 1e-9 * holding.tensions[i],
@@ -144,6 +148,66 @@ fn the_model_tension_at_rest_is_the_holding_tension() {
             holding.tensions[i]
         );
     }
+}
+
+/// Off the trajectory and accelerating, the model tension is the
+/// distribution of the wrench that carries the estimated platform along
+/// the trajectory's acceleration at the measured state, Phi_p(x, x_dot,
+/// x_d_ddot) chi_hat_p (here `platform_force` of the true platform, the
+/// estimate): W t_m is that wrench, and t_m is the distribution of it at
+/// that pose (`distribute_from_jacobian`), not the command (which carries
+/// the feedback too). With the feedback's acceleration instead of
+/// x_d_ddot the first check fails; without compensation it is 0.
+#[test]
+fn the_model_tension_is_the_distribution_of_the_model_wrench() {
+    let robot = cogiro_robot();
+    let mut config = controller(true);
+    config.trajectory = cogiro_trajectory();
+    let controller = cogiro::control::AdaptiveNtsm::new(config.clone()).unwrap();
+    let t = 1.2;
+    let desired = controller.trajectory().sample(t);
+    assert!(
+        desired.acceleration.norm() > 0.05,
+        "{:?}",
+        desired.acceleration
+    );
+    let offset = Vector6::new(3e-3, -2e-3, 4e-3, 2e-3, -1e-3, 1.5e-3);
+    let pose = desired.position + offset;
+    let velocity = desired.velocity + 10.0 * offset;
+    let out = controller.compute(t, &pose, &velocity);
+    let model = out.model_tension;
+    assert!(model.iter().all(|&x| x > 1.0 && x < 4999.0), "{model:?}");
+
+    let cables = CableState::new(&robot.geometry, &pose);
+    let wrench = cogiro::dynamics::platform_force(
+        &robot.platform,
+        &cables,
+        &velocity,
+        &desired.acceleration,
+        &robot.gravity,
+    );
+    let carried = -cables.jacobian.transpose() * model;
+    assert!(
+        (carried - wrench).norm() < 1e-9 * wrench.norm(),
+        "W t_m = {carried:?}, the model wrench {wrench:?}"
+    );
+    let distributed =
+        cogiro::tension::distribute_from_jacobian(&cables.jacobian, &wrench, &robot.tension_limits);
+    assert!(
+        (distributed.tensions - model).norm() < 1e-9 * model.norm(),
+        "{:?} against {model:?}",
+        distributed.tensions
+    );
+    assert!(
+        (out.tension_command - model).norm() > 100.0,
+        "the command carries the feedback"
+    );
+
+    config.feedback.stretch_compensation = false;
+    let plain = cogiro::control::AdaptiveNtsm::new(config).unwrap();
+    let out_plain = plain.compute(t, &pose, &velocity);
+    assert_eq!(out_plain.model_tension, CableVector::zeros());
+    assert_eq!(out_plain.tension_command, out.tension_command);
 }
 
 /// On rigid cables the compensation lengthens every cable by a strain
@@ -156,9 +220,9 @@ fn on_rigid_cables_the_compensation_is_a_bounded_bias() {
     let (worst, lp) = run(plant(CableModel::Rigid), controller(true), 1500);
     assert!(lp.encoders().unwrap().compensates());
     let ea = controller(true).feedback.stiffness;
-    // The tensions of the model part now (those that hold the estimated
-    // platform at x0).
-    let t = lp.controller.model_tension(lp.time(H));
+    // The tensions the compensation assumes now (the model part: those
+    // that hold the estimated platform at x0).
+    let t = *lp.encoders().unwrap().assumed_tension();
     let expected = scaled_pose(|i| 1.0 / (1.0 + t[i] / ea[i]));
     let x0 = cogiro_trajectory().poses[0];
     let bias = position_distance(&expected, &x0);

@@ -191,8 +191,8 @@ fn stretch_compensation_removes_the_static_stretch_bias() {
         let mut compensated =
             EncoderFeedback::new(&encoder_config(true), &robot, &robot.platform, &start);
         let warm = plain.estimate(&geometry, &angle, &speed).unwrap();
-        plain.accept(&warm, || t);
-        compensated.accept(&warm, || t);
+        plain.accept(&warm, &t, 1e-3);
+        compensated.accept(&warm, &t, 1e-3);
         let biased = plain.estimate(&geometry, &angle, &speed).unwrap();
         let bias = (biased.pose - pose).fixed_rows::<3>(0).amax();
         assert!(
@@ -224,7 +224,8 @@ fn without_compensation_the_encoders_give_the_pose_of_rigid_cables() {
     let geometry = prepared();
     let x0 = cogiro_trajectory().poses[0];
     let mut feedback = EncoderFeedback::new(&encoder_config(false), &robot, &robot.platform, &x0);
-    // A motion sampled every ms: each reading starts from the last.
+    // A motion sampled every ms: each reading starts from the last, advanced
+    // by its rate.
     let rate = Vector6::new(0.5, -0.3, 0.2, 0.05, -0.04, 0.3);
     for k in 1..200 {
         let pose = x0 + rate * (k as f64 * 1e-3);
@@ -236,7 +237,10 @@ fn without_compensation_the_encoders_give_the_pose_of_rigid_cables() {
         let estimate = feedback.estimate(&geometry, &angle, &speed).unwrap();
         assert_pose_near(&estimate.pose, &pose, 1e-9);
         assert_pose_near(&estimate.velocity, &rate, 1e-9);
-        assert!(estimate.iterations <= 3, "{}", estimate.iterations);
-        feedback.accept(&estimate, || CableVector::repeat(1000.0));
+        // The first reading starts from x0 at rest; then the warm start,
+        // advanced by the rate, is the pose of this uniform motion.
+        let most = if k == 1 { 3 } else { 1 };
+        assert!(estimate.iterations <= most, "{}", estimate.iterations);
+        feedback.accept(&estimate, &CableVector::repeat(1000.0), 1e-3);
     }
 }

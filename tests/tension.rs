@@ -4,9 +4,9 @@
 use cogiro::kinematics::CableState;
 use cogiro::preset::{cogiro_geometry, CableVector, TensionLimits, CABLES};
 use cogiro::tension::{
-    distribute, distribute_from_jacobian, distribute_with_basis, feasible_polygon,
-    null_space_basis, particular_solution, FeasiblePolygon, NullSpaceBasis, TensionError,
-    TensionStatus, WrenchMatrix,
+    distribute, distribute_from_jacobian, distribute_with_basis,
+    distribute_with_part_from_jacobian, feasible_polygon, null_space_basis, particular_solution,
+    FeasiblePolygon, NullSpaceBasis, TensionError, TensionStatus, WrenchMatrix,
 };
 use nalgebra::{DMatrix, DVector, Matrix2, SMatrix, Vector2, Vector6};
 use proptest::prelude::*;
@@ -744,6 +744,40 @@ fn distribute_from_jacobian_is_distribute_of_minus_j_transpose() {
         got,
         distribute(&-jacobian.transpose(), &static_wrench(), &limits)
     );
+}
+
+/// Two wrenches from one factorisation: each is its own distribution, bit
+/// for bit (feasible and saturated ones, and the fallback of invalid input).
+#[test]
+fn a_part_distributed_with_a_wrench_is_its_own_distribution() {
+    let limits = TensionLimits {
+        min: 50.0,
+        max: 3000.0,
+    };
+    let cases = random_cases(400);
+    let mut statuses = Vec::new();
+    for (k, (pose, wrench)) in cases.iter().enumerate() {
+        let cables = CableState::new(&cogiro_geometry(), pose);
+        let part = cases[(k + 1) % cases.len()].1;
+        let (solution, part_tensions) =
+            distribute_with_part_from_jacobian(&cables.jacobian, wrench, &part, &limits);
+        assert_eq!(
+            solution,
+            distribute_from_jacobian(&cables.jacobian, wrench, &limits)
+        );
+        let own = distribute_from_jacobian(&cables.jacobian, &part, &limits);
+        assert_eq!(part_tensions, own.tensions, "pose {pose:?}, part {part:?}");
+        statuses.push(own.status);
+    }
+    assert!(statuses.contains(&TensionStatus::Feasible));
+    assert!(statuses.contains(&TensionStatus::Saturated));
+    let jacobian = CableState::new(&cogiro_geometry(), &x0()).jacobian;
+    let mut bad = static_wrench();
+    bad[0] = f64::NAN;
+    let (solution, part_tensions) =
+        distribute_with_part_from_jacobian(&jacobian, &static_wrench(), &bad, &limits);
+    assert_eq!(solution.status, TensionStatus::InvalidInput);
+    assert_eq!(part_tensions, CableVector::repeat(limits.min));
 }
 
 /// The polygon of `feasible_polygon` (which skips the clips that cut

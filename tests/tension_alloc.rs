@@ -166,7 +166,7 @@ fn encoder_feedback_does_not_allocate() {
     let before = allocations();
     for (angle, speed) in &readings {
         let estimate = feedback.estimate(&geometry, angle, speed).unwrap();
-        feedback.accept(&estimate, || cogiro::preset::CableVector::repeat(500.0));
+        feedback.accept(&estimate, &cogiro::preset::CableVector::repeat(500.0), 1e-3);
     }
     assert_eq!(
         allocations() - before,

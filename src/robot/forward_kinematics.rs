@@ -19,10 +19,13 @@ use crate::preset::{CableVector, CABLES};
 /// Most iterations (accepted or rejected steps) the solver takes.
 pub const MAX_ITERATIONS: u32 = 40;
 
-/// The solver stops when its step is below this in every coordinate
-/// \[m, rad\]. For consistent lengths the error left is then far smaller
-/// (Gauss-Newton converges quadratically): about the round-off of the
-/// lengths, 1e-14 m on CoGiRo's 5-15 m cables.
+/// The solver stops when the distance left to the solution after its step
+/// is below this in every coordinate \[m, rad\]: when the step itself is,
+/// or when the steps contract by rho < 1/2 per iteration and the geometric
+/// sum of those still to come, step rho / (1 - rho), is (Gauss-Newton
+/// converges linearly on inconsistent lengths, such as stretched cables,
+/// and quadratically on consistent ones, where the error left is about the
+/// round-off of the lengths, 1e-14 m on CoGiRo's 5-15 m cables).
 pub const STEP_TOLERANCE: f64 = 1e-11;
 
 /// A step below this in every coordinate \[m, rad\] is not taken: it
@@ -127,8 +130,9 @@ fn admissible(pose: &Vector6<f64>) -> bool {
 /// Each iteration solves (J^T J + mu diag(J^T J)) dx = -J^T r for the
 /// residuals r = l(x) - l; a step that lowers |r|^2 is taken and mu divided
 /// by 10 (mu = 0 is Gauss-Newton, where it starts), one that does not is
-/// refused and mu raised. It stops when the step is below
-/// [`STEP_TOLERANCE`] in every coordinate, and then checks the pose: inside
+/// refused and mu raised. It stops when the step, or the steps still to come
+/// as their contraction says, is below [`STEP_TOLERANCE`] in every
+/// coordinate, and then checks the pose: inside
 /// the frame (as [`crate::robot::outside_workspace`]) and the residual below
 /// [`RESIDUAL_LIMIT`].
 pub fn forward_kinematics(
@@ -150,6 +154,8 @@ pub fn forward_kinematics(
     let (mut r, mut cost) = residuals(&cables, lengths);
     let mut damping = 0.0;
     let mut step = f64::INFINITY;
+    // The last step taken, for the contraction rate.
+    let mut taken = f64::INFINITY;
     for iteration in 1..=MAX_ITERATIONS {
         let j = &cables.jacobian;
         let normal = normal_lower(j);
@@ -160,6 +166,7 @@ pub fn forward_kinematics(
         }
         let Some(solution) = solve_spd(&system, &gradient) else {
             // J rank-deficient at this pose: damp and try again.
+            taken = f64::INFINITY;
             damping = (damping * 10.0).max(1e-6);
             if damping > MAX_DAMPING {
                 break;
@@ -168,6 +175,14 @@ pub fn forward_kinematics(
         };
         let dx = -solution;
         step = dx.amax();
+        // rho between two Gauss-Newton steps in a row (`taken` is reset by
+        // a refusal: a damped step is short because of the damping).
+        let rho = step / taken;
+        let converged = step < STEP_TOLERANCE
+            || (damping == 0.0
+                && taken.is_finite()
+                && rho < 0.5
+                && step * rho / (1.0 - rho) < STEP_TOLERANCE);
         if step < NEGLIGIBLE_STEP {
             // Converged, and the step would change the lengths by about
             // their round-off: the pose and its cables are kept as they are.
@@ -175,36 +190,38 @@ pub fn forward_kinematics(
         }
         let trial = pose + dx;
         // Admissible as `admissible` says, |cos theta| from the trial's
-        // cables (one cos less).
-        let accepted = trial
-            .iter()
-            .all(|v| v.is_finite())
-            .then(|| CableState::from_prepared(geometry, &trial))
-            .filter(|c| c.trig.ct.abs() >= MIN_ORIENTATION_MARGIN)
-            .map(|trial_cables| {
+        // cables (one cos less). Plain branches, not a chain of Options:
+        // each would move the ~900-byte cable state once more.
+        let mut accepted = false;
+        if trial.iter().all(|v| v.is_finite()) {
+            let trial_cables = CableState::from_prepared(geometry, &trial);
+            if trial_cables.trig.ct.abs() >= MIN_ORIENTATION_MARGIN {
                 let (trial_r, trial_cost) = residuals(&trial_cables, lengths);
-                (trial_cables, trial_r, trial_cost)
-            });
-        match accepted {
-            Some((trial_cables, trial_r, trial_cost)) if trial_cost <= cost => {
-                pose = trial;
-                cables = trial_cables;
-                r = trial_r;
-                cost = trial_cost;
-                damping = if damping < 1e-9 { 0.0 } else { damping / 10.0 };
-            }
-            // Refused: a step that small is lost in the round-off of |r|^2,
-            // the pose is as good as it gets.
-            _ if step < STEP_TOLERANCE => {}
-            _ => {
-                damping = (damping * 10.0).max(1e-6);
-                if damping > MAX_DAMPING {
-                    break;
+                if trial_cost <= cost {
+                    pose = trial;
+                    cables = trial_cables;
+                    r = trial_r;
+                    cost = trial_cost;
+                    // Only an undamped step measures the contraction.
+                    taken = if damping == 0.0 { step } else { f64::INFINITY };
+                    damping = if damping < 1e-9 { 0.0 } else { damping / 10.0 };
+                    accepted = true;
                 }
-                continue;
             }
         }
-        if step < STEP_TOLERANCE {
+        // Refused: a step below the tolerance is lost in the round-off of
+        // |r|^2, the pose is as good as it gets; any other (a NaN one too)
+        // is damped and tried again.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !accepted && !(step < STEP_TOLERANCE) {
+            taken = f64::INFINITY;
+            damping = (damping * 10.0).max(1e-6);
+            if damping > MAX_DAMPING {
+                break;
+            }
+            continue;
+        }
+        if converged {
             return check(geometry, pose, cables, &r, iteration);
         }
     }

@@ -59,15 +59,13 @@ fn fallback(
     }
 }
 
-/// The distribution from t_p and a basis N of ker W (module docs, steps
-/// 2-5).
-fn solve(
-    columns: &WrenchColumns,
-    wrench: &Vector6<f64>,
+/// The tensions, the null-space coordinates lambda and the status from t_p
+/// and a basis N of ker W (module docs, steps 2-5).
+fn centroid_tensions(
     tp: &CableVector,
     basis: &NullSpaceBasis,
     limits: &TensionLimits,
-) -> TensionSolution {
+) -> (CableVector, Vector2<f64>, TensionStatus) {
     let tolerance = FEASIBILITY_TOLERANCE * tension_scale(tp, limits);
     let mut buffers = [FeasiblePolygon::EMPTY; 2];
     let polygon = clip_feasible_polygon(tp, basis, limits, tolerance, &mut buffers);
@@ -75,7 +73,18 @@ fn solve(
         Some(c) => (c, TensionStatus::Feasible),
         None => (least_violation(tp, basis, limits), TensionStatus::Saturated),
     };
-    let tensions = clamp(&(tp + basis * lambda), limits);
+    (clamp(&(tp + basis * lambda), limits), lambda, status)
+}
+
+/// The distribution from t_p and a basis N of ker W, with its residual.
+fn solve(
+    columns: &WrenchColumns,
+    wrench: &Vector6<f64>,
+    tp: &CableVector,
+    basis: &NullSpaceBasis,
+    limits: &TensionLimits,
+) -> TensionSolution {
+    let (tensions, lambda, status) = centroid_tensions(tp, basis, limits);
     TensionSolution {
         tensions,
         status,
@@ -106,6 +115,37 @@ pub fn distribute_from_jacobian(
     limits: &TensionLimits,
 ) -> TensionSolution {
     distribute_columns(columns_of_jacobian(jacobian), wrench, limits)
+}
+
+/// [`distribute_from_jacobian`] of `wrench` and of a second wrench `part`
+/// at the same pose: the tensions \[N\] of `part` are its own distribution
+/// (the same as `distribute_from_jacobian(jacobian, part, limits).tensions`),
+/// from the one factorisation of W that both share. When the distribution
+/// falls back (invalid input, singular W), `part`'s tensions are the
+/// fallback's too.
+pub fn distribute_with_part_from_jacobian(
+    jacobian: &SMatrix<f64, CABLES, DOF>,
+    wrench: &Vector6<f64>,
+    part: &Vector6<f64>,
+    limits: &TensionLimits,
+) -> (TensionSolution, CableVector) {
+    let columns = columns_of_jacobian(jacobian);
+    if !limits_valid(limits)
+        || !finite(columns.as_flattened())
+        || !all_finite(wrench)
+        || !all_finite(part)
+    {
+        let solution = fallback(&columns, wrench, limits, TensionStatus::InvalidInput);
+        return (solution, solution.tensions);
+    }
+    let Ok(qr) = Householder::new(&columns) else {
+        let solution = fallback(&columns, wrench, limits, TensionStatus::Singular);
+        return (solution, solution.tensions);
+    };
+    let (tp, part_tp, basis) = qr.particular_pair_and_basis(wrench, part);
+    let solution = solve(&columns, wrench, &tp, &basis, limits);
+    let (part_tensions, _, _) = centroid_tensions(&part_tp, &basis, limits);
+    (solution, part_tensions)
 }
 
 /// [`distribute`] from the columns of W.

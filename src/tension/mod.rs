@@ -88,7 +88,9 @@ use thiserror::Error;
 
 use crate::preset::{CableVector, TensionLimits, CABLES, DOF};
 
-pub use distribute::{distribute, distribute_from_jacobian, distribute_with_basis};
+pub use distribute::{
+    distribute, distribute_from_jacobian, distribute_with_basis, distribute_with_part_from_jacobian,
+};
 pub use polygon::{feasible_polygon, FeasiblePolygon};
 pub use qr::{null_space_basis, particular_solution};
 

@@ -182,6 +182,22 @@ impl Householder {
         (CableVector::from(x[0]), basis)
     }
 
+    /// t_p = W^+ w, W^+ `part` and the basis N in one pass over Q.
+    pub(super) fn particular_pair_and_basis(
+        &self,
+        wrench: &Vector6<f64>,
+        part: &Vector6<f64>,
+    ) -> (CableVector, CableVector, NullSpaceBasis) {
+        let mut x = [[0.0; CABLES]; 4];
+        x[0] = self.forward(wrench);
+        x[1] = self.forward(part);
+        x[2][DOF] = 1.0;
+        x[3][DOF + 1] = 1.0;
+        self.apply_q(&mut x);
+        let basis = NullSpaceBasis::from_fn(|i, c| x[c + 2][i]);
+        (CableVector::from(x[0]), CableVector::from(x[1]), basis)
+    }
+
     /// t_p = W^+ w = Q \[y; 0; 0\].
     pub(super) fn particular(&self, wrench: &Vector6<f64>) -> CableVector {
         let mut x = [self.forward(wrench)];

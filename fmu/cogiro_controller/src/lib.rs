@@ -706,13 +706,16 @@ fn update_into(
     out: &mut ControlOutput,
     feedback: &mut FeedbackOutputs,
 ) -> Result<(), Refusal> {
-    let estimate = match encoders {
-        None => Estimate {
-            pose: inputs.pose,
-            velocity: inputs.velocity,
-            residual: 0.0,
-            iterations: 0,
-        },
+    let (estimate, cables) = match encoders {
+        None => (
+            Estimate {
+                pose: inputs.pose,
+                velocity: inputs.velocity,
+                residual: 0.0,
+                iterations: 0,
+            },
+            None,
+        ),
         Some(encoders) => {
             let q = &inputs.winch_angle;
             let q_dot = &inputs.winch_speed;
@@ -722,15 +725,16 @@ fn update_into(
                     "winch_angle or winch_speed input is not finite".to_owned(),
                 ));
             }
-            encoders
-                .estimate(controller.geometry(), q, q_dot)
+            let (estimate, cables) = encoders
+                .estimate_with_cables(controller.geometry(), q, q_dot)
                 .map_err(|e| {
                     feedback.status = forward_kinematics_code(&e);
                     Refusal::Implausible(format!(
                         "t = {time}: no pose from the winch angles {:?}: {e}",
                         q.as_slice()
                     ))
-                })?
+                })?;
+            (estimate, Some(cables))
         }
     };
     *feedback = FeedbackOutputs {
@@ -756,7 +760,14 @@ fn update_into(
             pose[4]
         )));
     }
-    match controller.compute_in_workspace_into(time, pose, velocity, out) {
+    let computed = match &cables {
+        // The forward kinematics' cables are those of the pose it found.
+        Some(cables) => {
+            controller.compute_in_workspace_with_cables_into(time, pose, velocity, cables, out)
+        }
+        None => controller.compute_in_workspace_into(time, pose, velocity, out),
+    };
+    match computed {
         Ok(()) if control_is_finite(out) => Ok(()),
         Ok(()) => Err(Refusal::Implausible(format!(
             "the measured pose {:?} and velocity {:?} give a non-finite control (implausible inputs)",
@@ -881,16 +892,15 @@ impl CoSimModel for ControllerFmu {
             .map_err(|e| ModelError::new(e.to_string()))?;
         if let Some(encoders) = &mut self.encoders {
             // The next reading starts from this pose; the compensation
-            // assumes the model tension of the next time, with the estimate
-            // just advanced (src/feedback.rs: not the command).
+            // assumes the model part of this step's command (src/feedback.rs:
+            // not the command itself).
             let estimate = Estimate {
                 pose: self.feedback.pose,
                 velocity: self.feedback.velocity,
                 residual: self.feedback.residual,
                 iterations: 0,
             };
-            let controller = &self.controller;
-            encoders.accept(&estimate, || controller.model_tension(t + h));
+            encoders.accept(&estimate, &self.last_output.model_tension, h);
         }
         self.time = t + h;
         self.last = None;
