@@ -177,10 +177,6 @@ pub struct AdaptiveNtsm {
     /// every update (derived once).
     #[serde(skip_serializing)]
     winch_factors: WinchFactors,
-    /// Encoder feedback with stretch compensation: every update also gives
-    /// the model tension (derived once from `config.feedback`).
-    #[serde(skip_serializing)]
-    compensates_stretch: bool,
 }
 
 /// The serialized fields of [`AdaptiveNtsm`], in its field order.
@@ -203,7 +199,6 @@ impl From<StoredNtsm> for AdaptiveNtsm {
         let geometry = PreparedGeometry::from(&config.model.geometry);
         let winch_factors = WinchFactors::new(&config.model);
         Self {
-            compensates_stretch: config.feedback.compensates_stretch(),
             config,
             trajectory,
             chi_hat,
@@ -269,7 +264,6 @@ impl AdaptiveNtsm {
         let geometry = PreparedGeometry::from(&config.model.geometry);
         let winch_factors = WinchFactors::new(&config.model);
         Ok(Self {
-            compensates_stretch: config.feedback.compensates_stretch(),
             config,
             trajectory,
             chi_hat,
@@ -576,7 +570,7 @@ impl AdaptiveNtsm {
             + fc.component_mul(&winch.friction_sign);
 
         let platform_wrench = phi_p * chi_p + u;
-        let (solution, model_tension) = if self.compensates_stretch {
+        let (solution, model_tension) = if self.config.feedback.compensates_stretch() {
             // The model part: the same state, the trajectory's acceleration,
             // no added wrench.
             let phi_model =

@@ -130,22 +130,39 @@ pub fn distribute_with_part_from_jacobian(
     limits: &TensionLimits,
 ) -> (TensionSolution, CableVector) {
     let columns = columns_of_jacobian(jacobian);
-    if !limits_valid(limits)
-        || !finite(columns.as_flattened())
-        || !all_finite(wrench)
-        || !all_finite(part)
-    {
-        let solution = fallback(&columns, wrench, limits, TensionStatus::InvalidInput);
-        return (solution, solution.tensions);
-    }
-    let Ok(qr) = Householder::new(&columns) else {
-        let solution = fallback(&columns, wrench, limits, TensionStatus::Singular);
-        return (solution, solution.tensions);
+    let qr = match factorise(&columns, wrench, limits, all_finite(part)) {
+        Ok(qr) => qr,
+        Err(solution) => return (solution, solution.tensions),
     };
     let (tp, part_tp, basis) = qr.particular_pair_and_basis(wrench, part);
     let solution = solve(&columns, wrench, &tp, &basis, limits);
     let (part_tensions, _, _) = centroid_tensions(&part_tp, &basis, limits);
     (solution, part_tensions)
+}
+
+/// The Householder QR of W^T (from its columns), or the fallback answer for
+/// `wrench`: invalid input (the limits, W, `wrench`, or whatever else the
+/// caller checked, `others_finite`) or a singular W.
+fn factorise(
+    columns: &WrenchColumns,
+    wrench: &Vector6<f64>,
+    limits: &TensionLimits,
+    others_finite: bool,
+) -> Result<Householder, TensionSolution> {
+    if !limits_valid(limits)
+        || !finite(columns.as_flattened())
+        || !all_finite(wrench)
+        || !others_finite
+    {
+        return Err(fallback(
+            columns,
+            wrench,
+            limits,
+            TensionStatus::InvalidInput,
+        ));
+    }
+    Householder::new(columns)
+        .map_err(|_| fallback(columns, wrench, limits, TensionStatus::Singular))
 }
 
 /// [`distribute`] from the columns of W.
@@ -154,11 +171,9 @@ fn distribute_columns(
     wrench: &Vector6<f64>,
     limits: &TensionLimits,
 ) -> TensionSolution {
-    if !limits_valid(limits) || !finite(columns.as_flattened()) || !all_finite(wrench) {
-        return fallback(&columns, wrench, limits, TensionStatus::InvalidInput);
-    }
-    let Ok(qr) = Householder::new(&columns) else {
-        return fallback(&columns, wrench, limits, TensionStatus::Singular);
+    let qr = match factorise(&columns, wrench, limits, true) {
+        Ok(qr) => qr,
+        Err(solution) => return solution,
     };
     let (tp, basis) = qr.particular_and_basis(wrench);
     solve(&columns, wrench, &tp, &basis, limits)

@@ -168,16 +168,30 @@ impl Householder {
         y
     }
 
+    /// Q \[y_k; 0; 0\] (R_6^T y_k = w_k) for each of the C - 2 `wrenches`,
+    /// then Q e_7 and Q e_8, in one pass over Q.
+    fn particulars_and_basis<const C: usize>(
+        &self,
+        wrenches: &[&Vector6<f64>],
+    ) -> [[f64; CABLES]; C] {
+        let n = C - REDUNDANCY;
+        debug_assert_eq!(wrenches.len(), n);
+        let mut x = [[0.0; CABLES]; C];
+        for (column, wrench) in x.iter_mut().zip(wrenches) {
+            *column = self.forward(wrench);
+        }
+        x[n][DOF] = 1.0;
+        x[n + 1][DOF + 1] = 1.0;
+        self.apply_q(&mut x);
+        x
+    }
+
     /// t_p = W^+ w and the basis N = \[Q e_7, Q e_8\] in one pass over Q.
     pub(super) fn particular_and_basis(
         &self,
         wrench: &Vector6<f64>,
     ) -> (CableVector, NullSpaceBasis) {
-        let mut x = [[0.0; CABLES]; 3];
-        x[0] = self.forward(wrench);
-        x[1][DOF] = 1.0;
-        x[2][DOF + 1] = 1.0;
-        self.apply_q(&mut x);
+        let x = self.particulars_and_basis::<3>(&[wrench]);
         let basis = NullSpaceBasis::from_fn(|i, c| x[c + 1][i]);
         (CableVector::from(x[0]), basis)
     }
@@ -188,12 +202,7 @@ impl Householder {
         wrench: &Vector6<f64>,
         part: &Vector6<f64>,
     ) -> (CableVector, CableVector, NullSpaceBasis) {
-        let mut x = [[0.0; CABLES]; 4];
-        x[0] = self.forward(wrench);
-        x[1] = self.forward(part);
-        x[2][DOF] = 1.0;
-        x[3][DOF + 1] = 1.0;
-        self.apply_q(&mut x);
+        let x = self.particulars_and_basis::<4>(&[wrench, part]);
         let basis = NullSpaceBasis::from_fn(|i, c| x[c + 2][i]);
         (CableVector::from(x[0]), CableVector::from(x[1]), basis)
     }
