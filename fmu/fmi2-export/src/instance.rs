@@ -80,7 +80,7 @@ trait Kind {
     const GET: Call;
     const SET: Call;
     /// The importer's type.
-    type Fmi: Copy + std::fmt::Display;
+    type Fmi: Copy + Default + std::fmt::Display;
     /// The store's type.
     type Stored: Copy;
     fn store(values: &Values) -> &[Self::Stored];
@@ -474,20 +474,15 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
-    /// Before a get of `vrs`: when they are all outputs without direct
-    /// feedthrough, only those need to be current (a master reads the
-    /// plant's pose before it sets the new torques); otherwise everything.
-    fn refresh_for(&mut self, call: Call, vrs: &[u32]) -> Res<()> {
+    /// Before a get: when the variables asked for are all outputs without
+    /// direct feedthrough (`state_only`), only those need to be current (a
+    /// master reads the plant's pose before it sets the new torques);
+    /// otherwise everything.
+    fn refresh_for(&mut self, call: Call, state_only: bool) -> Res<()> {
         if !self.core.dirty {
             return Ok(());
         }
-        let state_only = self.core.state == ModelState::StepComplete
-            && vrs.iter().all(|&vr| {
-                self.core
-                    .values
-                    .slot(vr)
-                    .is_some_and(|slot| slot.state_output)
-            });
+        let state_only = state_only && self.core.state == ModelState::StepComplete;
         if !state_only {
             return self.refresh(call);
         }
@@ -532,26 +527,30 @@ impl<M: CoSimModel> Instance<M> {
         if vrs.is_empty() {
             return OK;
         }
-        if let Err(s) = self.refresh_for(call, vrs) {
+        // One pass over the value references answers what the get needs to
+        // know before it reads; an unknown one is refused before anything
+        // is computed, and before an invalid value.
+        let Some(survey) = self.core.values.survey(vrs, ty) else {
+            let bad = vrs
+                .iter()
+                .copied()
+                .find(|&vr| self.core.values.slot(vr).is_none_or(|slot| slot.ty != ty));
+            return self.slot_refusal(call, bad.unwrap_or(vrs[0]), ty);
+        };
+        if let Err(s) = self.refresh_for(call, survey.state_only) {
             return s;
         }
-        if !self.core.requested_current
-            && vrs.iter().any(|&vr| {
-                self.core
-                    .values
-                    .slot(vr)
-                    .is_some_and(|slot| slot.on_request)
-            })
-        {
+        if survey.on_request && !self.core.requested_current {
             if let Err(s) = self.refresh_requested(call) {
                 return s;
             }
         }
         let values = &self.core.values;
-        // One array: a slice copy. A refusal is worded by the general path.
+        let store = K::store(values);
+        // Every value tested (no early exit): one straight pass. One array
+        // is a slice copy; any other set of variables a gather.
         if let Some(first) = values.consecutive(vrs, ty) {
-            let run = &K::store(values)[first..first + vrs.len()];
-            // Every value tested (no early exit): one vectorised pass.
+            let run = &store[first..first + vrs.len()];
             if run
                 .iter()
                 .fold(true, |ok, &x| ok & K::gettable(K::to_fmi(x)))
@@ -561,36 +560,49 @@ impl<M: CoSimModel> Instance<M> {
                 }
                 return OK;
             }
-        }
-        // An unknown value reference is reported before an invalid value.
-        let mut invalid = None;
-        for &vr in vrs {
-            // The value store's compact slot answers "known and of this
-            // type?"; the full table entry is only needed for the message.
-            match values.slot(vr) {
-                Some(slot) if slot.ty == ty => {
-                    let x = K::to_fmi(K::store(values)[slot.index]);
-                    if invalid.is_none() && !K::gettable(x) {
-                        invalid = Some((vr, x));
-                    }
+        } else {
+            // The survey found every vr, of this type: its slot indexes the store.
+            let slots = &values.layout.slots;
+            let value = |vr: u32| K::to_fmi(store[slots[vr as usize].index]);
+            // Up to a buffer's length (a master's usual list), one pass
+            // gathers and tests into the buffer, then one copy; a longer
+            // list is tested, then gathered.
+            const GATHERED: usize = 64;
+            if vrs.len() <= GATHERED {
+                let mut buffer = [K::Fmi::default(); GATHERED];
+                let mut ok = true;
+                for (b, &vr) in buffer.iter_mut().zip(vrs) {
+                    let x = value(vr);
+                    ok &= K::gettable(x);
+                    *b = x;
                 }
-                _ => return self.slot_refusal(call, vr, ty),
+                if ok {
+                    out.copy_from_slice(&buffer[..vrs.len()]);
+                    return OK;
+                }
+            } else if vrs.iter().fold(true, |ok, &vr| ok & K::gettable(value(vr))) {
+                for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+                    *o = value(vr);
+                }
+                return OK;
             }
         }
-        if let Some((vr, x)) = invalid {
-            let var = self.table.get(vr).map_or_else(String::new, describe);
+        // A value that is not gettable: refused, named, the buffer untouched.
+        let invalid = vrs.iter().find_map(|&vr| {
+            let x = values.slot(vr).map(|slot| K::to_fmi(store[slot.index]))?;
+            (!K::gettable(x)).then_some((vr, x))
+        });
+        let Some((vr, x)) = invalid else {
             return self.fail(&format!(
-                "{}: {var} is {x}, not a finite number",
+                "{}: internal error: no invalid value",
                 call.name()
             ));
-        }
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            // Every vr was checked above: its slot exists and has this type.
-            if let Some(slot) = values.slot(vr) {
-                *o = K::to_fmi(K::store(values)[slot.index]);
-            }
-        }
-        OK
+        };
+        let var = self.table.get(vr).map_or_else(String::new, describe);
+        self.fail(&format!(
+            "{}: {var} is {x}, not a finite number",
+            call.name()
+        ))
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {

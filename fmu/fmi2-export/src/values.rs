@@ -35,11 +35,27 @@ impl Slot {
     }
 }
 
+/// What a get needs to know about the variables it reads ([`Values::survey`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Survey {
+    /// All are outputs without direct feedthrough.
+    pub state_only: bool,
+    /// Some are calculated only when asked for.
+    pub on_request: bool,
+}
+
 /// vr -> slot (value references are table positions, so this is a Vec).
 #[derive(Debug, Default, PartialEq, Eq)]
 pub(crate) struct Layout {
     pub slots: Vec<Slot>,
+    /// vr -> what [`Values::survey`] asks of its slot, packed in one byte
+    /// ([`Layout::flags_of`]): one load per value reference.
+    pub flags: Vec<u8>,
 }
+
+/// [`Layout::flags`]: the type as one bit of three, then the two facts.
+const FLAG_STATE_OUTPUT: u8 = 1 << 3;
+const FLAG_ON_REQUEST: u8 = 1 << 4;
 
 impl Layout {
     pub(crate) fn of(table: &VariableTable) -> Layout {
@@ -76,7 +92,28 @@ impl Layout {
                 slots[k - 1].run = slots[k].run + 1;
             }
         }
-        Layout { slots }
+        let flags = slots.iter().map(Layout::flags_of).collect();
+        Layout { slots, flags }
+    }
+
+    /// The type bit of `ty` in [`Layout::flags`].
+    fn type_flag(ty: VarType) -> u8 {
+        match ty {
+            VarType::Real => 1,
+            VarType::Integer => 1 << 1,
+            VarType::Boolean => 1 << 2,
+        }
+    }
+
+    fn flags_of(slot: &Slot) -> u8 {
+        let mut f = Self::type_flag(slot.ty);
+        if slot.state_output {
+            f |= FLAG_STATE_OUTPUT;
+        }
+        if slot.on_request {
+            f |= FLAG_ON_REQUEST;
+        }
+        f
     }
 }
 
@@ -131,6 +168,25 @@ impl Values {
     #[inline]
     pub(crate) fn slot(&self, vr: u32) -> Option<Slot> {
         self.layout.slots.get(vr as usize).copied()
+    }
+
+    /// What a get of `vrs` as `ty` needs to know, in one pass without early
+    /// exit: `None` when some value reference is unknown or of another type.
+    #[inline]
+    pub(crate) fn survey(&self, vrs: &[u32], ty: VarType) -> Option<Survey> {
+        let flags = &self.layout.flags;
+        // The AND of every vr's flags (its type bit survives when all have
+        // it), and their OR; an unknown vr clears the AND.
+        let (mut all, mut any) = (u8::MAX, 0);
+        for &vr in vrs {
+            let f = flags.get(vr as usize).copied().unwrap_or(0);
+            all &= f;
+            any |= f;
+        }
+        (all & Layout::type_flag(ty) != 0).then_some(Survey {
+            state_only: all & FLAG_STATE_OUTPUT != 0,
+            on_request: any & FLAG_ON_REQUEST != 0,
+        })
     }
 
     /// The first slot index when `vrs` are `vrs[0], vrs[0] + 1, ...` and
@@ -274,6 +330,49 @@ mod tests {
             });
         }
         t
+    }
+
+    /// The survey against the slots it summarises: known and of the type
+    /// asked, all state outputs, any on request; an unknown vr or one of
+    /// another type anywhere in the list gives `None`.
+    #[test]
+    fn the_survey_summarises_the_slots() {
+        let mut t = VariableTable::new();
+        t.add(Var::real("in", Input, Continuous).start(0.0)); // 0
+        t.add(Var::real("state", Output, Continuous).depends_on([])); // 1
+        t.add(Var::real("feedthrough", Output, Continuous).depends_on([0])); // 2
+        t.add(
+            Var::real("asked", Output, Continuous)
+                .depends_on([])
+                .on_request(),
+        ); // 3
+        t.add(Var::integer("count", Output, Discrete).depends_on([])); // 4
+        let v = Values::from_table(&t);
+        let survey = |vrs: &[u32], ty| v.survey(vrs, ty);
+        let s = |state_only, on_request| {
+            Some(Survey {
+                state_only,
+                on_request,
+            })
+        };
+        assert_eq!(survey(&[1], VarType::Real), s(true, false));
+        assert_eq!(survey(&[1, 3], VarType::Real), s(true, true));
+        assert_eq!(survey(&[3, 1, 2], VarType::Real), s(false, true));
+        assert_eq!(survey(&[0, 1], VarType::Real), s(false, false));
+        assert_eq!(survey(&[4], VarType::Integer), s(true, false));
+        assert_eq!(
+            survey(&[1, 4], VarType::Real),
+            None,
+            "an Integer among Reals"
+        );
+        assert_eq!(survey(&[4], VarType::Real), None, "wrong type");
+        assert_eq!(survey(&[4], VarType::Boolean), None, "wrong type");
+        assert_eq!(survey(&[1, 5], VarType::Real), None, "unknown");
+        assert_eq!(survey(&[u32::MAX], VarType::Real), None, "unknown");
+        for (vr, slot) in v.layout.slots.iter().enumerate() {
+            let expected = s(slot.state_output, slot.on_request);
+            assert_eq!(survey(&[vr as u32], slot.ty), expected, "vr {vr}");
+        }
     }
 
     /// `run` against its definition: the slots from `vr` to the end of the

@@ -433,6 +433,22 @@ fn nan_output_is_refused() {
     f.log.clear();
     assert_eq!(f.get_real(&[r.y, r.z]), (fmi2Error, vec![-12345.0; 2]));
     assert!(f.logged("fmi2GetReal: variable 'y' (vr 5) is NaN, not a finite number"));
+    // A list longer than the layer's gather buffer (64) takes another path:
+    // the same answers, the NaN last.
+    let mut long = [r.z, r.u].repeat(40);
+    assert_eq!(
+        f.get_real(&long).0,
+        fmi2OK,
+        "80 finite values, none consecutive"
+    );
+    assert_eq!(f.get_real(&long).1, [0.0, f.real(r.u)].repeat(40));
+    long.push(r.y);
+    f.log.clear();
+    assert_eq!(f.get_real(&long), (fmi2Error, vec![-12345.0; 81]));
+    assert!(f.logged("fmi2GetReal: variable 'y' (vr 5) is NaN, not a finite number"));
+    long.truncate(40);
+    long.push(r.y);
+    assert_eq!(f.get_real(&long), (fmi2Error, vec![-12345.0; 41]));
     // A bad value reference is what a get with both problems reports.
     assert_eq!(f.get_real(&[r.y, 999]).0, fmi2Error);
     assert!(f.logged("fmi2GetReal: unknown value reference 999"));
