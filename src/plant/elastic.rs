@@ -4,6 +4,7 @@
 
 use nalgebra::Vector6;
 
+use super::memo::Kinematics;
 use super::{Plant, PlantConfig, PlantError, WinchStateVector};
 use crate::dynamics::{
     elastic_dynamics, ElasticDynamics, ForwardModel, Inputs, PlatformState, WinchState,
@@ -73,11 +74,15 @@ impl Plant {
             factors: self.factors(),
             platform: self.platform_at(self.time),
         };
-        let cables = CableState::from_prepared(self.geometry(), &self.pose());
-        let velocity = self.velocity();
+        // The cables of the kinematic outputs (the same J and J x_dot).
+        let Kinematics { cables, outputs } = self.kinematics();
         Ok(elastic_dynamics(
             &model,
-            &PlatformState::new(&cables, &velocity),
+            &PlatformState {
+                cables,
+                velocity: &outputs.velocity,
+                cable_speeds: outputs.cable_speeds,
+            },
             &winch_state(&self.winch_state),
             &Inputs {
                 torque,

@@ -226,8 +226,9 @@ impl Plant {
         self.geometry_memo.geometry(&self.config.robot)
     }
 
-    /// The kinematics of the current state, computed on first use.
-    fn kinematics(&self) -> &Kinematics {
+    /// The kinematics of the current state, computed on first use (the
+    /// cables and their speeds every model's derivative there starts from).
+    pub(super) fn kinematics(&self) -> &Kinematics {
         self.kinematics_memo.get_or_init(|| {
             let robot = &self.config.robot;
             let pose = self.pose();

@@ -166,8 +166,8 @@ impl Plant {
 
     /// Sets \[x; x_dot; q; q_dot\] from the elastic and sagging models' state.
     fn set_joined(&mut self, y: &CableModelState) {
-        self.set_state(y.fixed_rows::<12>(0).into_owned());
-        self.winch_state = y.fixed_rows::<16>(12).into_owned();
+        self.set_state(rows(y, 0));
+        self.winch_state = rows(y, 12);
     }
 }
 
@@ -207,13 +207,19 @@ trait CableStep<const N: usize> {
     fn first_stage(&mut self, evaluated: &Evaluated) -> SVector<f64, N>;
 }
 
+/// Rows `offset .. offset + R` of `y`, copied (`into_owned` of a view goes
+/// through nalgebra's iterator allocation, element by element, not inlined).
+#[inline(always)]
+fn rows<const R: usize, const N: usize>(y: &SVector<f64, N>, offset: usize) -> SVector<f64, R> {
+    let mut rows = [0.0; R];
+    rows.copy_from_slice(&y.as_slice()[offset..offset + R]);
+    SVector::from(rows)
+}
+
 /// The pose and rates of the state \[x; x_dot; ...\].
 #[inline(always)]
 fn pose_velocity<const N: usize>(y: &SVector<f64, N>) -> (Vector6<f64>, Vector6<f64>) {
-    (
-        y.fixed_rows::<6>(0).into_owned(),
-        y.fixed_rows::<6>(6).into_owned(),
-    )
+    (rows(y, 0), rows(y, 6))
 }
 
 /// Refuses the pose whose cables are `cables` near the Euler-angle
@@ -296,7 +302,7 @@ impl CableStep<28> for ElasticCables {
         let (pose, velocity) = pose_velocity(y);
         let cables = CableState::from_prepared(geometry, &pose);
         check_orientation(&cables, &pose)?;
-        let winches = winch_state(&y.fixed_rows::<16>(12).into_owned());
+        let winches = winch_state(&rows(y, 12));
         let d = elastic_dynamics(
             model,
             &PlatformState::new(&cables, &velocity),
@@ -337,7 +343,7 @@ impl CableStep<28> for SaggingCables {
         let (pose, velocity) = pose_velocity(y);
         let cables = CableState::from_prepared(geometry, &pose);
         check_orientation(&cables, &pose)?;
-        let winches = winch_state(&y.fixed_rows::<16>(12).into_owned());
+        let winches = winch_state(&rows(y, 12));
         let d = sagging_dynamics(
             model,
             geometry,
