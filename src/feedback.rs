@@ -30,7 +30,7 @@ use serde::{Deserialize, Serialize};
 use crate::kinematics::{CableState, PreparedGeometry};
 use crate::preset::{CableVector, InertialParameters, RobotParameters, PLATFORM_PARAMETERS};
 use crate::robot::{
-    forward_kinematics, holding_torques, pose_rate, ForwardKinematicsError, InvalidParameter,
+    forward_kinematics_into, holding_torques, pose_rate, ForwardKinematicsError, InvalidParameter,
 };
 
 /// Where the pose and rate the control law uses come from (the controller
@@ -222,33 +222,33 @@ impl EncoderFeedback {
         angle: &CableVector,
         speed: &CableVector,
     ) -> Result<Estimate, ForwardKinematicsError> {
-        self.estimate_with_cables(geometry, angle, speed)
-            .map(|(estimate, _)| estimate)
+        self.estimate_into(geometry, angle, speed, &mut CableState::default())
     }
 
-    /// [`EncoderFeedback::estimate`] and the cables at the pose found (for
-    /// the law, which would otherwise compute them again).
-    pub fn estimate_with_cables(
+    /// [`EncoderFeedback::estimate`] with the cables at the pose found
+    /// written into `cables` (for the law, which would otherwise compute
+    /// them again; a caller at every step keeps them, and no cable state is
+    /// moved).
+    pub fn estimate_into(
         &self,
         geometry: &PreparedGeometry,
         angle: &CableVector,
         speed: &CableVector,
-    ) -> Result<(Estimate, CableState), ForwardKinematicsError> {
+        cables: &mut CableState,
+    ) -> Result<Estimate, ForwardKinematicsError> {
         let (lengths, speeds) = self.cable_lengths(angle, speed);
-        let solution = forward_kinematics(geometry, &lengths, &self.warm_start)?;
-        let velocity = pose_rate(&solution.cables, &speeds).ok_or(
-            ForwardKinematicsError::OutsideWorkspace {
+        let fit = forward_kinematics_into(geometry, &lengths, &self.warm_start, cables)?;
+        let velocity =
+            pose_rate(cables, &speeds).ok_or(ForwardKinematicsError::OutsideWorkspace {
                 coordinate: 4,
-                value: solution.pose[4],
-            },
-        )?;
-        let estimate = Estimate {
-            pose: solution.pose,
+                value: fit.pose[4],
+            })?;
+        Ok(Estimate {
+            pose: fit.pose,
             velocity,
-            residual: solution.residual,
-            iterations: solution.iterations,
-        };
-        Ok((estimate, solution.cables))
+            residual: fit.residual,
+            iterations: fit.iterations,
+        })
     }
 
     /// Whether the cable lengths are corrected for the stretch.

@@ -14,7 +14,7 @@ use crate::preset::{CableVector, Geometry, CABLES};
 /// Sines and cosines of the Euler angles \[phi theta psi\], computed once per
 /// pose: every matrix below is built from them (instead of ten `sin_cos`/`cos`
 /// calls per plant right-hand side).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct EulerTrig {
     /// sin(phi).
     pub sf: f64,
@@ -145,7 +145,7 @@ pub fn split(v: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
 /// coordinate j of cable i. Loops over the cables then read contiguous
 /// memory and vectorise (four cables per AVX2 instruction), where an array
 /// of `Vector3` interleaves the coordinates and stays scalar.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct CableVectors {
     /// x, y and z of the eight cables.
     pub coords: [[f64; CABLES]; 3],
@@ -193,12 +193,20 @@ impl From<&Geometry> for PreparedGeometry {
 
 /// One value per cable from `f(i)`.
 #[inline(always)]
-fn per_cable(f: impl FnMut(usize) -> f64) -> [f64; CABLES] {
-    std::array::from_fn(f)
+fn per_cable(mut f: impl FnMut(usize) -> f64) -> [f64; CABLES] {
+    // A plain loop, not `array::from_fn`: inlined wherever this is (from_fn
+    // was left out of line in the cable state's computation).
+    let mut values = [0.0; CABLES];
+    for (i, v) in values.iter_mut().enumerate() {
+        *v = f(i);
+    }
+    values
 }
 
-/// Everything the cables look like at one pose.
-#[derive(Clone, Debug)]
+/// Everything the cables look like at one pose. The default is all zeros,
+/// the cables of no pose: a buffer for a routine that writes a state in
+/// place (`robot::forward_kinematics_into`).
+#[derive(Clone, Debug, Default)]
 pub struct CableState {
     /// Sines and cosines of the Euler angles.
     pub trig: EulerTrig,
@@ -241,15 +249,27 @@ impl CableState {
 
     /// [`CableState::new`] with the geometry already prepared.
     pub fn from_prepared(geometry: &PreparedGeometry, pose: &Vector6<f64>) -> Self {
+        Self::compute(geometry, pose)
+    }
+
+    /// Makes `self` [`CableState::from_prepared`]`(geometry, pose)`, written
+    /// in place (an assignment of the returned state copies its ~900 bytes).
+    pub fn prepare_into(&mut self, geometry: &PreparedGeometry, pose: &Vector6<f64>) {
+        *self = Self::compute(geometry, pose);
+    }
+
+    /// The body of [`CableState::from_prepared`], inlined into both callers.
+    #[inline(always)]
+    fn compute(geometry: &PreparedGeometry, pose: &Vector6<f64>) -> Self {
         let position = [pose[0], pose[1], pose[2]];
         let trig = EulerTrig::new(&Vector3::new(pose[3], pose[4], pose[5]));
         let rotation = trig.rotation();
         let r = &rotation;
         let [bx, by, bz] = &geometry.platform.coords;
+        let row =
+            |j: usize| per_cable(|i| r[(j, 0)] * bx[i] + r[(j, 1)] * by[i] + r[(j, 2)] * bz[i]);
         let lever_arms = CableVectors {
-            coords: std::array::from_fn(|j| {
-                per_cable(|i| r[(j, 0)] * bx[i] + r[(j, 1)] * by[i] + r[(j, 2)] * bz[i])
-            }),
+            coords: [row(0), row(1), row(2)],
         };
         let [lx, ly, lz] = &lever_arms.coords;
         // eq. (6): from the exit point A_i to the platform point B_i, (p + R b_i) - A_i.

@@ -96,6 +96,19 @@ pub struct ForwardSolution {
     pub iterations: u32,
 }
 
+/// The pose that fits the lengths, and how well, from
+/// [`forward_kinematics_into`] (which writes its cables where the caller
+/// keeps them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForwardFit {
+    /// x \[m, rad\].
+    pub pose: Vector6<f64>,
+    /// As [`ForwardSolution::residual`] \[m\].
+    pub residual: f64,
+    /// Iterations taken (accepted and rejected steps).
+    pub iterations: u32,
+}
+
 /// Residuals l(x) - l and their sum of squares.
 fn residuals(cables: &CableState, lengths: &CableVector) -> (CableVector, f64) {
     let r = cables.lengths - lengths;
@@ -104,18 +117,30 @@ fn residuals(cables: &CableState, lengths: &CableVector) -> (CableVector, f64) {
 
 /// The lower triangle of J^T J (the upper is left zero: `solve_spd` reads
 /// the lower one), written out: nalgebra's `tr_mul` fills all 36 entries.
+/// Accumulated cable by cable as the sum of the rows' outer products, each
+/// entry summed over the cables in order (the terms and order of the dot
+/// product of two columns), so that the six entries of a column are
+/// updated together (vectorised) instead of one dot product at a time.
+#[allow(clippy::needless_range_loop)]
 fn normal_lower(j: &SMatrix<f64, CABLES, 6>) -> Matrix6<f64> {
-    let mut n = Matrix6::zeros();
-    for c in 0..6 {
-        for r in c..6 {
-            let mut v = 0.0;
-            for i in 0..CABLES {
-                v += j[(i, r)] * j[(i, c)];
+    // sums[c][r] = sum over the cables i of J_ir J_ic.
+    let mut sums = [[0.0f64; 6]; 6];
+    for i in 0..CABLES {
+        let row = [
+            j[(i, 0)],
+            j[(i, 1)],
+            j[(i, 2)],
+            j[(i, 3)],
+            j[(i, 4)],
+            j[(i, 5)],
+        ];
+        for c in 0..6 {
+            for r in 0..6 {
+                sums[c][r] += row[r] * row[c];
             }
-            n[(r, c)] = v;
         }
     }
-    n
+    Matrix6::from_fn(|r, c| if r >= c { sums[c][r] } else { 0.0 })
 }
 
 /// A pose the cable model can be evaluated at: finite and away from the
@@ -125,7 +150,29 @@ fn admissible(pose: &Vector6<f64>) -> bool {
 }
 
 /// The pose whose cable lengths are `lengths` \[m\] (least squares), by
-/// Levenberg-Marquardt from `start` \[m, rad\].
+/// Levenberg-Marquardt from `start` \[m, rad\]: [`forward_kinematics_into`]
+/// with the cables returned in the solution.
+pub fn forward_kinematics(
+    geometry: &PreparedGeometry,
+    lengths: &CableVector,
+    start: &Vector6<f64>,
+) -> Result<ForwardSolution, ForwardKinematicsError> {
+    let mut cables = CableState::default();
+    let fit = forward_kinematics_into(geometry, lengths, start, &mut cables)?;
+    Ok(ForwardSolution {
+        pose: fit.pose,
+        cables,
+        residual: fit.residual,
+        iterations: fit.iterations,
+    })
+}
+
+/// The pose whose cable lengths are `lengths` \[m\] (least squares), by
+/// Levenberg-Marquardt from `start` \[m, rad\], with the cables at that pose
+/// written into `cables` (whatever it held; on an error it holds the cables
+/// of some pose tried). A caller at every step keeps `cables` and moves no
+/// cable state: the solver's trial states alternate between it and one of
+/// its own.
 ///
 /// Each iteration solves (J^T J + mu diag(J^T J)) dx = -J^T r for the
 /// residuals r = l(x) - l; a step that lowers |r|^2 is taken and mu divided
@@ -135,11 +182,12 @@ fn admissible(pose: &Vector6<f64>) -> bool {
 /// coordinate, and then checks the pose: inside
 /// the frame (as [`crate::robot::outside_workspace`]) and the residual below
 /// [`RESIDUAL_LIMIT`].
-pub fn forward_kinematics(
+pub fn forward_kinematics_into(
     geometry: &PreparedGeometry,
     lengths: &CableVector,
     start: &Vector6<f64>,
-) -> Result<ForwardSolution, ForwardKinematicsError> {
+    cables: &mut CableState,
+) -> Result<ForwardFit, ForwardKinematicsError> {
     if let Some(cable) = (0..CABLES).find(|&i| !(lengths[i].is_finite() && lengths[i] > 0.0)) {
         return Err(ForwardKinematicsError::InvalidLength {
             cable,
@@ -150,14 +198,20 @@ pub fn forward_kinematics(
         return Err(outside(start));
     }
     let mut pose = *start;
-    let mut cables = CableState::from_prepared(geometry, &pose);
-    let (mut r, mut cost) = residuals(&cables, lengths);
+    cables.prepare_into(geometry, &pose);
+    // The current and the trial cables: `cables` and `spare`, by turns (an
+    // accepted trial swaps the references, not the ~900-byte states).
+    let mut spare = CableState::default();
+    let (mut current, mut trial) = (cables, &mut spare);
+    let mut current_is_spare = false;
+    let (mut r, mut cost) = residuals(current, lengths);
     let mut damping = 0.0;
     let mut step = f64::INFINITY;
     // The last step taken, for the contraction rate.
     let mut taken = f64::INFINITY;
+    let mut found = None;
     for iteration in 1..=MAX_ITERATIONS {
-        let j = &cables.jacobian;
+        let j = &current.jacobian;
         let normal = normal_lower(j);
         let gradient = j.tr_mul(&r);
         let mut system = normal;
@@ -186,20 +240,21 @@ pub fn forward_kinematics(
         if step < NEGLIGIBLE_STEP {
             // Converged, and the step would change the lengths by about
             // their round-off: the pose and its cables are kept as they are.
-            return check(geometry, pose, cables, &r, iteration);
+            found = Some(iteration);
+            break;
         }
-        let trial = pose + dx;
+        let trial_pose = pose + dx;
         // Admissible as `admissible` says, |cos theta| from the trial's
-        // cables (one cos less). Plain branches, not a chain of Options:
-        // each would move the ~900-byte cable state once more.
+        // cables (one cos less).
         let mut accepted = false;
-        if trial.iter().all(|v| v.is_finite()) {
-            let trial_cables = CableState::from_prepared(geometry, &trial);
-            if trial_cables.trig.ct.abs() >= MIN_ORIENTATION_MARGIN {
-                let (trial_r, trial_cost) = residuals(&trial_cables, lengths);
+        if trial_pose.iter().all(|v| v.is_finite()) {
+            trial.prepare_into(geometry, &trial_pose);
+            if trial.trig.ct.abs() >= MIN_ORIENTATION_MARGIN {
+                let (trial_r, trial_cost) = residuals(trial, lengths);
                 if trial_cost <= cost {
-                    pose = trial;
-                    cables = trial_cables;
+                    pose = trial_pose;
+                    std::mem::swap(&mut current, &mut trial);
+                    current_is_spare = !current_is_spare;
                     r = trial_r;
                     cost = trial_cost;
                     // Only an undamped step measures the contraction.
@@ -222,13 +277,22 @@ pub fn forward_kinematics(
             continue;
         }
         if converged {
-            return check(geometry, pose, cables, &r, iteration);
+            found = Some(iteration);
+            break;
         }
     }
-    Err(ForwardKinematicsError::NoConvergence {
-        step,
-        residual: r.amax(),
-    })
+    if current_is_spare {
+        // `trial` is the caller's buffer now: the cables found go there.
+        trial.clone_from(current);
+        current = trial;
+    }
+    match found {
+        Some(iterations) => check(geometry, pose, current, &r, iterations),
+        None => Err(ForwardKinematicsError::NoConvergence {
+            step,
+            residual: r.amax(),
+        }),
+    }
 }
 
 /// The workspace error of a pose the model cannot be evaluated at.
@@ -244,10 +308,10 @@ fn outside(pose: &Vector6<f64>) -> ForwardKinematicsError {
 fn check(
     geometry: &PreparedGeometry,
     pose: Vector6<f64>,
-    cables: CableState,
+    cables: &CableState,
     r: &CableVector,
     iterations: u32,
-) -> Result<ForwardSolution, ForwardKinematicsError> {
+) -> Result<ForwardFit, ForwardKinematicsError> {
     let position = pose.fixed_rows::<3>(0).into_owned();
     if let Some(coordinate) = geometry
         .frame
@@ -263,9 +327,8 @@ fn check(
     if residual.is_nan() || residual > RESIDUAL_LIMIT {
         return Err(ForwardKinematicsError::Inconsistent { residual, cable });
     }
-    Ok(ForwardSolution {
+    Ok(ForwardFit {
         pose,
-        cables,
         residual,
         iterations,
     })

@@ -12,7 +12,8 @@ mod statics;
 mod workspace;
 
 pub use forward_kinematics::{
-    forward_kinematics, pose_rate, ForwardKinematicsError, ForwardSolution,
+    forward_kinematics, forward_kinematics_into, pose_rate, ForwardFit, ForwardKinematicsError,
+    ForwardSolution,
 };
 pub use parameters::{validate_inertial, validate_shared_parameters, InvalidParameter};
 pub use statics::holding_torques;

@@ -11,7 +11,7 @@ use std::sync::OnceLock;
 
 use cogiro::control::{AdaptiveNtsm, ControlOutput, ControllerConfig};
 use cogiro::feedback::{EncoderFeedback, Estimate};
-use cogiro::kinematics::orientation_margin;
+use cogiro::kinematics::{orientation_margin, CableState};
 use cogiro::preset::{cogiro_trajectory, controller_config, CableVector, CABLES, PARAMETERS};
 use cogiro::robot::{ForwardKinematicsError, MIN_ORIENTATION_MARGIN};
 use cogiro::tension::TensionStatus;
@@ -588,6 +588,11 @@ pub struct ControllerFmu {
     /// ~700 bytes); valid only as `last` says.
     #[serde(skip)]
     last_output: ControlOutput,
+    /// With encoder feedback, the cables at the pose of the update in
+    /// `last_output`, written there by the forward kinematics (not moved:
+    /// a cable state is ~900 bytes).
+    #[serde(skip)]
+    cables: CableState,
     /// Whether the calculated parameters (fixed once the model is built)
     /// are in the values already: they are written by the first output
     /// calculation, not at every step. Not serialized: a restored state
@@ -705,17 +710,15 @@ fn update_into(
     time: f64,
     out: &mut ControlOutput,
     feedback: &mut FeedbackOutputs,
+    cables: &mut CableState,
 ) -> Result<(), Refusal> {
-    let (estimate, cables) = match encoders {
-        None => (
-            Estimate {
-                pose: inputs.pose,
-                velocity: inputs.velocity,
-                residual: 0.0,
-                iterations: 0,
-            },
-            None,
-        ),
+    let estimate = match encoders {
+        None => Estimate {
+            pose: inputs.pose,
+            velocity: inputs.velocity,
+            residual: 0.0,
+            iterations: 0,
+        },
         Some(encoders) => {
             let q = &inputs.winch_angle;
             let q_dot = &inputs.winch_speed;
@@ -725,16 +728,15 @@ fn update_into(
                     "winch_angle or winch_speed input is not finite".to_owned(),
                 ));
             }
-            let (estimate, cables) = encoders
-                .estimate_with_cables(controller.geometry(), q, q_dot)
+            encoders
+                .estimate_into(controller.geometry(), q, q_dot, cables)
                 .map_err(|e| {
                     feedback.status = forward_kinematics_code(&e);
                     Refusal::Implausible(format!(
                         "t = {time}: no pose from the winch angles {:?}: {e}",
                         q.as_slice()
                     ))
-                })?;
-            (estimate, Some(cables))
+                })?
         }
     };
     *feedback = FeedbackOutputs {
@@ -760,9 +762,9 @@ fn update_into(
             pose[4]
         )));
     }
-    let computed = match &cables {
+    let computed = match encoders {
         // The forward kinematics' cables are those of the pose it found.
-        Some(cables) => {
+        Some(_) => {
             controller.compute_in_workspace_with_cables_into(time, pose, velocity, cables, out)
         }
         None => controller.compute_in_workspace_into(time, pose, velocity, out),
@@ -816,6 +818,7 @@ impl CoSimModel for ControllerFmu {
             last: None,
             feedback: no_feedback(),
             last_output: ControlOutput::default(),
+            cables: CableState::default(),
             calculated_parameters_written: false,
         })
     }
@@ -839,6 +842,7 @@ impl CoSimModel for ControllerFmu {
             self.time,
             &mut self.last_output,
             &mut self.feedback,
+            &mut self.cables,
         ) {
             Ok(()) => self.last = Some((self.time, inputs.bits())),
             Err(Refusal::Implausible(m) | Refusal::Singular(m)) => {
@@ -881,6 +885,7 @@ impl CoSimModel for ControllerFmu {
                 t,
                 &mut self.last_output,
                 &mut self.feedback,
+                &mut self.cables,
             ) {
                 Ok(()) => {}
                 Err(Refusal::Implausible(m)) => return Ok(StepOutcome::Discard(m)),
