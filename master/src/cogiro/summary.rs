@@ -267,20 +267,18 @@ impl Point {
 
     /// Non-finite values among the point's inputs (time included).
     fn non_finite(&self) -> usize {
-        std::iter::once(self.time)
-            .chain(self.tracking_error)
-            .chain(self.tension)
-            .chain([self.tension_status, self.slack_cables])
-            .chain(self.pose)
-            .chain(self.pose_desired)
-            .chain(self.pose_feedback.into_iter().flatten())
-            .chain(
-                self.torque_and_speed
-                    .into_iter()
-                    .flat_map(|(g, q)| g.into_iter().chain(q)),
-            )
-            .filter(|v| !v.is_finite())
-            .count()
+        let count = |values: &[f64]| values.iter().filter(|v| !v.is_finite()).count();
+        let optional = self.pose_feedback.as_ref().map_or(0, |fb| count(fb))
+            + self
+                .torque_and_speed
+                .as_ref()
+                .map_or(0, |(g, q)| count(g) + count(q));
+        count(&[self.time, self.tension_status, self.slack_cables])
+            + count(&self.tracking_error)
+            + count(&self.tension)
+            + count(&self.pose)
+            + count(&self.pose_desired)
+            + optional
     }
 
     /// |e_p|: Euclidean norm of the true position error x - x_d \[m\].
