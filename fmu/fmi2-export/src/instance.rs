@@ -642,6 +642,13 @@ impl<M: CoSimModel> Instance<M> {
     /// refusal.
     fn check_set<K: Kind>(&self, vrs: &[u32], vals: &[K::Fmi]) -> Res<bool> {
         let (call, ty, state) = (K::SET, K::TY, self.core.state);
+        // The usual call: every check passes, in two straight passes.
+        if let Some(tunable) = self.core.values.survey_set(vrs, ty, state) {
+            if vals.iter().fold(true, |ok, &x| ok & K::settable(x)) {
+                return Ok(tunable);
+            }
+        }
+        // Some check fails: the first refusal, in the order of `vrs`.
         let mut tunable = false;
         for (&vr, &x) in vrs.iter().zip(vals) {
             let slot = match self.core.values.slot(vr) {
@@ -706,6 +713,7 @@ impl<M: CoSimModel> Instance<M> {
                 }
             }
         }
+        self.core.values.generation = self.core.values.generation.wrapping_add(1);
         self.core.dirty = true;
         // Inputs do not change the outputs without direct feedthrough;
         // parameters (and anything before the model exists) may.

@@ -48,14 +48,18 @@ pub(crate) struct Survey {
 #[derive(Debug, Default, PartialEq, Eq)]
 pub(crate) struct Layout {
     pub slots: Vec<Slot>,
-    /// vr -> what [`Values::survey`] asks of its slot, packed in one byte
-    /// ([`Layout::flags_of`]): one load per value reference.
-    pub flags: Vec<u8>,
+    /// vr -> what [`Values::survey`] and [`Values::survey_set`] ask of its
+    /// slot, packed in one word ([`Layout::flags_of`]): one load per value
+    /// reference.
+    pub flags: Vec<u32>,
 }
 
-/// [`Layout::flags`]: the type as one bit of three, then the two facts.
-const FLAG_STATE_OUTPUT: u8 = 1 << 3;
-const FLAG_ON_REQUEST: u8 = 1 << 4;
+/// [`Layout::flags`]: the type as one bit of three, three facts, and from
+/// bit 16 the states it may be set in ([`Slot::settable_in`]).
+const FLAG_STATE_OUTPUT: u32 = 1 << 3;
+const FLAG_ON_REQUEST: u32 = 1 << 4;
+const FLAG_PARAMETER: u32 = 1 << 5;
+const SETTABLE_SHIFT: u32 = 16;
 
 impl Layout {
     pub(crate) fn of(table: &VariableTable) -> Layout {
@@ -97,7 +101,7 @@ impl Layout {
     }
 
     /// The type bit of `ty` in [`Layout::flags`].
-    fn type_flag(ty: VarType) -> u8 {
+    fn type_flag(ty: VarType) -> u32 {
         match ty {
             VarType::Real => 1,
             VarType::Integer => 1 << 1,
@@ -105,8 +109,11 @@ impl Layout {
         }
     }
 
-    fn flags_of(slot: &Slot) -> u8 {
-        let mut f = Self::type_flag(slot.ty);
+    fn flags_of(slot: &Slot) -> u32 {
+        let mut f = Self::type_flag(slot.ty) | u32::from(slot.settable_in) << SETTABLE_SHIFT;
+        if slot.parameter {
+            f |= FLAG_PARAMETER;
+        }
         if slot.state_output {
             f |= FLAG_STATE_OUTPUT;
         }
@@ -124,16 +131,37 @@ impl Layout {
 /// references the model itself declared; using a value reference of the
 /// wrong type or outside the table is a programming error of the model and
 /// panics (the FFI layer turns that panic into `fmi2Error`).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct Values {
     pub(crate) reals: Vec<f64>,
     pub(crate) integers: Vec<i32>,
     pub(crate) booleans: Vec<bool>,
     #[serde(skip)]
     pub(crate) layout: Arc<Layout>,
+    /// [`Values::generation`]: not a value, so not serialized nor compared.
+    #[serde(skip)]
+    pub(crate) generation: u64,
+}
+
+/// The values and their layout; the generation is how they got there.
+impl PartialEq for Values {
+    fn eq(&self, other: &Self) -> bool {
+        self.reals == other.reals
+            && self.integers == other.integers
+            && self.booleans == other.booleans
+            && self.layout == other.layout
+    }
 }
 
 impl Values {
+    /// A number that changes whenever the importer writes values
+    /// (`fmi2Set*`): a model that kept something computed from its inputs
+    /// at one generation knows them unchanged while the generation is the
+    /// same (a restored state starts a new count; its model keeps nothing).
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
     /// A store holding the table's start values (0 / false where there is none).
     pub fn from_table(table: &VariableTable) -> Values {
         let layout = Layout::of(table);
@@ -142,6 +170,7 @@ impl Values {
             integers: Vec::new(),
             booleans: Vec::new(),
             layout: Arc::new(Layout::default()),
+            generation: 0,
         };
         for var in table.variables() {
             match (var.ty, var.start) {
@@ -177,7 +206,7 @@ impl Values {
         let flags = &self.layout.flags;
         // The AND of every vr's flags (its type bit survives when all have
         // it), and their OR; an unknown vr clears the AND.
-        let (mut all, mut any) = (u8::MAX, 0);
+        let (mut all, mut any) = (u32::MAX, 0);
         for &vr in vrs {
             let f = flags.get(vr as usize).copied().unwrap_or(0);
             all &= f;
@@ -187,6 +216,22 @@ impl Values {
             state_only: all & FLAG_STATE_OUTPUT != 0,
             on_request: any & FLAG_ON_REQUEST != 0,
         })
+    }
+
+    /// For a set of `vrs` as `ty` in `state`, in one pass without early
+    /// exit: `Some(tunable)` (whether a parameter is among them) when every
+    /// vr is known, of this type and settable in `state`; `None` otherwise.
+    #[inline]
+    pub(crate) fn survey_set(&self, vrs: &[u32], ty: VarType, state: ModelState) -> Option<bool> {
+        let flags = &self.layout.flags;
+        let (mut all, mut any) = (u32::MAX, 0);
+        for &vr in vrs {
+            let f = flags.get(vr as usize).copied().unwrap_or(0);
+            all &= f;
+            any |= f;
+        }
+        let needed = Layout::type_flag(ty) | u32::from(state.bit()) << SETTABLE_SHIFT;
+        (all & needed == needed).then_some(any & FLAG_PARAMETER != 0)
     }
 
     /// The first slot index when `vrs` are `vrs[0], vrs[0] + 1, ...` and
@@ -373,6 +418,55 @@ mod tests {
             let expected = s(slot.state_output, slot.on_request);
             assert_eq!(survey(&[vr as u32], slot.ty), expected, "vr {vr}");
         }
+    }
+
+    /// The set survey against the slots: `Some(any parameter)` exactly when
+    /// every vr is known, of the type and settable in the state.
+    #[test]
+    fn the_set_survey_is_the_slots_checks() {
+        let mut t = VariableTable::new();
+        t.add(Var::real("in", Input, Continuous).start(0.0)); // 0
+        t.add(Var::real("gain", Parameter, Tunable).start(1.0)); // 1
+        t.add(Var::real("fixed", Parameter, Fixed).start(1.0)); // 2
+        t.add(Var::real("out", Output, Continuous).depends_on([])); // 3
+        t.add(Var::integer("mode", Parameter, Tunable).start(1)); // 4
+        let v = Values::from_table(&t);
+        let slots = &v.layout.slots;
+        let lists: [&[u32]; 7] = [&[0], &[1], &[0, 1], &[0, 2], &[2], &[3], &[0, 4]];
+        for state in ModelState::ALL {
+            for vrs in lists {
+                for ty in [VarType::Real, VarType::Integer] {
+                    let ok = vrs.iter().all(|&vr| {
+                        let slot = &slots[vr as usize];
+                        slot.ty == ty && slot.settable(state)
+                    });
+                    let tunable = vrs.iter().any(|&vr| slots[vr as usize].parameter);
+                    assert_eq!(
+                        v.survey_set(vrs, ty, state),
+                        ok.then_some(tunable),
+                        "{vrs:?} as {ty:?} in {state:?}"
+                    );
+                }
+            }
+            assert_eq!(v.survey_set(&[0, 9], VarType::Real, state), None, "unknown");
+        }
+        // The cases that matter, spelled out.
+        assert_eq!(
+            v.survey_set(&[0], VarType::Real, ModelState::StepComplete),
+            Some(false)
+        );
+        assert_eq!(
+            v.survey_set(&[0, 1], VarType::Real, ModelState::StepComplete),
+            Some(true)
+        );
+        assert_eq!(
+            v.survey_set(&[0, 2], VarType::Real, ModelState::StepComplete),
+            None
+        );
+        assert_eq!(
+            v.survey_set(&[3], VarType::Real, ModelState::Instantiated),
+            None
+        );
     }
 
     /// `run` against its definition: the slots from `vr` to the end of the
