@@ -574,12 +574,13 @@ pub struct ControllerFmu {
     encoders: Option<EncoderFeedback>,
     time: f64,
     saturation_reported: bool,
-    /// The time and the inputs (bit patterns) of the control update in
-    /// `last_output`, reused by the step that follows the get; `None` when
-    /// `last_output` holds no valid update. Derived data, so not part of the
-    /// serialized state (it is recomputed identically).
+    /// The time and the values' generation ([`Values::generation`]: the
+    /// inputs as they were) of the control update in `last_output`, reused
+    /// by the step that follows the get; `None` when `last_output` holds no
+    /// valid update. Derived data, so not part of the serialized state (it
+    /// is recomputed identically).
     #[serde(skip)]
-    last: Option<(f64, [u64; INPUTS])>,
+    last: Option<(f64, u64)>,
     /// The pose and rate of the update in `last_output`, and how the
     /// forward kinematics went (derived with it, not serialized).
     #[serde(skip, default = "no_feedback")]
@@ -626,9 +627,6 @@ fn no_feedback() -> FeedbackOutputs {
     }
 }
 
-/// Number of Real inputs.
-const INPUTS: usize = 12 + 2 * CABLES;
-
 /// The measurements (the inputs), read once per output calculation or step:
 /// the pose x and pose rate x_dot, and the winch angles and speeds.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -643,27 +641,10 @@ pub struct Measurement {
     pub winch_speed: CableVector,
 }
 
-impl Measurement {
-    /// The inputs' bit patterns, to recognise exactly the same inputs.
-    fn bits(&self) -> [u64; INPUTS] {
-        let parts = [
-            self.pose.as_slice(),
-            self.velocity.as_slice(),
-            self.winch_angle.as_slice(),
-            self.winch_speed.as_slice(),
-        ];
-        let mut bits = [0; INPUTS];
-        for (b, v) in bits.iter_mut().zip(parts.into_iter().flatten()) {
-            *b = v.to_bits();
-        }
-        bits
-    }
-}
-
-/// Whether the cached update of key `last` was computed at `t` from exactly
-/// these inputs.
-fn cached(last: &Option<(f64, [u64; INPUTS])>, inputs: &Measurement, t: f64) -> bool {
-    matches!(last, Some((time, bits)) if time.to_bits() == t.to_bits() && *bits == inputs.bits())
+/// Whether the cached update of key `last` was computed at `t` from the
+/// values as they are (no importer's write since).
+fn cached(last: &Option<(f64, u64)>, values: &Values, t: f64) -> bool {
+    matches!(last, Some((time, generation)) if time.to_bits() == t.to_bits() && *generation == values.generation())
 }
 
 fn status_code(status: TensionStatus) -> i32 {
@@ -844,7 +825,7 @@ impl CoSimModel for ControllerFmu {
             &mut self.feedback,
             &mut self.cables,
         ) {
-            Ok(()) => self.last = Some((self.time, inputs.bits())),
+            Ok(()) => self.last = Some((self.time, values.generation())),
             Err(Refusal::Implausible(m) | Refusal::Singular(m)) => {
                 interface().write_only("chi_hat", self, values);
                 interface().write_only("forward_kinematics_status", self, values);
@@ -875,8 +856,8 @@ impl CoSimModel for ControllerFmu {
     ) -> Result<StepOutcome, ModelError> {
         // The step uses the outputs of the last get when the inputs and the
         // time are the same (the usual master sequence), else recomputes.
-        let inputs = interface().inputs(values);
-        if !cached(&self.last, &inputs, t) {
+        if !cached(&self.last, values, t) {
+            let inputs = interface().inputs(values);
             self.last = None;
             match update_into(
                 &self.controller,

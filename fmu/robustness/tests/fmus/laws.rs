@@ -67,3 +67,52 @@ fn every_law_runs_and_its_fmu_state_round_trips() {
     assert_ne!(torques[0], torques[2]);
     assert_ne!(torques[1], torques[2]);
 }
+
+/// The controller keeps the update of a get for the step that follows
+/// (`Values::generation`): inputs set between the get and the step must be
+/// the ones the step integrates, as if no get had happened, and a set of
+/// the same values over again changes nothing.
+#[test]
+fn the_step_uses_the_inputs_set_after_the_get() {
+    let c = controller();
+    let b = c.binding();
+    let pose = c.array("pose", 6);
+    let torque = c.array("torque", 8);
+    let chi = c.array("chi_hat", 34);
+    let start: Vec<f64> = (1..=6).map(|k| c.start(&format!("pose[{k}]"))).collect();
+    let mut moved = start.clone();
+    moved[0] += 1e-3;
+    // The estimate after three steps, each from the poses set in turn, a
+    // get after each but the last (the step then follows a set).
+    let run = |sets: &[&[f64]]| -> Vec<u64> {
+        let i = RawInstance::ready(&c, &b);
+        for k in 0..3 {
+            for (n, x) in sets.iter().enumerate() {
+                assert_eq!(i.set_reals(&pose, x), Status::Ok);
+                if n + 1 < sets.len() {
+                    let _ = i.reals(&torque);
+                }
+            }
+            let t = 0.01 * k as f64;
+            assert!(i.do_step(t, 0.01).is_success(), "{:?}", i.messages());
+        }
+        i.reals(&chi).iter().map(|v| v.to_bits()).collect()
+    };
+    let direct = run(&[&moved]);
+    assert_ne!(run(&[&start]), direct, "the pose changes the estimate");
+    assert_eq!(
+        run(&[&start, &moved]),
+        direct,
+        "the steps after a stale get"
+    );
+    assert_eq!(run(&[&moved, &moved]), direct, "the same values set twice");
+    // A get right before the step: its update is the step's.
+    let i = RawInstance::ready(&c, &b);
+    for k in 0..3 {
+        assert_eq!(i.set_reals(&pose, &moved), Status::Ok);
+        let _ = i.reals(&torque);
+        assert!(i.do_step(0.01 * k as f64, 0.01).is_success());
+    }
+    let after_get: Vec<u64> = i.reals(&chi).iter().map(|v| v.to_bits()).collect();
+    assert_eq!(after_get, direct, "the step that reuses the get's update");
+}
