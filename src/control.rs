@@ -26,7 +26,7 @@ pub use law::{law_code, law_from_code, ComputedTorqueGains, Law, LawConfig, Slid
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::{platform_regressor_with, PlatformRegressor, WinchFactors, WinchMotion};
+use crate::dynamics::{PlatformRegressor, RegressorAtState, WinchFactors, WinchMotion};
 use crate::feedback::FeedbackConfig;
 use crate::kinematics::{orientation_margin, CableState, PreparedGeometry};
 use crate::preset::{
@@ -548,7 +548,8 @@ impl AdaptiveNtsm {
         let model = &self.config.model;
         // omega and T_dot phi_dot once, for Phi_p and J_dot x_dot.
         let rates = cables.angular_rates(velocity);
-        let phi_p = platform_regressor_with(cables, &rates, v, &model.gravity);
+        let at_state = RegressorAtState::new(cables, &rates);
+        let phi_p = at_state.regressor(v, &model.gravity);
         let chi_p = self.chi_hat.fixed_rows::<PLATFORM_PARAMETERS>(0);
         let ratio = &model.winches.ratio;
         let factors = &self.winch_factors;
@@ -573,8 +574,7 @@ impl AdaptiveNtsm {
         let (solution, model_tension) = if self.config.feedback.compensates_stretch() {
             // The model part: the same state, the trajectory's acceleration,
             // no added wrench.
-            let phi_model =
-                platform_regressor_with(cables, &rates, &desired.acceleration, &model.gravity);
+            let phi_model = at_state.regressor(&desired.acceleration, &model.gravity);
             distribute_with_part_from_jacobian(
                 &cables.jacobian,
                 &platform_wrench,

@@ -53,7 +53,7 @@ pub use forward::{
 pub use operational_space::OperationalSpaceModel;
 pub use platform::{
     generalised_force, platform_force, platform_mass_matrix, platform_regressor,
-    platform_regressor_with,
+    platform_regressor_with, RegressorAtState,
 };
 pub use regressor::{parameter_vector, regressor, split_parameter_vector};
 pub use sagging::{

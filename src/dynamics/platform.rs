@@ -150,41 +150,80 @@ pub fn platform_regressor_with(
     acceleration: &Vector6<f64>,
     gravity: &Vector3<f64>,
 ) -> PlatformRegressor {
-    let m = FrameMotion::from_rates(cables, rates, acceleration, gravity);
-    let r = &cables.rotation;
-    let rt = r.transpose();
-    let omega_p = rt * m.omega;
-    let alpha_p = rt * m.alpha;
-    let omega_x = m.omega.cross_matrix();
-    // I w as a linear map of [XX XY XZ YY YZ ZZ].
-    let inertia_map = |w: &Vector3<f64>| {
-        SMatrix::<f64, 3, 6>::new(
-            w[0], w[1], w[2], 0.0, 0.0, 0.0, //
-            0.0, w[0], 0.0, w[1], w[2], 0.0, //
-            0.0, 0.0, w[0], 0.0, w[1], w[2],
-        )
-    };
-    let inertia_block =
-        r * (inertia_map(&alpha_p) + omega_p.cross_matrix() * inertia_map(&omega_p));
-    let moment_block = (m.alpha.cross_matrix() + omega_x * omega_x) * r;
-    let coupling = -m.accel_minus_g.cross_matrix() * r;
+    RegressorAtState::new(cables, rates).regressor(acceleration, gravity)
+}
 
-    let mut phi = PlatformRegressor::zeros();
-    phi.fixed_view_mut::<3, 3>(0, 6).copy_from(&moment_block);
-    phi.fixed_view_mut::<3, 1>(0, 9).copy_from(&m.accel_minus_g);
-    // The moment rows T^T [inertia_block, coupling], column by column with
-    // `rate_transpose_times`: the terms and order of the product with T^T
-    // less its exact zeros and ones (as in `mass_matrix_lower`).
-    let trig = &cables.trig;
-    for j in 0..6 {
-        let column = trig.rate_transpose_times(&inertia_block.column(j).into_owned());
-        phi.fixed_view_mut::<3, 1>(3, j).copy_from(&column);
+/// The terms of [`platform_regressor_with`] that the pose and the velocity
+/// fix: the regressors of several accelerations at one state (the
+/// controller's command and its model part) share them, each the same
+/// bits as its own [`platform_regressor_with`].
+#[derive(Clone, Copy, Debug)]
+pub struct RegressorAtState<'a> {
+    cables: &'a CableState,
+    rates: &'a AngularRates,
+    /// R^T.
+    rt: Matrix3<f64>,
+    /// omega_p x (I_p omega_p) as a linear map of \[XX XY XZ YY YZ ZZ\].
+    gyroscopic: SMatrix<f64, 3, 6>,
+    /// omega x omega x.
+    omega_x_squared: Matrix3<f64>,
+}
+
+/// I w as a linear map of \[XX XY XZ YY YZ ZZ\].
+fn inertia_map(w: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
+    SMatrix::<f64, 3, 6>::new(
+        w[0], w[1], w[2], 0.0, 0.0, 0.0, //
+        0.0, w[0], 0.0, w[1], w[2], 0.0, //
+        0.0, 0.0, w[0], 0.0, w[1], w[2],
+    )
+}
+
+impl<'a> RegressorAtState<'a> {
+    /// The shared terms at the pose of `cables` and the rates `rates`.
+    pub fn new(cables: &'a CableState, rates: &'a AngularRates) -> Self {
+        let rt = cables.rotation.transpose();
+        let omega_p = rt * rates.omega;
+        let omega_x = rates.omega.cross_matrix();
+        Self {
+            cables,
+            rates,
+            rt,
+            gyroscopic: omega_p.cross_matrix() * inertia_map(&omega_p),
+            omega_x_squared: omega_x * omega_x,
+        }
     }
-    for j in 0..3 {
-        let column = trig.rate_transpose_times(&coupling.column(j).into_owned());
-        phi.fixed_view_mut::<3, 1>(3, 6 + j).copy_from(&column);
+
+    /// Phi_p at this state for x_ddot = `acceleration`.
+    pub fn regressor(
+        &self,
+        acceleration: &Vector6<f64>,
+        gravity: &Vector3<f64>,
+    ) -> PlatformRegressor {
+        let cables = self.cables;
+        let m = FrameMotion::from_rates(cables, self.rates, acceleration, gravity);
+        let r = &cables.rotation;
+        let alpha_p = self.rt * m.alpha;
+        let inertia_block = r * (inertia_map(&alpha_p) + self.gyroscopic);
+        let moment_block = (m.alpha.cross_matrix() + self.omega_x_squared) * r;
+        let coupling = -m.accel_minus_g.cross_matrix() * r;
+
+        let mut phi = PlatformRegressor::zeros();
+        phi.fixed_view_mut::<3, 3>(0, 6).copy_from(&moment_block);
+        phi.fixed_view_mut::<3, 1>(0, 9).copy_from(&m.accel_minus_g);
+        // The moment rows T^T [inertia_block, coupling], column by column with
+        // `rate_transpose_times`: the terms and order of the product with T^T
+        // less its exact zeros and ones (as in `mass_matrix_lower`).
+        let trig = &cables.trig;
+        for j in 0..6 {
+            let column = trig.rate_transpose_times(&inertia_block.column(j).into_owned());
+            phi.fixed_view_mut::<3, 1>(3, j).copy_from(&column);
+        }
+        for j in 0..3 {
+            let column = trig.rate_transpose_times(&coupling.column(j).into_owned());
+            phi.fixed_view_mut::<3, 1>(3, 6 + j).copy_from(&column);
+        }
+        phi
     }
-    phi
 }
 
 /// Phi_p chi_p computed directly (no regressor), for the forward dynamics.
