@@ -7,7 +7,7 @@
 
 use std::hint::black_box;
 
-use cogiro::control::AdaptiveNtsm;
+use cogiro::control::{AdaptiveNtsm, ControlOutput};
 use cogiro::dynamics::{
     forward_dynamics, regressor, ForwardModel, Inputs, PlatformState, WinchFactors,
 };
@@ -20,7 +20,7 @@ use cogiro::preset::{
     cogiro_robot, cogiro_trajectory, controller_config, CableVector, DEFAULT_MAX_STEP,
     DEFAULT_SOLVER, DEFAULT_TOLERANCE,
 };
-use cogiro::robot::forward_kinematics;
+use cogiro::robot::forward_kinematics_into;
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector6;
 
@@ -94,13 +94,30 @@ fn bench(c: &mut Criterion) {
     let speed = cables
         .cable_speeds(&velocity)
         .component_div(&robot.winches.ratio);
+    // As the controller FMU does it: the forward kinematics write the cables
+    // of the pose found into a kept buffer, and the law takes them from there.
     let mut t = 20.0;
+    let mut found = CableState::default();
+    let mut out = ControlOutput::default();
     c.bench_function("controller_update_encoders", |b| {
         b.iter(|| {
             let estimate = encoders
-                .estimate(controller.geometry(), black_box(&angle), black_box(&speed))
+                .estimate_into(
+                    controller.geometry(),
+                    black_box(&angle),
+                    black_box(&speed),
+                    &mut found,
+                )
                 .unwrap();
-            let out = controller.compute(black_box(t), &estimate.pose, &estimate.velocity);
+            controller
+                .compute_in_workspace_with_cables_into(
+                    black_box(t),
+                    &estimate.pose,
+                    &estimate.velocity,
+                    &found,
+                    &mut out,
+                )
+                .unwrap();
             controller.advance(&out, 1e-3).unwrap();
             t += 1e-6;
             out.torque
@@ -108,10 +125,11 @@ fn bench(c: &mut Criterion) {
     });
     c.bench_function("forward_kinematics_warm", |b| {
         b.iter(|| {
-            forward_kinematics(
+            forward_kinematics_into(
                 controller.geometry(),
                 black_box(&cables.lengths),
                 black_box(&behind.pose),
+                &mut found,
             )
             .unwrap()
             .pose
