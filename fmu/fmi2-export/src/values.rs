@@ -203,15 +203,7 @@ impl Values {
     /// exit: `None` when some value reference is unknown or of another type.
     #[inline]
     pub(crate) fn survey(&self, vrs: &[u32], ty: VarType) -> Option<Survey> {
-        let flags = &self.layout.flags;
-        // The AND of every vr's flags (its type bit survives when all have
-        // it), and their OR; an unknown vr clears the AND.
-        let (mut all, mut any) = (u32::MAX, 0);
-        for &vr in vrs {
-            let f = flags.get(vr as usize).copied().unwrap_or(0);
-            all &= f;
-            any |= f;
-        }
+        let (all, any) = self.flags_of_all(vrs);
         (all & Layout::type_flag(ty) != 0).then_some(Survey {
             state_only: all & FLAG_STATE_OUTPUT != 0,
             on_request: any & FLAG_ON_REQUEST != 0,
@@ -223,6 +215,16 @@ impl Values {
     /// vr is known, of this type and settable in `state`; `None` otherwise.
     #[inline]
     pub(crate) fn survey_set(&self, vrs: &[u32], ty: VarType, state: ModelState) -> Option<bool> {
+        let (all, any) = self.flags_of_all(vrs);
+        let needed = Layout::type_flag(ty) | u32::from(state.bit()) << SETTABLE_SHIFT;
+        (all & needed == needed).then_some(any & FLAG_PARAMETER != 0)
+    }
+
+    /// The AND of the flags of every vr of `vrs` (a bit survives when all
+    /// have it) and their OR, in one pass without early exit; an unknown
+    /// vr clears the AND.
+    #[inline]
+    fn flags_of_all(&self, vrs: &[u32]) -> (u32, u32) {
         let flags = &self.layout.flags;
         let (mut all, mut any) = (u32::MAX, 0);
         for &vr in vrs {
@@ -230,8 +232,7 @@ impl Values {
             all &= f;
             any |= f;
         }
-        let needed = Layout::type_flag(ty) | u32::from(state.bit()) << SETTABLE_SHIFT;
-        (all & needed == needed).then_some(any & FLAG_PARAMETER != 0)
+        (all, any)
     }
 
     /// The first slot index when `vrs` are `vrs[0], vrs[0] + 1, ...` and
