@@ -4,11 +4,8 @@
 
 use nalgebra::Vector6;
 
-use super::memo::Kinematics;
 use super::{Plant, PlantConfig, PlantError, WinchStateVector};
-use crate::dynamics::{
-    elastic_dynamics, ElasticDynamics, ForwardModel, Inputs, PlatformState, WinchState,
-};
+use crate::dynamics::{elastic_dynamics, ElasticDynamics, ForwardModel, Inputs, WinchState};
 use crate::kinematics::CableState;
 use crate::preset::CableVector;
 use crate::robot::holding_torques;
@@ -75,14 +72,9 @@ impl Plant {
             platform: self.platform_at(self.time),
         };
         // The cables of the kinematic outputs (the same J and J x_dot).
-        let Kinematics { cables, outputs } = self.kinematics();
         Ok(elastic_dynamics(
             &model,
-            &PlatformState {
-                cables,
-                velocity: &outputs.velocity,
-                cable_speeds: outputs.cable_speeds,
-            },
+            &self.kinematics().platform_state(),
             &winch_state(&self.winch_state),
             &Inputs {
                 torque,

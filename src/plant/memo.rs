@@ -4,7 +4,7 @@
 use nalgebra::{SVector, Vector6};
 
 use super::{KinematicOutputs, PlantState, WinchStateVector};
-use crate::dynamics::{CatenaryGuesses, WinchFactors};
+use crate::dynamics::{CatenaryGuesses, PlatformState, WinchFactors};
 use crate::kinematics::{CableState, PreparedGeometry};
 use crate::preset::{CableVector, InertialParameters, RobotParameters};
 
@@ -58,6 +58,18 @@ impl Memo<WinchFactors> {
 pub(super) struct Kinematics {
     pub cables: CableState,
     pub outputs: KinematicOutputs,
+}
+
+impl Kinematics {
+    /// The platform state every model's derivative at this state starts
+    /// from: these cables, the velocity and its cable speeds J x_dot.
+    pub fn platform_state(&self) -> PlatformState<'_> {
+        PlatformState {
+            cables: &self.cables,
+            velocity: &self.outputs.velocity,
+            cable_speeds: self.outputs.cable_speeds,
+        }
+    }
 }
 
 /// Where and for which inputs a state derivative was evaluated.

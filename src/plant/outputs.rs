@@ -7,9 +7,7 @@ use super::elastic::winch_state;
 use super::memo::{Evaluated, Kinematics};
 use super::step::cable_model_derivative;
 use super::{state_derivative, Plant, PlantError};
-use crate::dynamics::{
-    forward_dynamics, CatenaryGuesses, ForwardModel, Inputs, PlatformState, WinchFactors,
-};
+use crate::dynamics::{forward_dynamics, CatenaryGuesses, ForwardModel, Inputs, WinchFactors};
 use crate::kinematics::{winch_angles, CableState, PreparedGeometry};
 use crate::preset::{CableModel, CableVector};
 
@@ -121,22 +119,16 @@ impl Plant {
                 slack_cables: d.forces.slack_cables,
             });
         }
-        let Kinematics {
-            cables,
-            outputs: kinematic,
-        } = self.kinematics();
+        let kinematics = self.kinematics();
+        let kinematic = &kinematics.outputs;
         let platform = self.platform_at(self.time);
-        // The cable speeds of the kinematic outputs: the same J x_dot.
         let model = ForwardModel {
             robot: &self.config.robot,
             factors: self.factors(),
             platform,
         };
-        let state = PlatformState {
-            cables,
-            velocity: &kinematic.velocity,
-            cable_speeds: kinematic.cable_speeds,
-        };
+        // The cable speeds of the kinematic outputs: the same J x_dot.
+        let state = kinematics.platform_state();
         let dynamics = forward_dynamics(
             &model,
             &state,

@@ -5,7 +5,6 @@
 use nalgebra::{SMatrix, Vector6};
 
 use super::elastic::{start_winch_state, winch_state, winch_vector};
-use super::memo::Kinematics;
 use super::{Plant, PlantConfig, PlantError, WinchStateVector};
 use crate::dynamics::{
     platform_force, sagging_dynamics, sagging_forces, CatenaryGuesses, ForwardModel, Inputs,
@@ -162,17 +161,13 @@ impl Plant {
             platform: self.platform_at(self.time),
         };
         // The cables of the kinematic outputs (the same J and J x_dot).
-        let Kinematics { cables, outputs } = self.kinematics();
+        let kinematics = self.kinematics();
         let mut guesses = self.catenary_guesses;
         let d = sagging_dynamics(
             &model,
             self.geometry(),
-            &outputs.pose,
-            &PlatformState {
-                cables,
-                velocity: &outputs.velocity,
-                cable_speeds: outputs.cable_speeds,
-            },
+            &kinematics.outputs.pose,
+            &kinematics.platform_state(),
             &winch_state(&self.winch_state),
             &Inputs {
                 torque,
@@ -185,19 +180,15 @@ impl Plant {
 
     /// The sagging cables' mid-span sags at the current state \[m\].
     fn sagging_sags_now(&self) -> Result<CableVector, PlantError> {
-        let Kinematics { cables, outputs } = self.kinematics();
+        let kinematics = self.kinematics();
         let w = winch_state(&self.winch_state);
         let r = &self.config.robot.winches.ratio;
         let mut sags = CableVector::zeros();
         sagging_forces(
             &self.config.robot,
             self.geometry(),
-            &outputs.pose.fixed_rows::<3>(0).into_owned(),
-            &PlatformState {
-                cables,
-                velocity: &outputs.velocity,
-                cable_speeds: outputs.cable_speeds,
-            },
+            &kinematics.outputs.pose.fixed_rows::<3>(0).into_owned(),
+            &kinematics.platform_state(),
             &w.angle.component_mul(r),
             &w.speed.component_mul(r),
             &mut self.catenary_guesses.clone(),
